@@ -1,0 +1,58 @@
+//! Geometric primitives: exact predicates and the small float helpers built on points.
+//!
+//! Points are `[f64; 2]`, y up. The rest of the crate asks "which side?" through
+//! [`orient`] and [`in_circle`] and gets an answer that is exact (Shewchuk's adaptive
+//! arithmetic, via the `robust` crate), never a float sign that rounding could flip.
+
+mod predicates;
+
+pub use predicates::{in_circle, orient, orient_value, Orientation};
+
+/// A point or vector in the plane, `[x, y]`.
+pub type Point = [f64; 2];
+
+/// Squared distance.
+#[inline]
+pub fn dist2(a: Point, b: Point) -> f64 {
+    let dx = a[0] - b[0];
+    let dy = a[1] - b[1];
+    dx * dx + dy * dy
+}
+
+/// Distance.
+#[inline]
+pub fn dist(a: Point, b: Point) -> f64 {
+    dist2(a, b).sqrt()
+}
+
+/// Twice the signed area of triangle abc in plain floats (positive when CCW). For
+/// decisions use [`orient`]; this is for measuring.
+#[inline]
+pub fn area2(a: Point, b: Point, c: Point) -> f64 {
+    (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+}
+
+/// Circumcentre of triangle abc, or `None` when it is degenerate in floats.
+#[inline]
+pub fn circumcenter(a: Point, b: Point, c: Point) -> Option<Point> {
+    let bx = b[0] - a[0];
+    let by = b[1] - a[1];
+    let cx = c[0] - a[0];
+    let cy = c[1] - a[1];
+    let d = 2.0 * (bx * cy - by * cx);
+    if d == 0.0 {
+        return None;
+    }
+    let b2 = bx * bx + by * by;
+    let c2 = cx * cx + cy * cy;
+    let ux = (cy * b2 - by * c2) / d;
+    let uy = (bx * c2 - cx * b2) / d;
+    let p = [a[0] + ux, a[1] + uy];
+    (p[0].is_finite() && p[1].is_finite()).then_some(p)
+}
+
+/// Midpoint of ab.
+#[inline]
+pub fn midpoint(a: Point, b: Point) -> Point {
+    [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])]
+}

@@ -1,0 +1,38 @@
+//! # p2mesh
+//!
+//! Graded, quality meshes of 3-node and curved 6-node triangles for 2D domains bounded by lines,
+//! arcs and Bézier curves, following "Higher Order Elements by Delaunay Triangulation".
+//!
+//! ```text
+//! Domain (SVG paths / JSON)                                  domain
+//!   │ boundary nodes on the exact curves, graded by h        mesher::boundary
+//!   ▼
+//! constrained Delaunay triangulation of the boundary nodes   triangulation
+//!   │ interior nodes: location, space (α = √2), shape tests  mesher::density
+//!   │ Bowyer–Watson cavities over the adjacency array
+//!   │ Delaunay refinement to the angle bound                 mesher::refine
+//!   │ area-weighted barycentric smoothing + flips            mesher::smooth
+//!   ▼
+//! Mesh (3-node)  ──► 6-node, mid-nodes on the curves         quadratic
+//!   │ node / element renumbering, profile metrics            renumber
+//!   ▼
+//! MSH · VTK · VTU · Triangle · JSON · SVG · pixels           io, render
+//! ```
+//!
+//! Conventions: y up; elements counter-clockwise; zero-based `u32` ids with [`NONE`] as the
+//! "none" sentinel; side `i` of an element joins corners `i` and `i + 1`.
+
+#![forbid(unsafe_code)]
+
+mod domain;
+mod error;
+mod geometry;
+mod mesh;
+mod mesher;
+mod triangulation;
+
+pub use domain::{Curve, Domain, Loop, Segment, SizePoint};
+pub use error::{Error, Result};
+pub use geometry::Point;
+pub use mesh::{CurveSpan, Mesh, Report, NONE};
+pub use mesher::{mesh, Options};
