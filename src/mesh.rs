@@ -173,7 +173,9 @@ impl Mesh {
                             return fail(format!("element {e} side {i}: adjacency is not symmetric"));
                         }
                         if k == 6 && w[3 + j] != v[3 + i] {
-                            return fail(format!("element {e} side {i}: mid-node differs from its neighbour's"));
+                            return fail(format!(
+                                "element {e} side {i}: mid-node differs from its neighbour's"
+                            ));
                         }
                     }
                 }
@@ -181,7 +183,9 @@ impl Mesh {
         }
         // Boundary edges = sides without neighbour, each exactly once.
         let be = k / 3 + 1; // 2 or 3 ids per boundary edge
-        if self.boundary_edges.len() % be != 0 || self.boundary_markers.len() != self.boundary_edges.len() / be {
+        if self.boundary_edges.len() % be != 0
+            || self.boundary_markers.len() != self.boundary_edges.len() / be
+        {
             return fail("boundary_edges / boundary_markers lengths disagree".into());
         }
         let mut open: Vec<(u32, u32, u32)> = Vec::new();

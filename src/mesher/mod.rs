@@ -66,9 +66,8 @@ impl Options {
 
     /// Checks every field's range.
     pub fn check(&self) -> Result<()> {
-        let bad = |name: &str, message: &str| {
-            Err(Error::BadOption { name: name.into(), message: message.into() })
-        };
+        let bad =
+            |name: &str, message: &str| Err(Error::BadOption { name: name.into(), message: message.into() });
         if !(self.min_angle >= 0.0 && self.min_angle <= 34.0) {
             return bad("minAngle", "must be between 0 and 34 degrees");
         }
