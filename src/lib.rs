@@ -31,7 +31,7 @@ mod mesh;
 mod mesher;
 mod triangulation;
 
-pub use domain::{Curve, Domain, Loop, Segment, SizePoint};
+pub use domain::{discretize, Boundary, BoundaryNode, Curve, Domain, Loop, Segment, SizeGrid, SizePoint};
 pub use error::{Error, Result};
 pub use geometry::Point;
 pub use mesh::{CurveSpan, Mesh, Report, NONE};

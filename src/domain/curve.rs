@@ -108,4 +108,168 @@ impl Curve {
     pub fn is_line(&self) -> bool {
         matches!(self, Curve::Line { .. })
     }
+
+    /// This curve's contribution `½ ∫ (x dy − y dx)` to the signed area of a closed loop (positive
+    /// for counter-clockwise loops), in closed form.
+    pub fn area_term(&self) -> f64 {
+        self.area_term_about([0.0, 0.0])
+    }
+
+    /// [`Curve::area_term`] with coordinates taken relative to `o`. A closed loop's sum does not
+    /// depend on `o`; choosing `o` near the loop avoids cancellation far from the origin.
+    pub fn area_term_about(&self, o: Point) -> f64 {
+        let r = |p: Point| [p[0] - o[0], p[1] - o[1]];
+        let cr = |a: Point, b: Point| a[0] * b[1] - a[1] * b[0];
+        match *self {
+            Curve::Line { a, b } => 0.5 * cr(r(a), r(b)),
+            Curve::Quad { p } => {
+                let q = p.map(r);
+                (2.0 * cr(q[0], q[1]) + 2.0 * cr(q[1], q[2]) + cr(q[0], q[2])) / 6.0
+            }
+            Curve::Cubic { p } => {
+                let q = p.map(r);
+                (6.0 * cr(q[0], q[1])
+                    + 3.0 * cr(q[0], q[2])
+                    + cr(q[0], q[3])
+                    + 3.0 * cr(q[1], q[2])
+                    + 3.0 * cr(q[1], q[3])
+                    + 6.0 * cr(q[2], q[3]))
+                    / 20.0
+            }
+            Curve::Arc { center, rx, ry, dtheta, .. } => {
+                // position = c + R(rx cos θ, ry sin θ): the rotation keeps cross products, so
+                // ∫ x dy − y dx = rx ry Δθ + c × (end − start).
+                let c = r(center);
+                let (p0, p1) = (self.point(0.0), self.point(1.0));
+                0.5 * (rx * ry * dtheta + cr(c, [p1[0] - p0[0], p1[1] - p0[1]]))
+            }
+        }
+    }
+
+    /// `[xmin, ymin, xmax, ymax]` of a region containing the curve: the control polygon for
+    /// Béziers, the tight box for lines and arcs.
+    pub fn bounds(&self) -> [f64; 4] {
+        let mut b = [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY];
+        let mut add = |p: Point| {
+            b[0] = b[0].min(p[0]);
+            b[1] = b[1].min(p[1]);
+            b[2] = b[2].max(p[0]);
+            b[3] = b[3].max(p[1]);
+        };
+        match *self {
+            Curve::Line { a, b } => {
+                add(a);
+                add(b);
+            }
+            Curve::Quad { p } => p.iter().for_each(|&q| add(q)),
+            Curve::Cubic { p } => p.iter().for_each(|&q| add(q)),
+            Curve::Arc { .. } => {
+                add(self.point(0.0));
+                add(self.point(1.0));
+                for t in self.arc_extremes() {
+                    add(self.point(t));
+                }
+            }
+        }
+        b
+    }
+
+    /// For an arc, the parameters in (0, 1) where x or y is extreme (at most 8); empty otherwise.
+    pub(crate) fn arc_extremes(&self) -> Vec<f64> {
+        let Curve::Arc { rx, ry, phi, theta0, dtheta, .. } = *self else { return Vec::new() };
+        let (sp, cp) = phi.sin_cos();
+        // dx/dθ = 0 at θ = atan2(−sinφ ry, cosφ rx) + kπ; dy/dθ = 0 at atan2(cosφ ry, sinφ rx) + kπ.
+        let bases = [(-sp * ry).atan2(cp * rx), (cp * ry).atan2(sp * rx)];
+        let mut out = Vec::new();
+        if !(dtheta != 0.0 && dtheta.is_finite() && theta0.is_finite()) {
+            return out;
+        }
+        let (lo, hi) = (theta0.min(theta0 + dtheta), theta0.max(theta0 + dtheta));
+        let pi = std::f64::consts::PI;
+        for base in bases {
+            let k0 = ((lo - base) / pi).ceil();
+            for k in 0..6 {
+                let th = base + (k0 + k as f64) * pi;
+                if th > hi {
+                    break;
+                }
+                let t = (th - theta0) / dtheta;
+                if t > 0.0 && t < 1.0 {
+                    out.push(t);
+                }
+            }
+        }
+        out
+    }
+
+    /// For a Bézier or an arc, parameters in (0, 1) where `dy/dt = 0`, sorted: the curve is
+    /// monotone in y between them.
+    pub(crate) fn y_turns(&self) -> Vec<f64> {
+        let mut out: Vec<f64> = match *self {
+            Curve::Line { .. } => Vec::new(),
+            Curve::Quad { p } => {
+                let d = p[0][1] - 2.0 * p[1][1] + p[2][1];
+                if d != 0.0 {
+                    vec![(p[0][1] - p[1][1]) / d]
+                } else {
+                    Vec::new()
+                }
+            }
+            Curve::Cubic { p } => {
+                let (y0, y1, y2, y3) = (p[0][1], p[1][1], p[2][1], p[3][1]);
+                let a = -y0 + 3.0 * y1 - 3.0 * y2 + y3;
+                let b = 2.0 * (y0 - 2.0 * y1 + y2);
+                let c = y1 - y0;
+                quadratic_roots(a, b, c)
+            }
+            Curve::Arc { rx, ry, phi, theta0, dtheta, .. } => {
+                let (sp, cp) = phi.sin_cos();
+                let base = (cp * ry).atan2(sp * rx);
+                let mut v = Vec::new();
+                if dtheta != 0.0 && dtheta.is_finite() {
+                    let (lo, hi) = (theta0.min(theta0 + dtheta), theta0.max(theta0 + dtheta));
+                    let pi = std::f64::consts::PI;
+                    let k0 = ((lo - base) / pi).ceil();
+                    for k in 0..6 {
+                        let th = base + (k0 + k as f64) * pi;
+                        if th > hi {
+                            break;
+                        }
+                        v.push((th - theta0) / dtheta);
+                    }
+                }
+                v
+            }
+        };
+        out.retain(|&t| t > 0.0 && t < 1.0);
+        out.sort_by(f64::total_cmp);
+        out.dedup();
+        out
+    }
+}
+
+/// Real roots of `a t² + b t + c` (any of the coefficients may vanish).
+fn quadratic_roots(a: f64, b: f64, c: f64) -> Vec<f64> {
+    let scale = a.abs().max(b.abs()).max(c.abs());
+    if scale == 0.0 || !scale.is_finite() {
+        return Vec::new();
+    }
+    let (a, b, c) = (a / scale, b / scale, c / scale);
+    if a.abs() < 1e-14 {
+        return if b != 0.0 { vec![-c / b] } else { Vec::new() };
+    }
+    let disc = b * b - 4.0 * a * c;
+    if disc < 0.0 {
+        return Vec::new();
+    }
+    // Numerically stable pair.
+    let q = -0.5 * (b + b.signum() * disc.sqrt());
+    let mut v = Vec::new();
+    if q != 0.0 {
+        v.push(q / a);
+        v.push(c / q);
+    } else {
+        v.push(0.0);
+    }
+    v
 }
