@@ -118,20 +118,20 @@ impl Spacing<'_> {
         !(b[2] < g.origin[0] || b[0] > gx1 || b[3] < g.origin[1] || b[1] > gy1)
     }
 
-    /// Samples `(t, ∫ds/h, h)` at `m + 1` equally spaced parameters (size-field case).
-    fn samples(&self, m: usize) -> Vec<(f64, f64, f64)> {
+    /// Samples `(t, s, ∫ds/h, h)` at `m + 1` equally spaced parameters (size-field case).
+    fn samples(&self, m: usize) -> Vec<(f64, f64, f64, f64)> {
         let mut out = Vec::with_capacity(m + 1);
         let (mut s, mut phi) = (0.0, 0.0);
         let mut prev_t = 0.0;
         let mut prev_h = self.at(0.0, self.curve.point(0.0));
-        out.push((0.0, 0.0, prev_h));
+        out.push((0.0, 0.0, 0.0, prev_h));
         for k in 1..=m {
             let t = k as f64 / m as f64;
             let ds = self.curve.length_between(prev_t, t);
             s += ds;
             let h = self.at(s, self.curve.point(t));
             phi += ds * 0.5 * (1.0 / prev_h + 1.0 / h);
-            out.push((t, phi, h));
+            out.push((t, s, phi, h));
             prev_t = t;
             prev_h = h;
         }
@@ -139,10 +139,12 @@ impl Spacing<'_> {
     }
 
     fn sample_count(&self) -> usize {
-        let g = self.grid.map_or(f64::INFINITY, |g| g.step[0].min(g.step[1]));
-        let by_grid = 8.0 * self.len / g;
-        let by_h = 2.0 * self.phi_linear();
-        (by_grid + by_h).clamp(16.0, 65536.0) as usize
+        let (step, h_min) = self.grid.map_or((f64::INFINITY, f64::INFINITY), |g| {
+            (g.step[0].min(g.step[1]), g.h.iter().copied().fold(f64::INFINITY, f64::min))
+        });
+        // Enough samples to see every grid cell and the finest spacing anywhere on the field.
+        let n = 8.0 * self.len / step + 2.0 * self.phi_linear() + 4.0 * self.len / h_min;
+        n.clamp(16.0, 65536.0) as usize
     }
 }
 
@@ -179,7 +181,7 @@ struct Plan {
 fn plan(sp: &Spacing, closed: bool) -> Plan {
     let sampled = sp.field_applies();
     let phi =
-        if sampled { sp.samples(sp.sample_count()).last().map_or(0.0, |x| x.1) } else { sp.phi_linear() };
+        if sampled { sp.samples(sp.sample_count()).last().map_or(0.0, |x| x.2) } else { sp.phi_linear() };
     // `as` saturates (NaN → 0): no overflow for absurd ratios of length to spacing.
     let n_h = (phi.round() as u64).max(1);
     let n_turn = if sp.curve.is_line() {
@@ -197,16 +199,17 @@ fn place(sp: &Spacing, plan: &Plan) -> Vec<(f64, f64)> {
     let mut out = Vec::with_capacity(n);
     if plan.sampled {
         let smp = sp.samples(sp.sample_count());
-        out.push((0.0, smp[0].2));
+        out.push((0.0, smp[0].3));
         let mut k = 1;
         for j in 1..n {
             let target = plan.phi * j as f64 / n as f64;
-            while k + 1 < smp.len() && smp[k].1 < target {
+            while k + 1 < smp.len() && smp[k].2 < target {
                 k += 1;
             }
             let (a, b) = (smp[k - 1], smp[k]);
-            let f = if b.1 > a.1 { ((target - a.1) / (b.1 - a.1)).clamp(0.0, 1.0) } else { 0.0 };
-            out.push((a.0 + f * (b.0 - a.0), a.2 + f * (b.2 - a.2)));
+            let f = if b.2 > a.2 { ((target - a.2) / (b.2 - a.2)).clamp(0.0, 1.0) } else { 0.0 };
+            let t = a.0 + f * (b.0 - a.0);
+            out.push((t, sp.at(a.1 + f * (b.1 - a.1), sp.curve.point(t))));
         }
     } else {
         let phi = sp.phi_linear();
@@ -326,13 +329,83 @@ pub fn discretize(domain: &Domain, max_nodes: u32) -> Result<Boundary> {
     Ok(b)
 }
 
+/// Chords `(loop, chord, split parameter)` whose lens (the region between the chord and its
+/// curve) holds another loop entirely. Such a loop crosses no chord, yet the straight-line
+/// boundary would nest it differently from the exact curves. A loop without contacts lies in a
+/// lens exactly when its first node does; the lens is approximated by 16 curve points.
+fn swallowed_loops(b: &Boundary, min_chord: f64) -> Vec<(u32, u32, f64)> {
+    let mut out = Vec::new();
+    if b.loops.len() < 2 {
+        return out;
+    }
+    let mut reps: Vec<(Point, u32)> =
+        b.loops.iter().enumerate().filter_map(|(l, n)| n.first().map(|n| (n.point, l as u32))).collect();
+    reps.sort_by(|a, b| a.0[0].total_cmp(&b.0[0]).then(a.1.cmp(&b.1)));
+    for (l, nodes) in b.loops.iter().enumerate() {
+        for i in 0..nodes.len() {
+            let Some((c, t0, t1)) = b.edge_span(l, i) else { continue };
+            let Some(curve) = b.curves.get(c as usize) else { continue };
+            let (pa, pb) = (nodes[i].point, nodes[(i + 1) % nodes.len()].point);
+            let len = dist(pa, pb);
+            if curve.is_line() || !(len > min_chord) {
+                continue;
+            }
+            // Cheap filter: the chord's box grown by half its length holds the lens (the
+            // tangent turns by at most 45° along it).
+            let g = 0.5 * len;
+            let bx = [pa[0].min(pb[0]) - g, pa[1].min(pb[1]) - g, pa[0].max(pb[0]) + g, pa[1].max(pb[1]) + g];
+            let from = reps.partition_point(|r| r.0[0] < bx[0]);
+            let mut poly: Vec<Point> = Vec::new();
+            for r in reps[from..].iter().take_while(|r| r.0[0] <= bx[2]) {
+                if r.1 == l as u32 || r.0[1] < bx[1] || r.0[1] > bx[3] {
+                    continue;
+                }
+                if poly.is_empty() {
+                    poly.push(pa);
+                    poly.extend((1..16).map(|k| curve.point(t0 + (t1 - t0) * k as f64 / 16.0)));
+                    poly.push(pb);
+                }
+                if in_polygon(&poly, r.0) {
+                    let tm = 0.5 * (t0 + t1);
+                    if tm > t0 && tm < t1 {
+                        out.push((l as u32, i as u32, tm));
+                    }
+                    break;
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Even–odd point in polygon, in floats (only used to decide whether to refine).
+fn in_polygon(poly: &[Point], p: Point) -> bool {
+    let mut inside = false;
+    let n = poly.len();
+    for i in 0..n {
+        let (a, c) = (poly[i], poly[(i + 1) % n]);
+        if (a[1] > p[1]) != (c[1] > p[1]) {
+            let x = a[0] + (p[1] - a[1]) * (c[0] - a[0]) / (c[1] - a[1]);
+            if x > p[0] {
+                inside = !inside;
+            }
+        }
+    }
+    inside
+}
+
 /// Splits chords on curves that meet other chords until no contacts remain.
 fn repair_contacts(b: &mut Boundary, min_chord: f64, used: &mut u64, limit: u64) -> Result<()> {
     for _ in 0..MAX_ROUNDS {
         let pts: Vec<Vec<Point>> = b.loops.iter().map(|l| l.iter().map(|n| n.point).collect()).collect();
         let contacts = find_contacts(&pts, 1 << 16);
+        let mut splits = Vec::new();
         if contacts.is_empty() {
-            return Ok(());
+            // No crossings; a whole loop may still sit between a chord and its curve.
+            splits = swallowed_loops(b, min_chord);
+            if splits.is_empty() {
+                return Ok(());
+            }
         }
         let splittable = |(l, i): (u32, u32)| -> Option<(u32, u32, f64)> {
             let (c, t0, t1) = b.edge_span(l as usize, i as usize)?;
@@ -344,7 +417,6 @@ fn repair_contacts(b: &mut Boundary, min_chord: f64, used: &mut u64, limit: u64)
             };
             (!curve.is_line() && tm > t0 && tm < t1 && long).then_some((l, i, tm))
         };
-        let mut splits = Vec::new();
         for c in &contacts {
             let (sa, sb) = (splittable(c.a), splittable(c.b));
             if sa.is_none() && sb.is_none() {
