@@ -433,3 +433,30 @@ fn default_spacing_is_a_twentieth_of_the_diagonal() {
     let b = discretize(&d, 1000).unwrap();
     assert_eq!(b.loops[0].len(), 56); // 14 / 0.25
 }
+
+/// Timing check for large boundaries (run with `--release -- --ignored`).
+#[test]
+#[ignore]
+fn million_chords_are_checked_in_near_linear_time() {
+    let t = std::time::Instant::now();
+    let mut paths = vec!["M 1 0 A 1 1 0 0 1 -1 0 A 1 1 0 0 1 1 0 Z".to_string()];
+    for i in 0..30 {
+        for j in 0..30 {
+            let (x, y) = (-0.6 + 0.04 * i as f64, -0.6 + 0.04 * j as f64);
+            paths.push(format!(
+                "M {x} {y} C {} {} {} {} {} {} Z",
+                x + 0.03,
+                y,
+                x + 0.03,
+                y + 0.03,
+                x,
+                y + 0.02
+            ));
+        }
+    }
+    let list: Vec<String> = paths.iter().map(|p| format!("\"{p}\"")).collect();
+    let d = Domain::from_json(&format!(r#"{{ "boundary": [{}], "h": 7e-5 }}"#, list.join(","))).unwrap();
+    let b = discretize(&d, 10_000_000).unwrap();
+    eprintln!("{} nodes in {:?}", b.node_count(), t.elapsed());
+    assert!(b.node_count() > 1_000_000);
+}

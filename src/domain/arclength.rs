@@ -57,6 +57,64 @@ fn adaptive(c: &Curve, a: f64, b: f64) -> f64 {
     total
 }
 
+/// Parameters in (0, 1) where `|dp/dt|²` is stationary, for Béziers (sorted).
+fn speed_minima(c: &Curve) -> Vec<f64> {
+    let dot = |u: [f64; 2], v: [f64; 2]| u[0] * v[0] + u[1] * v[1];
+    let sub = |u: [f64; 2], v: [f64; 2]| [u[0] - v[0], u[1] - v[1]];
+    match *c {
+        Curve::Quad { p } => {
+            // dp/dt = A + B t.
+            let a = sub(p[1], p[0]);
+            let b = sub(sub(p[2], p[1]), a);
+            let bb = dot(b, b);
+            let t = if bb > 0.0 { -dot(a, b) / bb } else { -1.0 };
+            if t > 0.0 && t < 1.0 {
+                vec![t]
+            } else {
+                Vec::new()
+            }
+        }
+        Curve::Cubic { p } => {
+            // dp/dt / 3 = a t² + b t + c; d|dp/dt|²/dt ∝ 2|a|² t³ + 3 a·b t² + (|b|² + 2 a·c) t + b·c.
+            let d0 = sub(p[1], p[0]);
+            let d1 = sub(p[2], p[1]);
+            let d2 = sub(p[3], p[2]);
+            let a = [d0[0] - 2.0 * d1[0] + d2[0], d0[1] - 2.0 * d1[1] + d2[1]];
+            let b = [2.0 * (d1[0] - d0[0]), 2.0 * (d1[1] - d0[1])];
+            let k = [2.0 * dot(a, a), 3.0 * dot(a, b), dot(b, b) + 2.0 * dot(a, d0), dot(b, d0)];
+            let g = |t: f64| ((k[0] * t + k[1]) * t + k[2]) * t + k[3];
+            let mut out = Vec::new();
+            const N: usize = 32;
+            let mut t_prev = 0.0;
+            let mut g_prev = g(0.0);
+            for j in 1..=N {
+                let t = j as f64 / N as f64;
+                let gt = g(t);
+                if g_prev < 0.0 && gt >= 0.0 {
+                    // A minimum of the speed: refine by bisection.
+                    let (mut lo, mut hi) = (t_prev, t);
+                    for _ in 0..60 {
+                        let m = 0.5 * (lo + hi);
+                        if g(m) < 0.0 {
+                            lo = m;
+                        } else {
+                            hi = m;
+                        }
+                    }
+                    let r = 0.5 * (lo + hi);
+                    if r > 0.0 && r < 1.0 {
+                        out.push(r);
+                    }
+                }
+                t_prev = t;
+                g_prev = gt;
+            }
+            out
+        }
+        _ => Vec::new(),
+    }
+}
+
 impl Curve {
     /// Total arc length.
     pub fn length(&self) -> f64 {
@@ -74,7 +132,17 @@ impl Curve {
         match *self {
             Curve::Line { a, b } => (b[0] - a[0]).hypot(b[1] - a[1]) * (t1 - t0),
             Curve::Arc { rx, ry, dtheta, .. } if rx == ry => rx * dtheta.abs() * (t1 - t0),
-            _ => adaptive(self, t0, t1),
+            _ => {
+                // Split where the speed is smallest: a cusp's kink in |dp/dt| can hide between
+                // the outermost Gauss node and the end of an interval at every level.
+                let mut total = 0.0;
+                let mut a = t0;
+                for b in speed_minima(self).into_iter().filter(|&b| b > t0 && b < t1).chain([t1]) {
+                    total += adaptive(self, a, b);
+                    a = b;
+                }
+                total
+            }
         }
     }
 
@@ -94,16 +162,16 @@ impl Curve {
             }
             _ => {}
         }
-        let rest = self.length_between(t0, 1.0);
-        if !(ds < rest) {
-            return 1.0;
-        }
-        let tol = 1e-14 * rest;
+        // Newton on f(t) = length(t0, t) − ds inside a shrinking bracket [lo, hi]; the length is
+        // carried along so each step integrates only the increment. The bracket starts at
+        // [t0, 1] without knowing f(1): if ds is beyond the end, t runs up to 1 and stays there.
         let (mut lo, mut hi) = (t0, 1.0);
-        let mut t = t0 + (1.0 - t0) * ds / rest;
-        // Length from t0 to `at`, carried along so each step integrates only the increment.
+        let v0 = speed(self, t0);
+        let mut t = if v0 > 0.0 { (t0 + ds / v0).min(1.0) } else { 0.5 * (t0 + 1.0) };
         let mut at = t0;
         let mut s_at = 0.0;
+        let tol = 1e-13 * ds;
+        let mut end_tried = t == 1.0;
         for _ in 0..100 {
             s_at += self.length_between(at, t);
             at = t;
@@ -112,6 +180,9 @@ impl Curve {
                 return t;
             }
             if f < 0.0 {
+                if t == 1.0 {
+                    return 1.0;
+                }
                 lo = t;
             } else {
                 hi = t;
@@ -121,7 +192,18 @@ impl Curve {
             }
             let v = speed(self, t);
             let newton = t - f / v;
-            t = if v > 0.0 && newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
+            if v > 0.0 && (newton - t).abs() <= 4.0 * f64::EPSILON * t.abs() {
+                return t; // converged to the resolution of t
+            }
+            t = if v > 0.0 && newton > lo && newton < hi {
+                newton
+            } else if !end_tried && f < 0.0 {
+                // Nothing is known above t yet: try the end before bisecting towards it.
+                end_tried = true;
+                1.0
+            } else {
+                0.5 * (lo + hi)
+            };
         }
         t
     }
@@ -187,6 +269,20 @@ mod tests {
             }
             assert_eq!(c.param_at_length(2.0 * len), 1.0);
             assert_eq!(c.param_at_length(0.0), 0.0);
+        }
+    }
+
+    #[test]
+    fn cusp_kink_near_an_interval_end_is_integrated() {
+        // This cubic has a cusp at t = 1/2 and total length 2√2 − 1 (each half is √2 − 1/2).
+        // From a = 0.36632 the first bisections put the kink just inside an interval end, where
+        // no Gauss node sees it at any level unless the integral is split at the cusp.
+        let c = Curve::Cubic { p: [[0.0, 0.0], [1.0, 1.0], [0.0, 1.0], [1.0, 0.0]] };
+        let total = 2.0 * 2f64.sqrt() - 1.0;
+        assert!((c.length() - total).abs() < 1e-14);
+        for a in [0.3663197453304782, 0.1, 0.25, 0.49, 0.4999999] {
+            let sum = c.length_between(0.0, a) + c.length_between(a, 1.0);
+            assert!((sum - total).abs() < 1e-13, "{a}: {}", sum - total);
         }
     }
 }
