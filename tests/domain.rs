@@ -38,12 +38,12 @@ fn close(a: f64, b: f64, rel: f64) -> bool {
 fn check_on_curves(d: &Domain, b: &Boundary) -> usize {
     let mut k = 0;
     for (l, nodes) in b.loops.iter().enumerate() {
+        let exact = d.loop_corners(l);
         let mut corners = 0;
         for (i, n) in nodes.iter().enumerate() {
             let c = b.curves[n.curve as usize];
             if n.t == 0.0 {
-                let seg = &d.loops[l].segments[corners];
-                assert_eq!(n.point, seg.start, "corner {i} of loop {l}");
+                assert_eq!(n.point, exact[corners], "corner {i} of loop {l}");
                 corners += 1;
             } else {
                 assert_eq!(n.point, c.point(n.t));
@@ -253,6 +253,9 @@ fn circles_get_at_least_eight_chords_and_nodes_lie_on_them() {
         let d = scaled(&["M 1 0 A 1 1 0! 0! 1! -1 0 A 1 1 0! 0! 1! 1 0 Z"], 100.0, s);
         let b = discretize(&d, 1000).unwrap();
         assert_eq!(check_on_curves(&d, &b), 8);
+        // The corner after the first arc is the written (-1, 0), not the arc's evaluated end.
+        let corner = b.loops[0].iter().find(|n| n.curve == 1 && n.t == 0.0).unwrap();
+        assert_eq!(corner.point, [-s, 0.0]);
         for n in &b.loops[0] {
             assert!(close(n.point[0].hypot(n.point[1]), s, 1e-15));
         }

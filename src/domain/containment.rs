@@ -8,15 +8,17 @@
 use super::Loop;
 use crate::geometry::{orient, Orientation, Point};
 
-/// True when `p` is inside `lp` (undefined for points on the loop itself).
-pub(crate) fn loop_contains(lp: &Loop, p: Point) -> bool {
+/// True when `p` is inside `lp`, whose exact segment start vertices are `corners` (undefined for
+/// points on the loop itself).
+pub(crate) fn loop_contains(lp: &Loop, corners: &[Point], p: Point) -> bool {
     let n = lp.segments.len();
     let mut inside = false;
     for (i, s) in lp.segments.iter().enumerate() {
-        let end = lp.segments.get((i + 1) % n).map_or(s.curve.end(), |x| x.start);
+        let start = corners.get(i).copied().unwrap_or(s.curve.start());
+        let end = corners.get((i + 1) % n).copied().unwrap_or(s.curve.end());
         let c = &s.curve;
         let turns = c.y_turns();
-        let (mut t0, mut p0) = (0.0, s.start);
+        let (mut t0, mut p0) = (0.0, start);
         for k in 0..=turns.len() {
             let (t1, p1) = match turns.get(k) {
                 Some(&t) => (t, c.point(t)),

@@ -281,7 +281,7 @@ pub fn discretize(domain: &Domain, max_nodes: u32) -> Result<Boundary> {
         let mut sp = Spacing { curve, len, h0: s.h_start, h1: s.h_end, grid: None };
         // The end spacings are clamped by the field too, so the closed forms see them.
         if let Some(g) = grid {
-            sp.h0 = g.h_at(s.start).map_or(sp.h0, |v| v.min(sp.h0));
+            sp.h0 = g.h_at(curve.start()).map_or(sp.h0, |v| v.min(sp.h0));
             sp.h1 = g.h_at(curve.end()).map_or(sp.h1, |v| v.min(sp.h1));
         }
         sp.grid = grid;
@@ -307,16 +307,18 @@ pub fn discretize(domain: &Domain, max_nodes: u32) -> Result<Boundary> {
     let mut b = Boundary::default();
     let mut used = total;
     let mut k = 0;
-    for lp in &domain.loops {
+    for (l, lp) in domain.loops.iter().enumerate() {
+        let corners = domain.loop_corners(l);
         let mut nodes = Vec::new();
-        for s in &lp.segments {
+        for (i, s) in lp.segments.iter().enumerate() {
+            let start = corners.get(i).copied().unwrap_or(s.curve.start());
             let sp = spacing(s);
             let id = b.curves.len() as u32;
             let placed = place(&sp, &plans[k]);
             let min_chord = 1e-9 * diag;
             let placed = limit_turning(&s.curve, placed, min_chord, &mut used, limit)?;
             for (t, h) in placed {
-                let point = if t == 0.0 { s.start } else { s.curve.point(t) };
+                let point = if t == 0.0 { start } else { s.curve.point(t) };
                 nodes.push(BoundaryNode { point, curve: id, t, h });
             }
             b.curves.push(s.curve);

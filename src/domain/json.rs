@@ -163,8 +163,14 @@ fn read_entry(v: &Value, k: usize) -> Result<RawEntry> {
     }
 }
 
-/// Builds the loops of one entry with its spacings and markers.
-fn entry_loops(e: &RawEntry, k: usize, default_h: f64, out: &mut Vec<Loop>) -> Result<()> {
+/// Builds the loops of one entry with its spacings and markers, and their exact corners.
+fn entry_loops(
+    e: &RawEntry,
+    k: usize,
+    default_h: f64,
+    out: &mut Vec<Loop>,
+    corners: &mut Vec<Vec<Point>>,
+) -> Result<()> {
     let at = format!("boundary[{k}]");
     if let PerLoop::Each(h) = &e.h {
         if h.len() != e.written {
@@ -221,7 +227,6 @@ fn entry_loops(e: &RawEntry, k: usize, default_h: f64, out: &mut Vec<Loop>) -> R
             .enumerate()
             .map(|(i, g)| Segment {
                 curve: g.curve,
-                start: g.start,
                 marker: match &e.marker {
                     PerLoop::Default => default_marker,
                     PerLoop::One(m) => *m,
@@ -232,6 +237,7 @@ fn entry_loops(e: &RawEntry, k: usize, default_h: f64, out: &mut Vec<Loop>) -> R
             })
             .collect();
         out.push(Loop { segments });
+        corners.push(sp.segments.iter().map(|g| g.start).collect());
     }
     Ok(())
 }
@@ -268,8 +274,9 @@ pub(crate) fn domain_from_value(v: &Value) -> Result<Domain> {
         }
     };
     let mut loops = Vec::new();
+    let mut corners = Vec::new();
     for (k, e) in raw.iter().enumerate() {
-        entry_loops(e, k, default_h, &mut loops)?;
+        entry_loops(e, k, default_h, &mut loops, &mut corners)?;
     }
 
     let sizes = match obj.get("sizes") {
@@ -318,7 +325,7 @@ pub(crate) fn domain_from_value(v: &Value) -> Result<Domain> {
         Some(_) => return Err(invalid("\"sizeField\" must be an object".into())),
     };
 
-    let d = Domain { loops, sizes, size_field };
+    let d = Domain { loops, sizes, size_field, corners };
     d.validate()?;
     Ok(d)
 }

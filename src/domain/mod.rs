@@ -1,10 +1,11 @@
 //! The domain to mesh: closed boundary loops of exact curves, spacings and density points.
 //!
 //! A loop is a cycle of [`Segment`]s; segment `i` ends exactly (same coordinates) where segment
-//! `i + 1` starts, at `segments[i + 1].start` (for arcs, whose evaluated end point is only close
-//! to it, this stored vertex is the exact one). Nesting alone decides what is material: a point is
-//! inside the domain when it is enclosed by an odd number of loops (even–odd), whatever the
-//! loops' orientation. Loops keep the orientation they were given in.
+//! `i + 1` starts. An arc's evaluated end points are only within rounding of the path vertices,
+//! so the exact vertices ("corners") are kept in [`Domain::corners`] by the readers
+//! ([`Domain::loop_corners`] falls back to the curves' end points). Nesting alone decides what is
+//! material: a point is inside the domain when it is enclosed by an odd number of loops
+//! (even–odd), whatever the loops' orientation. Loops keep the orientation they were given in.
 //!
 //! Errors from [`Domain::validate`] and [`discretize`] number loops by their index in
 //! [`Domain::loops`]; errors from the JSON reader number them by their entry in `boundary`
@@ -31,9 +32,6 @@ pub const MAX_COORD: f64 = 1e60;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Segment {
     pub curve: Curve,
-    /// The exact start vertex. Equal to `curve.start()` for lines and Béziers; for an arc it is
-    /// the written path vertex, of which the arc's `point(0)` is a rounded evaluation.
-    pub start: Point,
     /// Boundary marker inherited by the nodes and edges on this segment.
     pub marker: i32,
     /// Target spacing at the start and end; graded linearly in arc length between them.
@@ -42,9 +40,9 @@ pub struct Segment {
 }
 
 impl Segment {
-    /// A segment starting at `curve.start()`.
+    /// A segment with its marker and end spacings.
     pub fn new(curve: Curve, marker: i32, h_start: f64, h_end: f64) -> Segment {
-        Segment { curve, start: curve.start(), marker, h_start, h_end }
+        Segment { curve, marker, h_start, h_end }
     }
 }
 
@@ -57,8 +55,25 @@ pub struct Loop {
 impl Loop {
     /// Signed area enclosed (positive when counter-clockwise), exact from the curves.
     pub fn signed_area(&self) -> f64 {
-        let o = self.segments.first().map_or([0.0, 0.0], |s| s.start);
+        let o = self.segments.first().map_or([0.0, 0.0], |s| s.curve.start());
         self.segments.iter().map(|s| s.curve.area_term_about(o)).sum()
+    }
+
+    /// The start vertex of each segment from the curves alone: exact for lines, Béziers and an
+    /// arc that follows one of them; an arc after an arc gives its evaluated start point.
+    pub fn corners(&self) -> Vec<Point> {
+        let n = self.segments.len();
+        let arc = |c: &Curve| matches!(c, Curve::Arc { .. });
+        (0..n)
+            .map(|i| {
+                let (s, prev) = (&self.segments[i].curve, &self.segments[(i + n - 1) % n].curve);
+                if arc(s) && !arc(prev) {
+                    prev.end()
+                } else {
+                    s.start()
+                }
+            })
+            .collect()
     }
 
     /// `[xmin, ymin, xmax, ymax]` of the loop (Bézier control points included), `None` if empty.
@@ -142,6 +157,9 @@ pub struct Domain {
     pub sizes: Vec<SizePoint>,
     /// Spacing field; where it is defined, boundary and interior spacings are at most its value.
     pub size_field: Option<SizeGrid>,
+    /// The exact start vertex of every segment, `corners[l][i]` for segment `i` of loop `l`, as
+    /// written in the input (the readers fill it). May be left empty: see [`Domain::loop_corners`].
+    pub corners: Vec<Vec<Point>>,
 }
 
 impl Domain {
@@ -153,6 +171,16 @@ impl Domain {
     /// Same as [`Domain::from_json`], from an already parsed value.
     pub fn from_value(v: &serde_json::Value) -> Result<Domain> {
         json::domain_from_value(v)
+    }
+
+    /// The exact start vertices of the segments of loop `l`: `corners[l]` when it holds one point
+    /// per segment, else [`Loop::corners`].
+    pub fn loop_corners(&self, l: usize) -> Vec<Point> {
+        let Some(lp) = self.loops.get(l) else { return Vec::new() };
+        match self.corners.get(l) {
+            Some(c) if c.len() == lp.segments.len() => c.clone(),
+            _ => lp.corners(),
+        }
     }
 
     /// `[xmin, ymin, xmax, ymax]` over all loops (Bézier control points included).
@@ -168,9 +196,9 @@ impl Domain {
         let boxes: Vec<Option<[f64; 4]>> = self.loops.iter().map(Loop::bbox).collect();
         let mut total = 0.0;
         for (i, lp) in self.loops.iter().enumerate() {
-            let Some(first) = lp.segments.first() else { continue };
+            let corners = self.loop_corners(i);
+            let Some(&p) = corners.first() else { continue };
             let a: f64 = lp.segments.iter().map(|s| s.curve.area_term_about(o)).sum();
-            let p = first.start;
             let depth = self
                 .loops
                 .iter()
@@ -179,7 +207,7 @@ impl Domain {
                     j != i
                         && boxes[j]
                             .is_some_and(|q| p[0] >= q[0] && p[0] <= q[2] && p[1] >= q[1] && p[1] <= q[3])
-                        && containment::loop_contains(other, p)
+                        && containment::loop_contains(other, &self.loop_corners(j), p)
                 })
                 .count();
             total += if depth % 2 == 0 { a.abs() } else { -a.abs() };
@@ -195,7 +223,7 @@ impl Domain {
             return Err(Error::InvalidDomain { message: "the domain has no boundary loop".into() });
         }
         for (li, lp) in self.loops.iter().enumerate() {
-            validate_loop(lp, li)?;
+            validate_loop(lp, li, &self.loop_corners(li))?;
         }
         for (k, s) in self.sizes.iter().enumerate() {
             if !(s.at[0].is_finite() && s.at[1].is_finite()) {
@@ -235,21 +263,22 @@ fn arc_tolerance(c: &Curve) -> f64 {
     }
 }
 
-fn validate_loop(lp: &Loop, li: usize) -> Result<()> {
+fn validate_loop(lp: &Loop, li: usize, corners: &[Point]) -> Result<()> {
     let n = lp.segments.len();
     if n == 0 {
         return Err(Error::DegenerateLoop { loop_index: li });
     }
     for (si, s) in lp.segments.iter().enumerate() {
         let nums = curve_numbers(&s.curve);
-        if nums.iter().chain(&s.start).any(|v| !v.is_finite()) {
+        let start = corners.get(si).copied().unwrap_or([f64::NAN; 2]);
+        if nums.iter().chain(&start).any(|v| !v.is_finite()) {
             return Err(Error::NonFinite { loop_index: li, segment: si });
         }
         let coords = match s.curve {
             Curve::Arc { center, rx, ry, .. } => vec![center[0], center[1], rx, ry],
             _ => nums.clone(),
         };
-        if let Some(&v) = coords.iter().chain(&s.start).find(|v| v.abs() > MAX_COORD) {
+        if let Some(&v) = coords.iter().chain(&start).find(|v| v.abs() > MAX_COORD) {
             return Err(Error::OutOfRange { value: v });
         }
         let zero = match s.curve {
@@ -274,21 +303,21 @@ fn validate_loop(lp: &Loop, li: usize) -> Result<()> {
             });
         }
         let tol = arc_tolerance(&s.curve);
-        if crate::geometry::dist(s.curve.start(), s.start) > tol {
+        if crate::geometry::dist(s.curve.start(), start) > tol {
             return Err(Error::InvalidDomain {
                 message: format!(
                     "boundary {li}, segment {si}: the curve does not begin at the segment's start"
                 ),
             });
         }
-        let next = &lp.segments[(si + 1) % n];
-        if crate::geometry::dist(s.curve.end(), next.start) > tol {
+        let next = corners.get((si + 1) % n).copied().unwrap_or(start);
+        if crate::geometry::dist(s.curve.end(), next) > tol {
             return Err(Error::InvalidDomain {
                 message: format!("boundary {li}: segment {si} does not end where the next segment starts"),
             });
         }
     }
-    if loop_is_degenerate(lp) {
+    if loop_is_degenerate(lp, corners) {
         return Err(Error::DegenerateLoop { loop_index: li });
     }
     Ok(())
@@ -296,10 +325,9 @@ fn validate_loop(lp: &Loop, li: usize) -> Result<()> {
 
 /// True when the loop encloses no area: exactly collinear for polygons, relatively tiny area
 /// otherwise.
-fn loop_is_degenerate(lp: &Loop) -> bool {
+fn loop_is_degenerate(lp: &Loop, pts: &[Point]) -> bool {
     if lp.segments.iter().all(|s| s.curve.is_line()) {
-        let pts: Vec<Point> = lp.segments.iter().map(|s| s.start).collect();
-        let a = pts[0];
+        let Some(&a) = pts.first() else { return true };
         let Some(&b) = pts.iter().find(|&&p| p != a) else { return true };
         return pts.iter().all(|&p| orient(a, b, p) == Orientation::Collinear);
     }
