@@ -39,4 +39,24 @@ pub struct SizePoint {
 pub struct Domain {
     pub loops: Vec<Loop>,
     pub sizes: Vec<SizePoint>,
+    pub size_field: Option<SizeGrid>,
 }
+
+/// TEMPORARY (domain work replaces it).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SizeGrid {
+    pub origin: Point,
+    pub step: [f64; 2],
+    pub nx: u32,
+    pub ny: u32,
+    pub h: Vec<f64>,
+}
+
+impl SizeGrid {
+    pub fn h_at(&self, _p: Point) -> Option<f64> {
+        None
+    }
+}
+
+mod discretize;
+pub use discretize::{discretize, Boundary, BoundaryNode};

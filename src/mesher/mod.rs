@@ -1,8 +1,22 @@
 //! The generator: domain → graded, quality 3-node mesh (paper §3, made robust).
+//!
+//! Stages, each in its own file: [`build`] (boundary nodes + constrained Delaunay triangulation),
+//! [`density`] (interior nodes by the location, space and shape tests), [`refine`] (Delaunay
+//! refinement to the angle and area bounds), [`smooth`] (eq. 4 with Delaunay flips), [`output`]
+//! (compaction into a [`Mesh`]). Coordinates are translated to the centre of the boundary's
+//! bounding box while meshing so that shapes far from the origin keep their precision.
 
-use crate::domain::Domain;
+mod build;
+mod density;
+mod output;
+mod refine;
+mod smooth;
+
+use crate::domain::{discretize, Boundary, Domain, SizeGrid, SizePoint};
 use crate::error::{Error, Result};
-use crate::mesh::Mesh;
+use crate::geometry::Point;
+use crate::mesh::{Mesh, Report, NONE};
+use crate::triangulation::{Cavity, Triangulation};
 
 /// Meshing options. Every field has a documented default ([`Options::default`]).
 #[derive(Clone, Debug, PartialEq)]
@@ -92,6 +106,173 @@ impl Options {
 /// Meshes `domain` with 3-node elements.
 pub fn mesh(domain: &Domain, options: &Options) -> Result<Mesh> {
     options.check()?;
-    let _ = domain;
-    Err(Error::Internal { message: "the generator is being written".into() })
+    let boundary = discretize(domain, options.max_nodes)?;
+    generate(&boundary, &domain.sizes, domain.size_field.as_ref(), options)
+}
+
+/// Meshes an already discretised boundary (see [`discretize`]).
+pub fn generate(
+    boundary: &Boundary,
+    sizes: &[SizePoint],
+    size_field: Option<&SizeGrid>,
+    options: &Options,
+) -> Result<Mesh> {
+    options.check()?;
+    let total: usize = boundary.loops.iter().map(|l| l.len()).sum();
+    if total < 3 {
+        return Err(Error::InvalidDomain { message: "the boundary has fewer than three nodes".into() });
+    }
+    if total as u64 >= options.max_nodes as u64 {
+        return Err(Error::TooLarge {
+            requested: total as u64,
+            limit: options.max_nodes as u64,
+            what: "nodes",
+        });
+    }
+    // Translate to the bounding-box centre.
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for n in boundary.loops.iter().flatten() {
+        for k in 0..2 {
+            lo[k] = lo[k].min(n.point[k]);
+            hi[k] = hi[k].max(n.point[k]);
+        }
+    }
+    let shift = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])];
+    let radius = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+    if !(radius > 0.0 && radius.is_finite()) {
+        return Err(Error::InvalidDomain { message: "the boundary encloses no area".into() });
+    }
+    let mut g = Generator {
+        tri: build::enclosing(radius),
+        h: vec![f64::INFINITY; 3],
+        vcurve: vec![NONE; 3],
+        vt: vec![0.0; 3],
+        vmark: vec![0; 3],
+        shift,
+        curves: &boundary.curves,
+        markers: &boundary.markers,
+        size_field,
+        options,
+        report: Report { refinement_complete: true, ..Report::default() },
+        cav: Cavity::new(),
+    };
+    g.build(boundary, sizes)?;
+    g.check_budget_estimate()?;
+    g.density()?;
+    g.refine()?;
+    g.smooth();
+    g.output()
+}
+
+/// The state shared by the stages.
+pub(crate) struct Generator<'a> {
+    pub tri: Triangulation,
+    /// Target spacing per vertex (the paper's density value d(j)).
+    pub h: Vec<f64>,
+    /// Per vertex: the curve it lies on (NONE inside) and its parameter there.
+    pub vcurve: Vec<u32>,
+    pub vt: Vec<f64>,
+    /// Per vertex: boundary marker (0 inside).
+    pub vmark: Vec<i32>,
+    /// Subtracted from user coordinates while meshing.
+    pub shift: Point,
+    pub curves: &'a [crate::domain::Curve],
+    pub markers: &'a [i32],
+    pub size_field: Option<&'a SizeGrid>,
+    pub options: &'a Options,
+    pub report: Report,
+    pub cav: Cavity,
+}
+
+impl Generator<'_> {
+    /// Number of real (non-enclosing) vertices.
+    pub fn node_count(&self) -> usize {
+        self.tri.pts.len() - 3
+    }
+
+    /// The target spacing at `p` interpolated linearly over triangle `t` (paper eq. 2), capped by
+    /// the size field.
+    pub fn spacing_at(&self, t: u32, p: Point) -> f64 {
+        let [a, b, c] = self.tri.corners(t);
+        let (pa, pb, pc) = (self.tri.p(a), self.tri.p(b), self.tri.p(c));
+        let area = crate::geometry::area2(pa, pb, pc);
+        let mut w = [
+            crate::geometry::area2(pb, pc, p) / area,
+            crate::geometry::area2(pc, pa, p) / area,
+            crate::geometry::area2(pa, pb, p) / area,
+        ];
+        for x in w.iter_mut() {
+            if !(*x > 0.0) {
+                *x = 0.0;
+            }
+        }
+        let sum = w[0] + w[1] + w[2];
+        let hs = [self.h[a as usize], self.h[b as usize], self.h[c as usize]];
+        let mut h = if sum > 0.0 {
+            (w[0] * hs[0] + w[1] * hs[1] + w[2] * hs[2]) / sum
+        } else {
+            hs.iter().copied().fold(f64::INFINITY, f64::min)
+        };
+        if !h.is_finite() {
+            h = hs.iter().copied().filter(|x| x.is_finite()).fold(f64::INFINITY, f64::min);
+        }
+        if let Some(field) = self.size_field {
+            if let Some(f) = field.h_at([p[0] + self.shift[0], p[1] + self.shift[1]]) {
+                if f > 0.0 && f < h {
+                    h = f;
+                }
+            }
+        }
+        h
+    }
+
+    /// Refuses requests whose estimated node count exceeds the cap, before doing the work:
+    /// about area / (0.433 h²) nodes per triangle of the boundary triangulation.
+    fn check_budget_estimate(&self) -> Result<()> {
+        let mut estimate = self.node_count() as f64;
+        for t in 0..self.tri.slots() as u32 {
+            if !self.tri.alive(t) || !self.tri.inside[t as usize] {
+                continue;
+            }
+            let [a, b, c] = self.tri.corners(t);
+            let area = 0.5 * crate::geometry::area2(self.tri.p(a), self.tri.p(b), self.tri.p(c));
+            let p = [
+                (self.tri.p(a)[0] + self.tri.p(b)[0] + self.tri.p(c)[0]) / 3.0,
+                (self.tri.p(a)[1] + self.tri.p(b)[1] + self.tri.p(c)[1]) / 3.0,
+            ];
+            let h = self.spacing_at(t, p);
+            if h > 0.0 && h.is_finite() {
+                estimate += area / (0.433 * h * h);
+            }
+        }
+        let cap = self.options.max_nodes as f64;
+        if !(estimate <= cap) {
+            return Err(Error::TooLarge {
+                requested: if estimate.is_finite() { estimate as u64 } else { u64::MAX },
+                limit: self.options.max_nodes as u64,
+                what: "nodes (estimated from the spacing)",
+            });
+        }
+        Ok(())
+    }
+
+    /// Inserts a vertex through the current cavity and records its data.
+    pub fn commit(&mut self, p: Point, h: f64, curve: u32, t: f64) -> Result<u32> {
+        if self.node_count() + 1 >= self.options.max_nodes as usize {
+            return Err(Error::TooLarge {
+                requested: self.node_count() as u64 + 1,
+                limit: self.options.max_nodes as u64,
+                what: "nodes",
+            });
+        }
+        let v = self.tri.push_point(p);
+        self.tri.commit_cavity(v, &mut self.cav);
+        self.grow_vertex_arrays();
+        self.h[v as usize] = h;
+        self.vcurve[v as usize] = curve;
+        self.vt[v as usize] = t;
+        self.vmark[v as usize] =
+            if curve == NONE { 0 } else { self.markers.get(curve as usize).copied().unwrap_or(0) };
+        Ok(v)
+    }
 }

@@ -1,1 +1,400 @@
+//! A constrained Delaunay triangulation over flat arrays, with the operations the generator needs:
+//! Bowyer–Watson insertion, edge flips, constraint recovery and region flooding.
+//!
+//! Vocabulary (Triangle's): halfedge `e = 3t + i` of triangle `t` runs from its *origin*
+//! `tri[e]` to its *destination* `tri[next(e)]`; the third corner is the *apex*. `twin[e]` is the
+//! opposite halfedge in the neighbouring triangle, or [`NONE`] on the hull. Every live triangle is
+//! counter-clockwise. A halfedge with `seg[e] != NONE` is *fixed*: it lies on boundary subsegment
+//! `seg[e]` and neither flips nor cavities cross it (except the one a split removes).
+//!
+//! The triangulation always covers a large enclosing triangle (three *super* vertices `0, 1, 2`),
+//! so walks never fall off the hull; [`Triangulation::inside`] says which triangles are domain.
+//! All decisions go through the exact predicates of [`crate::geometry`]; an operation that would
+//! produce an inverted triangle is refused and leaves the triangulation unchanged.
 
+mod constrain;
+mod insert;
+
+pub use constrain::ConstrainError;
+pub use insert::{Cavity, Located};
+
+use crate::geometry::{in_circle, orient, Orientation, Point};
+use crate::mesh::NONE;
+
+/// `next(e)`: the following halfedge in the same triangle.
+#[inline]
+pub fn next(e: u32) -> u32 {
+    if e % 3 == 2 {
+        e - 2
+    } else {
+        e + 1
+    }
+}
+
+/// `prev(e)`: the preceding halfedge in the same triangle.
+#[inline]
+pub fn prev(e: u32) -> u32 {
+    if e % 3 == 0 {
+        e + 2
+    } else {
+        e - 1
+    }
+}
+
+/// A boundary subsegment: a piece of curve `curve` from parameter `ta` at vertex `a` to `tb` at
+/// vertex `b` (in the loop's direction).
+#[derive(Clone, Copy, Debug)]
+pub struct Subsegment {
+    pub a: u32,
+    pub b: u32,
+    pub curve: u32,
+    pub ta: f64,
+    pub tb: f64,
+}
+
+/// The triangulation. See the module doc for the conventions.
+pub struct Triangulation {
+    pub pts: Vec<Point>,
+    pub tri: Vec<u32>,
+    pub twin: Vec<u32>,
+    pub seg: Vec<u32>,
+    pub inside: Vec<bool>,
+    /// One halfedge leaving each vertex (NONE before the vertex is inserted).
+    pub vert_edge: Vec<u32>,
+    pub subsegs: Vec<Subsegment>,
+    free: Vec<u32>,
+    // Scratch for cavities: per-triangle visit stamp, per-vertex fan slot.
+    stamp: Vec<u32>,
+    generation: u32,
+    fan_of: Vec<u32>,
+    fan_stamp: Vec<u32>,
+    walk_seed: u32,
+}
+
+impl Triangulation {
+    /// A triangulation of one enclosing triangle whose corners lie `span` away from the origin
+    /// (vertices 0, 1, 2).
+    pub fn with_super_triangle(span: f64) -> Triangulation {
+        let s = span;
+        let mut t = Triangulation {
+            pts: vec![[-3.0 * s, -3.0 * s], [3.0 * s, -3.0 * s], [0.0, 3.0 * s]],
+            tri: vec![0, 1, 2],
+            twin: vec![NONE; 3],
+            seg: vec![NONE; 3],
+            inside: vec![false],
+            vert_edge: vec![0, 1, 2],
+            subsegs: Vec::new(),
+            free: Vec::new(),
+            stamp: vec![0],
+            generation: 0,
+            fan_of: vec![NONE; 3],
+            fan_stamp: vec![0; 3],
+            walk_seed: 0x9E37_79B9,
+        };
+        t.inside[0] = false;
+        t
+    }
+
+    /// Reserves room for `extra` more vertices (about two triangles each).
+    pub fn try_reserve(&mut self, extra: usize) -> Result<(), std::collections::TryReserveError> {
+        self.pts.try_reserve(extra)?;
+        self.vert_edge.try_reserve(extra)?;
+        self.fan_of.try_reserve(extra)?;
+        self.fan_stamp.try_reserve(extra)?;
+        self.tri.try_reserve(6 * extra)?;
+        self.twin.try_reserve(6 * extra)?;
+        self.seg.try_reserve(6 * extra)?;
+        self.inside.try_reserve(2 * extra)?;
+        self.stamp.try_reserve(2 * extra)?;
+        Ok(())
+    }
+
+    /// Adds a vertex (not yet connected) and returns its id.
+    pub fn push_point(&mut self, p: Point) -> u32 {
+        self.pts.push(p);
+        self.vert_edge.push(NONE);
+        self.fan_of.push(NONE);
+        self.fan_stamp.push(0);
+        (self.pts.len() - 1) as u32
+    }
+
+    /// Number of triangle slots (live or free).
+    #[inline]
+    pub fn slots(&self) -> usize {
+        self.tri.len() / 3
+    }
+
+    /// True when triangle slot `t` holds a live triangle.
+    #[inline]
+    pub fn alive(&self, t: u32) -> bool {
+        self.tri[3 * t as usize] != NONE
+    }
+
+    #[inline]
+    pub fn p(&self, v: u32) -> Point {
+        self.pts[v as usize]
+    }
+
+    /// The three corners of triangle `t`.
+    #[inline]
+    pub fn corners(&self, t: u32) -> [u32; 3] {
+        let i = 3 * t as usize;
+        [self.tri[i], self.tri[i + 1], self.tri[i + 2]]
+    }
+
+    /// True for one of the three enclosing vertices.
+    #[inline]
+    pub fn is_super(v: u32) -> bool {
+        v < 3
+    }
+
+    /// Links halfedges `a` and `b` as twins (either may be NONE), with fixed-segment id `s`.
+    #[inline]
+    fn link(&mut self, a: u32, b: u32, s: u32) {
+        if a != NONE {
+            self.twin[a as usize] = b;
+            self.seg[a as usize] = s;
+        }
+        if b != NONE {
+            self.twin[b as usize] = a;
+            self.seg[b as usize] = s;
+        }
+    }
+
+    fn alloc_triangle(&mut self) -> u32 {
+        if let Some(t) = self.free.pop() {
+            t
+        } else {
+            let t = self.slots() as u32;
+            self.tri.extend_from_slice(&[NONE; 3]);
+            self.twin.extend_from_slice(&[NONE; 3]);
+            self.seg.extend_from_slice(&[NONE; 3]);
+            self.inside.push(false);
+            self.stamp.push(0);
+            t
+        }
+    }
+
+    /// Rotates counter-clockwise around the origin of `e`: the next halfedge leaving the same
+    /// vertex, or NONE at the hull.
+    #[inline]
+    pub fn rotate_ccw(&self, e: u32) -> u32 {
+        let t = self.twin[prev(e) as usize];
+        if t == NONE {
+            NONE
+        } else {
+            t
+        }
+    }
+
+    /// The halfedge from `a` to `b`, if that edge exists.
+    pub fn find_edge(&self, a: u32, b: u32) -> Option<u32> {
+        let start = self.vert_edge[a as usize];
+        if start == NONE {
+            return None;
+        }
+        let mut e = start;
+        loop {
+            if self.tri[next(e) as usize] == b {
+                return Some(e);
+            }
+            e = self.rotate_ccw(e);
+            if e == NONE || e == start {
+                break;
+            }
+        }
+        // The vertex may be on the hull: walk clockwise too.
+        let mut e = start;
+        loop {
+            let tw = self.twin[e as usize];
+            if tw == NONE {
+                return None;
+            }
+            e = next(tw);
+            if e == start {
+                return None;
+            }
+            if self.tri[next(e) as usize] == b {
+                return Some(e);
+            }
+        }
+    }
+
+    /// The halfedges leaving interior vertex `v` in counter-clockwise order, or `None` when the
+    /// vertex touches the hull.
+    pub fn ring(&self, v: u32, out: &mut Vec<u32>) -> bool {
+        out.clear();
+        let start = self.vert_edge[v as usize];
+        if start == NONE {
+            return false;
+        }
+        let mut e = start;
+        loop {
+            out.push(e);
+            e = self.rotate_ccw(e);
+            if e == NONE {
+                return false;
+            }
+            if e == start {
+                return true;
+            }
+            if out.len() > self.slots() {
+                return false;
+            }
+        }
+    }
+
+    /// Flips the edge of halfedge `e` (which must have a twin). The quad `a d b c` (with
+    /// `e = a→b`, apexes `c` of `e` and `d` of its twin) gets the diagonal `c d`. Returns the
+    /// halfedge `d→c`. The caller checks that the quad is strictly convex.
+    pub fn flip(&mut self, e: u32) -> u32 {
+        let f = self.twin[e as usize];
+        let t = e / 3;
+        let t2 = f / 3;
+        let a = self.tri[e as usize];
+        let b = self.tri[next(e) as usize];
+        let c = self.tri[prev(e) as usize];
+        let d = self.tri[prev(f) as usize];
+        let (n_bc, s_bc) = (self.twin[next(e) as usize], self.seg[next(e) as usize]);
+        let (n_ca, s_ca) = (self.twin[prev(e) as usize], self.seg[prev(e) as usize]);
+        let (n_ad, s_ad) = (self.twin[next(f) as usize], self.seg[next(f) as usize]);
+        let (n_db, s_db) = (self.twin[prev(f) as usize], self.seg[prev(f) as usize]);
+        let (i, j) = (3 * t, 3 * t2);
+        // t = (a, d, c), t2 = (b, c, d)
+        self.tri[i as usize] = a;
+        self.tri[i as usize + 1] = d;
+        self.tri[i as usize + 2] = c;
+        self.tri[j as usize] = b;
+        self.tri[j as usize + 1] = c;
+        self.tri[j as usize + 2] = d;
+        self.link(i, n_ad, s_ad);
+        self.link(i + 1, j + 1, NONE);
+        self.link(i + 2, n_ca, s_ca);
+        self.link(j, n_bc, s_bc);
+        self.link(j + 2, n_db, s_db);
+        self.vert_edge[a as usize] = i;
+        self.vert_edge[d as usize] = i + 1;
+        self.vert_edge[c as usize] = i + 2;
+        self.vert_edge[b as usize] = j;
+        i + 1
+    }
+
+    /// True when the edge of `e` may be flipped: it has a twin, is not fixed, and its quad is
+    /// strictly convex.
+    pub fn flippable(&self, e: u32) -> bool {
+        let f = self.twin[e as usize];
+        if f == NONE || self.seg[e as usize] != NONE {
+            return false;
+        }
+        let a = self.p(self.tri[e as usize]);
+        let b = self.p(self.tri[next(e) as usize]);
+        let c = self.p(self.tri[prev(e) as usize]);
+        let d = self.p(self.tri[prev(f) as usize]);
+        orient(c, d, a) == Orientation::Cw && orient(c, d, b) == Orientation::Ccw
+    }
+
+    /// True when the edge of `e` is locally Delaunay (or fixed, or on the hull).
+    pub fn locally_delaunay(&self, e: u32) -> bool {
+        let f = self.twin[e as usize];
+        if f == NONE || self.seg[e as usize] != NONE {
+            return true;
+        }
+        let t = e / 3;
+        let [a, b, c] = self.corners(t);
+        let d = self.tri[prev(f) as usize];
+        !in_circle(self.p(a), self.p(b), self.p(c), self.p(d))
+    }
+
+    /// Lawson's flip algorithm from the given edges: flips every non-Delaunay, flippable edge
+    /// until none is left (within one region: fixed edges are never crossed). Returns the
+    /// number of flips.
+    pub fn legalize(&mut self, stack: &mut Vec<u32>) -> u32 {
+        let mut flips = 0u32;
+        let limit = 16 * self.slots() as u64 + 1024;
+        let mut steps = 0u64;
+        while let Some(e) = stack.pop() {
+            steps += 1;
+            if steps > limit {
+                break;
+            }
+            if !self.alive(e / 3) || self.locally_delaunay(e) || !self.flippable(e) {
+                continue;
+            }
+            let dc = self.flip(e);
+            flips += 1;
+            let t = dc / 3;
+            let t2 = self.twin[dc as usize] / 3;
+            // The four outer edges of the new quad.
+            stack.push(3 * t);
+            stack.push(3 * t + 2);
+            stack.push(3 * t2);
+            stack.push(3 * t2 + 2);
+        }
+        flips
+    }
+
+    /// Marks every triangle inside the domain by flooding from the enclosing triangle: crossing
+    /// a fixed edge toggles in/out (even–odd nesting).
+    pub fn flood_regions(&mut self) {
+        let n = self.slots();
+        let mut seen = vec![false; n];
+        let mut stack: Vec<(u32, bool)> = Vec::new();
+        for t in 0..n as u32 {
+            if self.alive(t) && self.corners(t).iter().any(|&v| Self::is_super(v)) && !seen[t as usize] {
+                seen[t as usize] = true;
+                stack.push((t, false));
+                while let Some((t, ins)) = stack.pop() {
+                    self.inside[t as usize] = ins;
+                    for i in 0..3 {
+                        let e = 3 * t + i;
+                        let f = self.twin[e as usize];
+                        if f == NONE || seen[(f / 3) as usize] {
+                            continue;
+                        }
+                        seen[(f / 3) as usize] = true;
+                        let flip = self.seg[e as usize] != NONE;
+                        stack.push((f / 3, ins ^ flip));
+                    }
+                }
+            }
+        }
+    }
+
+    /// Checks the structural invariants (twins symmetric, triangles CCW, fixed flags shared by
+    /// twins, vertex edges valid). For tests and debugging.
+    pub fn sanity_check(&self) -> Result<(), String> {
+        for t in 0..self.slots() as u32 {
+            if !self.alive(t) {
+                continue;
+            }
+            let [a, b, c] = self.corners(t);
+            if orient(self.p(a), self.p(b), self.p(c)) != Orientation::Ccw {
+                return Err(format!("triangle {t} ({a} {b} {c}) not CCW"));
+            }
+            for i in 0..3 {
+                let e = 3 * t + i;
+                let f = self.twin[e as usize];
+                if f == NONE {
+                    continue;
+                }
+                if self.twin[f as usize] != e {
+                    return Err(format!("twin of {e} is {f} but twin of {f} is {}", self.twin[f as usize]));
+                }
+                if self.tri[f as usize] != self.tri[next(e) as usize]
+                    || self.tri[next(f) as usize] != self.tri[e as usize]
+                {
+                    return Err(format!("halfedges {e} and {f} do not share their vertices"));
+                }
+                if self.seg[e as usize] != self.seg[f as usize] {
+                    return Err(format!("fixed flag differs across {e}/{f}"));
+                }
+            }
+        }
+        for (v, &e) in self.vert_edge.iter().enumerate() {
+            if e != NONE && (!self.alive(e / 3) || self.tri[e as usize] != v as u32) {
+                return Err(format!("vertex {v} points at halfedge {e} which does not leave it"));
+            }
+        }
+        Ok(())
+    }
+}

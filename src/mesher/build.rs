@@ -1,0 +1,117 @@
+//! Paper §3 steps i–ii: the boundary nodes (and interior density nodes) triangulated so that
+//! every boundary edge is present (constrained Delaunay), then the domain marked by even–odd
+//! flooding.
+
+use super::Generator;
+use crate::domain::{Boundary, SizePoint};
+use crate::error::{Error, Result};
+use crate::mesh::NONE;
+use crate::triangulation::{ConstrainError, Located, Subsegment, Triangulation};
+
+impl Generator<'_> {
+    /// Inserts the boundary nodes, the density points and the boundary edges.
+    pub(super) fn build(&mut self, boundary: &Boundary, sizes: &[SizePoint]) -> Result<()> {
+        let total: usize = boundary.loops.iter().map(|l| l.len()).sum();
+        let mut loop_vertices: Vec<Vec<u32>> = Vec::with_capacity(boundary.loops.len());
+        let mut hint = 0u32;
+        for (li, nodes) in boundary.loops.iter().enumerate() {
+            let mut ids = Vec::with_capacity(nodes.len());
+            for node in nodes {
+                let p = [node.point[0] - self.shift[0], node.point[1] - self.shift[1]];
+                let v = self.insert_free(p, &mut hint).ok_or(Error::SelfIntersection {
+                    loop_a: li,
+                    loop_b: li,
+                    at: node.point,
+                })?;
+                self.vcurve[v as usize] = node.curve;
+                self.vt[v as usize] = node.t;
+                self.h[v as usize] = node.h;
+                self.vmark[v as usize] = boundary.markers.get(node.curve as usize).copied().unwrap_or(0);
+                ids.push(v);
+            }
+            loop_vertices.push(ids);
+        }
+        self.report.boundary_nodes = total as u32;
+        // Boundary edges as fixed subsegments.
+        for (li, nodes) in boundary.loops.iter().enumerate() {
+            let ids = &loop_vertices[li];
+            let n = nodes.len();
+            for i in 0..n {
+                let j = (i + 1) % n;
+                let (a, b) = (ids[i], ids[j]);
+                let curve = nodes[i].curve;
+                let tb = if nodes[j].curve == curve && j != 0 && nodes[j].t > nodes[i].t {
+                    nodes[j].t
+                } else {
+                    1.0
+                };
+                let s = self.tri.subsegs.len() as u32;
+                self.tri.subsegs.push(Subsegment { a, b, curve, ta: nodes[i].t, tb });
+                self.tri.insert_constraint(a, b, s).map_err(|e| {
+                    let at = match e {
+                        ConstrainError::VertexOnSegment(v) | ConstrainError::CrossesFixed(v, _) => {
+                            let p = self.tri.p(v);
+                            [p[0] + self.shift[0], p[1] + self.shift[1]]
+                        }
+                        ConstrainError::Stuck => nodes[i].point,
+                    };
+                    let other = self.loop_of_vertex(&loop_vertices, e).unwrap_or(li);
+                    Error::SelfIntersection { loop_a: li, loop_b: other, at }
+                })?;
+            }
+        }
+        self.tri.flood_regions();
+        // Interior density nodes (paper §3 i): inserted where they fall inside the domain.
+        for sp in sizes {
+            let p = [sp.at[0] - self.shift[0], sp.at[1] - self.shift[1]];
+            let Located::In(t) = self.tri.locate(hint, p) else { continue };
+            hint = t;
+            if !self.tri.inside[t as usize] {
+                continue;
+            }
+            if let Some(v) = self.tri.insert_with(p, &[t], &mut self.cav) {
+                self.grow_vertex_arrays();
+                self.h[v as usize] = sp.h;
+                hint = self.cav.created[0];
+            }
+        }
+        Ok(())
+    }
+
+    /// Which loop a vertex named by a constraint error belongs to.
+    fn loop_of_vertex(&self, loops: &[Vec<u32>], e: ConstrainError) -> Option<usize> {
+        let v = match e {
+            ConstrainError::VertexOnSegment(v) | ConstrainError::CrossesFixed(v, _) => v,
+            ConstrainError::Stuck => return None,
+        };
+        loops.iter().position(|l| l.contains(&v))
+    }
+
+    /// Inserts a vertex before any constraint exists (boundary nodes): locate, then Bowyer–Watson.
+    /// `None` when it coincides with an existing vertex.
+    fn insert_free(&mut self, p: crate::geometry::Point, hint: &mut u32) -> Option<u32> {
+        if !self.tri.alive(*hint) {
+            *hint = self.tri.any_triangle();
+        }
+        let Located::In(t) = self.tri.locate(*hint, p) else { return None };
+        let v = self.tri.insert_with(p, &[t], &mut self.cav)?;
+        self.grow_vertex_arrays();
+        *hint = self.cav.created[0];
+        Some(v)
+    }
+
+    /// Keeps the per-vertex arrays as long as the triangulation's vertex list.
+    pub(super) fn grow_vertex_arrays(&mut self) {
+        let n = self.tri.pts.len();
+        self.h.resize(n, f64::INFINITY);
+        self.vcurve.resize(n, NONE);
+        self.vt.resize(n, 0.0);
+        self.vmark.resize(n, 0);
+    }
+}
+
+/// A triangulation whose enclosing triangle comfortably contains every point within `radius`
+/// of the origin.
+pub(super) fn enclosing(radius: f64) -> Triangulation {
+    Triangulation::with_super_triangle(radius.max(f64::MIN_POSITIVE) * 16.0)
+}

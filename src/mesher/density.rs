@@ -1,0 +1,110 @@
+//! Paper §3 steps iii–vi: interior nodes placed by density control.
+//!
+//! Candidates are the circumcentres of the elements, taken in a first-in first-out sweep that
+//! also visits every element the insertions create. A candidate becomes a node when it passes:
+//! - the **location test**: it lies inside the domain, reached from its element without crossing
+//!   the boundary;
+//! - the **space test** (eq. 3): with dd(q) the spacing interpolated at q over the element that
+//!   contains it (eq. 2) and d(q) the shortest edge q would get in its Bowyer–Watson block, q is
+//!   refused when α·d(q) < dd(q), i.e. when it would sit closer than dd(q)/α to an existing node.
+//!   (The paper prints the inequality with the roles of d and dd exchanged; read literally it
+//!   would refuse exactly the nodes that coarse regions need. This reading is the one for which
+//!   "α = √2 preserves the desired element size": the edges settle between dd/√2 and √2·dd.)
+//! - the **shape test**: the block re-triangulated around q contains no degenerate element
+//!   (every new element strictly counter-clockwise with quality Q above [`MIN_SHAPE_Q`]).
+//!
+//! Accepted nodes carry dd(q) as their own density value, so the field keeps interpolating from
+//! the boundary spacings and the density points as the mesh fills in.
+
+use super::Generator;
+use crate::error::Result;
+use crate::geometry::{circumcenter, Point};
+use crate::mesh::NONE;
+use crate::triangulation::Located;
+
+/// The shape test's lower bound on the quality of the elements a candidate creates.
+pub const MIN_SHAPE_Q: f64 = 0.02;
+
+/// Quality index of eq. (5): Q = (4/√3)·A/L², L the longest side (1 for equilateral).
+pub fn quality(a: Point, b: Point, c: Point) -> f64 {
+    let area = 0.5 * crate::geometry::area2(a, b, c);
+    let l2 = crate::geometry::dist2(a, b).max(crate::geometry::dist2(b, c)).max(crate::geometry::dist2(c, a));
+    if l2 > 0.0 {
+        4.0 / 3f64.sqrt() * area / l2
+    } else {
+        0.0
+    }
+}
+
+impl Generator<'_> {
+    pub(super) fn density(&mut self) -> Result<()> {
+        let alpha = self.options.alpha;
+        let mut queue: Vec<u32> = (0..self.tri.slots() as u32)
+            .filter(|&t| self.tri.alive(t) && self.tri.inside[t as usize])
+            .collect();
+        let mut head = 0usize;
+        // Each element is visited once per creation; the queue cannot outgrow the node cap.
+        while head < queue.len() {
+            let t = queue[head];
+            head += 1;
+            if !self.tri.alive(t) || !self.tri.inside[t as usize] {
+                continue;
+            }
+            let [a, b, c] = self.tri.corners(t);
+            let Some(q) = circumcenter(self.tri.p(a), self.tri.p(b), self.tri.p(c)) else { continue };
+            // Quick reject: the element is already no larger than the local spacing.
+            let r = crate::geometry::dist(q, self.tri.p(a));
+            let h_here = self.h[a as usize].min(self.h[b as usize]).min(self.h[c as usize]);
+            if alpha * r < h_here.min(self.spacing_at(t, q)) * 0.999 {
+                continue;
+            }
+            // Location test.
+            let Located::In(home) = self.tri.walk(t, q, false) else { continue };
+            if !self.tri.inside[home as usize] {
+                continue;
+            }
+            let dd = self.spacing_at(home, q);
+            if !self.tri.open_cavity(q, &[home], NONE, &mut self.cav) {
+                continue;
+            }
+            // Space test.
+            let d = self.tri.cavity_spacing(q, &self.cav);
+            if alpha * d < dd {
+                self.report.space_rejections += 1;
+                continue;
+            }
+            // Location test, second part: a node inside the diametral circle of a boundary edge
+            // would sit between the edge and its curve, where a later split must put a boundary
+            // node.
+            if self.encroaches_cavity_boundary(q) {
+                continue;
+            }
+            // Shape test.
+            if !self.fan_shape_ok(q) {
+                continue;
+            }
+            self.commit(q, dd, NONE, 0.0)?;
+            self.report.density_nodes += 1;
+            queue.extend_from_slice(&self.cav.created);
+            if head > 1 << 16 && head * 2 > queue.len() {
+                queue.drain(..head);
+                head = 0;
+            }
+        }
+        Ok(())
+    }
+
+    /// True when `q` lies inside the diametral circle of a fixed edge of the opened cavity.
+    pub(super) fn encroaches_cavity_boundary(&self, q: Point) -> bool {
+        self.cav.boundary.iter().any(|&e| self.tri.seg[e as usize] != NONE && self.inside_diametral(e, q))
+    }
+
+    /// The shape test on the currently opened cavity around `q`.
+    pub(super) fn fan_shape_ok(&self, q: Point) -> bool {
+        self.cav.boundary.iter().all(|&e| {
+            let a = self.tri.p(self.tri.tri[e as usize]);
+            let b = self.tri.p(self.tri.tri[crate::triangulation::next(e) as usize]);
+            quality(a, b, q) > MIN_SHAPE_Q
+        })
+    }
+}

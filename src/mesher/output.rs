@@ -1,0 +1,97 @@
+//! Compaction of the inside triangles into a [`Mesh`], in the generator's own numbering: nodes in
+//! creation order (boundary nodes first), elements in slot order.
+
+use super::Generator;
+use crate::error::{Error, Result};
+use crate::mesh::{CurveSpan, Mesh, NONE};
+use crate::triangulation::next;
+
+impl Generator<'_> {
+    pub(super) fn output(&mut self) -> Result<Mesh> {
+        let tri = &self.tri;
+        let nv = tri.pts.len();
+        let mut node_id = vec![NONE; nv];
+        let mut elem_id = vec![NONE; tri.slots()];
+        let mut ne = 0u32;
+        for t in 0..tri.slots() as u32 {
+            if tri.alive(t) && tri.inside[t as usize] {
+                elem_id[t as usize] = ne;
+                ne += 1;
+                for v in tri.corners(t) {
+                    node_id[v as usize] = 0;
+                }
+            }
+        }
+        if ne == 0 {
+            return Err(Error::InvalidDomain { message: "the domain has no interior".into() });
+        }
+        let mut nn = 0u32;
+        let mut coords = Vec::new();
+        coords.try_reserve(2 * nv).map_err(|_| too_large(nv))?;
+        let mut node_markers = Vec::with_capacity(nv);
+        for v in 0..nv {
+            if node_id[v] == 0 {
+                if v < 3 {
+                    return Err(Error::Internal {
+                        message: "an enclosing vertex is part of the domain".into(),
+                    });
+                }
+                node_id[v] = nn;
+                nn += 1;
+                let p = tri.pts[v];
+                coords.push(p[0] + self.shift[0]);
+                coords.push(p[1] + self.shift[1]);
+                node_markers.push(self.vmark[v]);
+            }
+        }
+        let mut elements = Vec::new();
+        elements.try_reserve(3 * ne as usize).map_err(|_| too_large(nv))?;
+        let mut neighbors = Vec::with_capacity(3 * ne as usize);
+        let mut boundary_edges = Vec::new();
+        let mut boundary_markers = Vec::new();
+        let mut boundary_spans = Vec::new();
+        for t in 0..tri.slots() as u32 {
+            if elem_id[t as usize] == NONE {
+                continue;
+            }
+            for i in 0..3 {
+                let e = 3 * t + i;
+                elements.push(node_id[tri.tri[e as usize] as usize]);
+                let f = tri.twin[e as usize];
+                let nb = if f == NONE { NONE } else { elem_id[(f / 3) as usize] };
+                neighbors.push(nb);
+                if nb == NONE {
+                    let (a, b) = (tri.tri[e as usize], tri.tri[next(e) as usize]);
+                    boundary_edges.push(node_id[a as usize]);
+                    boundary_edges.push(node_id[b as usize]);
+                    let s = tri.seg[e as usize];
+                    if s == NONE {
+                        return Err(Error::Internal {
+                            message: "a domain side without neighbour is not a boundary edge".into(),
+                        });
+                    }
+                    let sub = tri.subsegs[s as usize];
+                    let (t0, t1) = if sub.a == a { (sub.ta, sub.tb) } else { (sub.tb, sub.ta) };
+                    boundary_spans.push(CurveSpan { curve: sub.curve, t0, t1 });
+                    boundary_markers.push(self.markers.get(sub.curve as usize).copied().unwrap_or(0));
+                }
+            }
+        }
+        Ok(Mesh {
+            coords,
+            order: 1,
+            elements,
+            neighbors,
+            node_markers,
+            boundary_edges,
+            boundary_markers,
+            boundary_spans,
+            curves: self.curves.to_vec(),
+            report: self.report.clone(),
+        })
+    }
+}
+
+fn too_large(n: usize) -> Error {
+    Error::TooLarge { requested: n as u64, limit: 0, what: "memory for the output arrays" }
+}

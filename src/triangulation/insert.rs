@@ -1,0 +1,296 @@
+//! Point location by walking, and Bowyer–Watson insertion over the adjacency arrays
+//! (paper §3 iv–v: collect the elements whose circumcircles contain the new node, remove them,
+//! and connect the node to the boundary of the opened block).
+
+use super::{next, Triangulation};
+use crate::geometry::{dist2, in_circle, orient, Orientation, Point};
+use crate::mesh::NONE;
+
+/// Where a walk ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Located {
+    /// Inside or on the boundary of this triangle.
+    In(u32),
+    /// The straight path crosses this fixed halfedge first.
+    Blocked(u32),
+    /// The walk could not decide (degenerate path or step limit).
+    Lost,
+}
+
+/// An opened Bowyer–Watson cavity, not yet committed.
+pub struct Cavity {
+    /// The triangles whose circumcircles contain the point.
+    pub triangles: Vec<u32>,
+    /// The cavity's boundary as halfedges of cavity triangles, in no particular order.
+    pub boundary: Vec<u32>,
+    /// The triangles of the fan, after a commit.
+    pub created: Vec<u32>,
+}
+
+impl Cavity {
+    pub fn new() -> Cavity {
+        Cavity { triangles: Vec::new(), boundary: Vec::new(), created: Vec::new() }
+    }
+}
+
+impl Default for Cavity {
+    fn default() -> Self {
+        Cavity::new()
+    }
+}
+
+impl Triangulation {
+    /// Walks along the straight line from the centroid of triangle `from` to `p`, stopping at
+    /// the first fixed edge crossed (unless `cross_fixed`).
+    pub fn walk(&mut self, from: u32, p: Point, cross_fixed: bool) -> Located {
+        let [a, b, c] = self.corners(from);
+        let (pa, pb, pc) = (self.p(a), self.p(b), self.p(c));
+        let o = [(pa[0] + pb[0] + pc[0]) / 3.0, (pa[1] + pb[1] + pc[1]) / 3.0];
+        let mut t = from;
+        let limit = self.slots() + 64;
+        for _ in 0..limit {
+            // Find an edge of t that separates t from p and that the path o→p crosses.
+            let mut exit = NONE;
+            let mut outside_any = false;
+            for i in 0..3 {
+                let e = 3 * t + i;
+                let u = self.p(self.tri[e as usize]);
+                let v = self.p(self.tri[next(e) as usize]);
+                if orient(u, v, p) == Orientation::Cw {
+                    outside_any = true;
+                    let su = orient(o, p, u);
+                    let sv = orient(o, p, v);
+                    // The path crosses segment uv when u is left (or on) and v right (or on).
+                    if su != Orientation::Cw && sv != Orientation::Ccw {
+                        exit = e;
+                        break;
+                    }
+                }
+            }
+            if !outside_any {
+                return Located::In(t);
+            }
+            if exit == NONE {
+                return Located::Lost;
+            }
+            if self.seg[exit as usize] != NONE && !cross_fixed {
+                return Located::Blocked(exit);
+            }
+            let f = self.twin[exit as usize];
+            if f == NONE {
+                return Located::Lost;
+            }
+            t = f / 3;
+        }
+        Located::Lost
+    }
+
+    /// Visibility walk (crossing fixed edges) from triangle `from`, for placing vertices before
+    /// constraints exist. Uses a rotating start edge so that it cannot cycle.
+    pub fn locate(&mut self, from: u32, p: Point) -> Located {
+        let mut t = from;
+        let limit = 4 * self.slots() + 64;
+        for _ in 0..limit {
+            self.walk_seed = self.walk_seed.wrapping_mul(1_103_515_245).wrapping_add(12_345);
+            let r = (self.walk_seed >> 16) % 3;
+            let mut moved = false;
+            for k in 0..3 {
+                let e = 3 * t + (r + k) % 3;
+                let u = self.p(self.tri[e as usize]);
+                let v = self.p(self.tri[next(e) as usize]);
+                if orient(u, v, p) == Orientation::Cw {
+                    let f = self.twin[e as usize];
+                    if f == NONE {
+                        return Located::Lost;
+                    }
+                    t = f / 3;
+                    moved = true;
+                    break;
+                }
+            }
+            if !moved {
+                return Located::In(t);
+            }
+        }
+        Located::Lost
+    }
+
+    /// Any live triangle (to start walks).
+    pub fn any_triangle(&self) -> u32 {
+        (0..self.slots() as u32).find(|&t| self.alive(t)).unwrap_or(0)
+    }
+
+    /// Collects the Bowyer–Watson cavity of `p` starting from the triangles `seeds` (which are
+    /// always included): triangles reachable without crossing fixed edges (other than
+    /// `crossable`, whose two triangles should be among the seeds) whose circumcircle strictly
+    /// contains `p`. Returns false if the cavity cannot be filled by a valid fan around `p`.
+    pub fn open_cavity(&mut self, p: Point, seeds: &[u32], crossable: u32, cav: &mut Cavity) -> bool {
+        cav.triangles.clear();
+        cav.boundary.clear();
+        self.generation = self.generation.wrapping_add(1);
+        if self.generation == 0 {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.fan_stamp.iter_mut().for_each(|s| *s = 0);
+            self.generation = 1;
+        }
+        let g = self.generation;
+        for &t in seeds {
+            if self.stamp[t as usize] != g {
+                self.stamp[t as usize] = g;
+                cav.triangles.push(t);
+            }
+        }
+        let crossable_twin = if crossable == NONE { NONE } else { self.twin[crossable as usize] };
+        let mut k = 0;
+        while k < cav.triangles.len() {
+            let t = cav.triangles[k];
+            k += 1;
+            for i in 0..3 {
+                let e = 3 * t + i;
+                let f = self.twin[e as usize];
+                let fixed = self.seg[e as usize] != NONE && e != crossable && e != crossable_twin;
+                if f == NONE || fixed {
+                    cav.boundary.push(e);
+                    continue;
+                }
+                let u = f / 3;
+                if self.stamp[u as usize] == g {
+                    continue;
+                }
+                let [a, b, c] = self.corners(u);
+                if in_circle(self.p(a), self.p(b), self.p(c), p) {
+                    self.stamp[u as usize] = g;
+                    cav.triangles.push(u);
+                } else {
+                    cav.boundary.push(e);
+                }
+            }
+        }
+        // Drop boundary entries whose twin triangle joined the cavity later; a fixed edge inside
+        // the cavity would be lost, so such a cavity is refused.
+        let mut j = 0;
+        for k in 0..cav.boundary.len() {
+            let e = cav.boundary[k];
+            let f = self.twin[e as usize];
+            if f != NONE && self.stamp[(f / 3) as usize] == g {
+                if self.seg[e as usize] != NONE && e != crossable && e != crossable_twin {
+                    return false;
+                }
+                continue;
+            }
+            cav.boundary[j] = e;
+            j += 1;
+        }
+        cav.boundary.truncate(j);
+        // A disk triangulated without interior vertices has two more boundary edges than
+        // triangles; anything else would orphan a vertex or leave a hole.
+        if cav.boundary.len() != cav.triangles.len() + 2 {
+            return false;
+        }
+        // The fan must be valid: every new triangle (origin, destination, p) strictly CCW, and
+        // every boundary vertex the origin of exactly one boundary edge.
+        for &e in &cav.boundary {
+            let a = self.tri[e as usize];
+            let b = self.tri[next(e) as usize];
+            if orient(self.p(a), self.p(b), p) != Orientation::Ccw {
+                return false;
+            }
+            if self.fan_stamp[a as usize] == g {
+                return false;
+            }
+            self.fan_stamp[a as usize] = g;
+        }
+        for &e in &cav.boundary {
+            let b = self.tri[next(e) as usize];
+            if self.fan_stamp[b as usize] != g {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// The distance from `p` to the nearest vertex of the cavity boundary: the shortest edge the
+    /// new node would get (the paper's d(q) "evaluated assuming remeshing is done on the block").
+    pub fn cavity_spacing(&self, p: Point, cav: &Cavity) -> f64 {
+        cav.boundary
+            .iter()
+            .map(|&e| dist2(self.p(self.tri[e as usize]), p))
+            .fold(f64::INFINITY, f64::min)
+            .sqrt()
+    }
+
+    /// Fills an opened (and validated) cavity with the fan around new vertex `v`. New triangles
+    /// inherit the region of the cavity triangle that owned their boundary edge. Returns one new
+    /// triangle.
+    pub fn commit_cavity(&mut self, v: u32, cav: &mut Cavity) -> u32 {
+        // Record each boundary edge before overwriting the slots.
+        let mut edges: Vec<(u32, u32, u32, u32, bool)> = Vec::with_capacity(cav.boundary.len());
+        for &e in &cav.boundary {
+            let a = self.tri[e as usize];
+            let b = self.tri[next(e) as usize];
+            edges.push((a, b, self.twin[e as usize], self.seg[e as usize], self.inside[(e / 3) as usize]));
+        }
+        for &t in &cav.triangles {
+            let i = 3 * t as usize;
+            self.tri[i] = NONE;
+            self.tri[i + 1] = NONE;
+            self.tri[i + 2] = NONE;
+            self.free.push(t);
+        }
+        let g = self.generation;
+        let mut first = NONE;
+        cav.created.clear();
+        for &(a, b, outer, s, ins) in &edges {
+            let t = self.alloc_triangle();
+            if first == NONE {
+                first = t;
+            }
+            cav.created.push(t);
+            let i = 3 * t;
+            self.tri[i as usize] = a;
+            self.tri[i as usize + 1] = b;
+            self.tri[i as usize + 2] = v;
+            self.twin[i as usize + 1] = NONE;
+            self.twin[i as usize + 2] = NONE;
+            self.seg[i as usize + 1] = NONE;
+            self.seg[i as usize + 2] = NONE;
+            self.link(i, outer, s);
+            self.inside[t as usize] = ins;
+            self.stamp[t as usize] = g.wrapping_sub(1);
+            self.fan_of[a as usize] = t;
+            self.vert_edge[a as usize] = i;
+            self.vert_edge[v as usize] = i + 2;
+        }
+        // Link the fan: edge b→v of the triangle on (a, b) is the twin of v→b of the triangle
+        // whose boundary edge starts at b.
+        for k in 0..edges.len() {
+            let (_, b, _, _, _) = edges[k];
+            let t = self.fan_of[edges[k].0 as usize];
+            let u = self.fan_of[b as usize];
+            let e = 3 * t + 1; // b → v
+            let f = 3 * u + 2; // v → b
+            self.twin[e as usize] = f;
+            self.twin[f as usize] = e;
+        }
+        first
+    }
+
+    /// Inserts `p` as a new vertex if its cavity (from `seeds`) is valid; returns the vertex id.
+    pub fn insert_with(&mut self, p: Point, seeds: &[u32], cav: &mut Cavity) -> Option<u32> {
+        if !self.open_cavity(p, seeds, NONE, cav) {
+            return None;
+        }
+        let v = self.push_point(p);
+        self.commit_cavity(v, cav);
+        Some(v)
+    }
+
+    /// Halfedge from new vertex `v` to `w` right after a commit (`w` on the cavity boundary).
+    pub fn fan_edge_to(&self, v: u32, w: u32) -> Option<u32> {
+        let t = self.fan_of[w as usize];
+        if t != NONE && self.alive(t) && self.tri[3 * t as usize + 2] == v && self.tri[3 * t as usize] == w {
+            return Some(3 * t + 2);
+        }
+        self.find_edge(v, w)
+    }
+}
