@@ -83,3 +83,100 @@ fn quality_bound_met_on_plate() {
     eprintln!("worst {worst} unresolved {}", m.report.unresolved.len());
     assert!(worst >= 25.0 - 1e-9);
 }
+
+fn min_angle(m: &p2mesh::Mesh) -> f64 {
+    let mut worst = 180.0f64;
+    for e in 0..m.element_count() {
+        let v = m.element(e);
+        let p: Vec<[f64; 2]> = v.iter().map(|&i| m.point(i)).collect();
+        for k in 0..3 {
+            let (a, b, c) = (p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
+            let u = [b[0] - a[0], b[1] - a[1]];
+            let w = [c[0] - a[0], c[1] - a[1]];
+            let cs = (u[0] * w[0] + u[1] * w[1])
+                / ((u[0] * u[0] + u[1] * u[1]).sqrt() * (w[0] * w[0] + w[1] * w[1]).sqrt());
+            worst = worst.min(cs.clamp(-1.0, 1.0).acos().to_degrees());
+        }
+    }
+    worst
+}
+
+#[test]
+fn scaled_and_shifted() {
+    for &s in &[1e-9, 1e-3, 1.0, 1e3, 1e9] {
+        for &off in &[0.0, 1e6, -3e7] {
+            let pts: Vec<[f64; 2]> = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]]
+                .iter()
+                .map(|p| [p[0] * s + off * s, p[1] * s + off * s])
+                .collect();
+            let d = Domain { loops: vec![polygon(&pts, 0.1 * s, 1)], ..Default::default() };
+            let m = mesh(&d, &Options::default()).unwrap_or_else(|e| panic!("s={s} off={off}: {e}"));
+            m.validate().unwrap();
+            let exact: f64 = (0..pts.len())
+                .map(|i| {
+                    let (o, a, b) = (pts[0], pts[i], pts[(i + 1) % pts.len()]);
+                    0.5 * ((a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]))
+                })
+                .sum();
+            let rel = (m.linear_area() - exact).abs() / exact;
+            assert!(rel < 1e-9, "s={s} off={off} area rel err {rel}");
+            assert!(min_angle(&m) >= 25.0 - 1e-6, "s={s} off={off}: {}", min_angle(&m));
+            eprintln!("s={s} off={off}: {} elems", m.element_count());
+        }
+    }
+}
+
+#[test]
+fn comb_and_sharp_notches() {
+    // A comb with narrow slots plus a 5° notch.
+    let mut pts = vec![[0.0, 0.0], [10.0, 0.0], [10.0, 3.0]];
+    for k in (0..5).rev() {
+        let x = 1.0 + 2.0 * k as f64;
+        pts.push([x + 0.9, 3.0]);
+        pts.push([x + 0.9, 1.0]);
+        pts.push([x + 0.8, 1.0]);
+        pts.push([x + 0.8, 3.0]);
+    }
+    pts.push([0.5, 3.0]);
+    pts.push([0.3, 1.5]);
+    pts.push([0.3 - 1.3 * (5f64.to_radians()).tan(), 3.0]);
+    pts.push([0.0, 3.0]);
+    let d = Domain { loops: vec![polygon(&pts, 0.3, 1)], ..Default::default() };
+    let m = mesh(&d, &Options::default()).unwrap();
+    m.validate().unwrap();
+    eprintln!(
+        "comb: {} elems, min angle {}, report {:?}",
+        m.element_count(),
+        min_angle(&m),
+        m.report.refinement_complete
+    );
+}
+
+#[test]
+fn random_polygons() {
+    let mut seed = 12345u64;
+    let mut rnd = || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((seed >> 11) as f64) / ((1u64 << 53) as f64)
+    };
+    for case in 0..200 {
+        let n = 3 + (rnd() * 20.0) as usize;
+        // star-shaped polygon: sorted angles, random radii
+        // Angles jittered around an even spread: every gap below π, so the star is simple.
+        let angs: Vec<f64> =
+            (0..n).map(|k| (k as f64 + 0.9 * rnd()) * std::f64::consts::TAU / n as f64).collect();
+        let pts: Vec<[f64; 2]> = angs
+            .iter()
+            .map(|&a| {
+                let r = 0.2 + rnd();
+                [r * a.cos(), r * a.sin()]
+            })
+            .collect();
+        let h = 0.02 + rnd() * 0.3;
+        let d = Domain { loops: vec![polygon(&pts, h, 1)], ..Default::default() };
+        match mesh(&d, &Options::default()) {
+            Ok(m) => m.validate().unwrap_or_else(|e| panic!("case {case}: {e}")),
+            Err(e) => panic!("case {case}: error {e} {pts:?} h={h}"),
+        }
+    }
+}

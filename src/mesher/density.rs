@@ -10,8 +10,9 @@
 //!   (The paper prints the inequality with the roles of d and dd exchanged; read literally it
 //!   would refuse exactly the nodes that coarse regions need. This reading is the one for which
 //!   "α = √2 preserves the desired element size": the edges settle between dd/√2 and √2·dd.)
-//! - the **shape test**: the block re-triangulated around q contains no degenerate element
-//!   (every new element strictly counter-clockwise with quality Q above [`MIN_SHAPE_Q`]).
+//! - the **shape test**: the block re-triangulated around q is a valid star (every new element
+//!   strictly counter-clockwise, no node orphaned), decided exactly. Element shape proper is then
+//!   the business of refinement and smoothing.
 //!
 //! Accepted nodes carry dd(q) as their own density value, so the field keeps interpolating from
 //! the boundary spacings and the density points as the mesh fills in.
@@ -21,9 +22,6 @@ use crate::error::Result;
 use crate::geometry::{circumcenter, Point};
 use crate::mesh::NONE;
 use crate::triangulation::Located;
-
-/// The shape test's lower bound on the quality of the elements a candidate creates.
-pub const MIN_SHAPE_Q: f64 = 0.02;
 
 /// Quality index of eq. (5): Q = (4/√3)·A/L², L the longest side (1 for equilateral).
 pub fn quality(a: Point, b: Point, c: Point) -> f64 {
@@ -51,19 +49,23 @@ impl Generator<'_> {
                 continue;
             }
             let [a, b, c] = self.tri.corners(t);
-            let Some(q) = circumcenter(self.tri.p(a), self.tri.p(b), self.tri.p(c)) else { continue };
+            let (pa, pb, pc) = (self.tri.p(a), self.tri.p(b), self.tri.p(c));
+            let Some(cc) = circumcenter(pa, pb, pc) else { continue };
             // Quick reject: the element is already no larger than the local spacing.
-            let r = crate::geometry::dist(q, self.tri.p(a));
+            let r = crate::geometry::dist(cc, pa);
             let h_here = self.h[a as usize].min(self.h[b as usize]).min(self.h[c as usize]);
-            if alpha * r < h_here.min(self.spacing_at(t, q)) * 0.999 {
+            if alpha * r < h_here.min(self.spacing_at(t, cc)) * 0.999 {
                 continue;
             }
-            // Location test.
-            let Located::In(home) = self.tri.walk(t, q, false) else { continue };
-            if !self.tri.inside[home as usize] {
-                continue;
-            }
+            // Location test: the circumcentre when it lies in the domain, else the centroid
+            // (elements of the boundary triangulation are often slivers whose circumcentres fall
+            // far outside).
+            let (q, home) = match self.tri.walk(t, cc, false) {
+                Located::In(home) if self.tri.inside[home as usize] => (cc, home),
+                _ => ([(pa[0] + pb[0] + pc[0]) / 3.0, (pa[1] + pb[1] + pc[1]) / 3.0], t),
+            };
             let dd = self.spacing_at(home, q);
+            // Shape test: the block must re-triangulate as a valid star around q.
             if !self.tri.open_cavity(q, &[home], NONE, &mut self.cav) {
                 continue;
             }
@@ -77,10 +79,6 @@ impl Generator<'_> {
             // would sit between the edge and its curve, where a later split must put a boundary
             // node.
             if self.encroaches_cavity_boundary(q) {
-                continue;
-            }
-            // Shape test.
-            if !self.fan_shape_ok(q) {
                 continue;
             }
             self.commit(q, dd, NONE, 0.0)?;
@@ -97,14 +95,5 @@ impl Generator<'_> {
     /// True when `q` lies inside the diametral circle of a fixed edge of the opened cavity.
     pub(super) fn encroaches_cavity_boundary(&self, q: Point) -> bool {
         self.cav.boundary.iter().any(|&e| self.tri.seg[e as usize] != NONE && self.inside_diametral(e, q))
-    }
-
-    /// The shape test on the currently opened cavity around `q`.
-    pub(super) fn fan_shape_ok(&self, q: Point) -> bool {
-        self.cav.boundary.iter().all(|&e| {
-            let a = self.tri.p(self.tri.tri[e as usize]);
-            let b = self.tri.p(self.tri.tri[crate::triangulation::next(e) as usize]);
-            quality(a, b, q) > MIN_SHAPE_Q
-        })
     }
 }
