@@ -60,8 +60,9 @@ impl Triangulation {
                     outside_any = true;
                     let su = orient(o, p, u);
                     let sv = orient(o, p, v);
-                    // The path crosses segment uv when u is left (or on) and v right (or on).
-                    if su != Orientation::Cw && sv != Orientation::Ccw {
+                    // Seen from o towards p, the exit side has u on the right and v on the left
+                    // (either may be on the line).
+                    if su != Orientation::Ccw && sv != Orientation::Cw {
                         exit = e;
                         break;
                     }

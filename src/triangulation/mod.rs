@@ -398,3 +398,6 @@ impl Triangulation {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,120 @@
+//! Tests of the triangulation layer on its own: random insertion stays Delaunay, walks find the
+//! triangle that contains the target, constraints appear and stay.
+
+use super::*;
+use crate::geometry::in_circle;
+
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((self.0 >> 11) as f64) / ((1u64 << 53) as f64)
+    }
+}
+
+fn random_triangulation(n: usize, seed: u64) -> Triangulation {
+    let mut t = Triangulation::with_super_triangle(10.0);
+    let mut rng = Lcg(seed);
+    let mut cav = Cavity::new();
+    let mut hint = 0;
+    for _ in 0..n {
+        let p = [rng.next(), rng.next()];
+        if let Located::In(home) = t.locate(hint, p) {
+            if t.insert_with(p, &[home], &mut cav).is_some() {
+                hint = cav.created[0];
+            }
+        }
+    }
+    t
+}
+
+fn assert_delaunay(t: &Triangulation) {
+    for tr in 0..t.slots() as u32 {
+        if !t.alive(tr) {
+            continue;
+        }
+        let [a, b, c] = t.corners(tr);
+        for i in 0..3 {
+            let f = t.twin[(3 * tr + i) as usize];
+            if f == NONE {
+                continue;
+            }
+            let d = t.tri[prev(f) as usize];
+            assert!(!in_circle(t.p(a), t.p(b), t.p(c), t.p(d)), "edge {} of {tr} not Delaunay", 3 * tr + i);
+        }
+    }
+}
+
+#[test]
+fn random_insertion_is_valid_and_delaunay() {
+    let t = random_triangulation(2000, 7);
+    t.sanity_check().unwrap();
+    assert_delaunay(&t);
+    let live = (0..t.slots() as u32).filter(|&x| t.alive(x)).count();
+    // Euler: a triangulation of n + 3 points with a triangular hull has 2(n + 3) − 5 triangles.
+    assert_eq!(live, 2 * t.pts.len() - 5);
+}
+
+#[test]
+fn cocircular_grid_is_valid() {
+    let mut t = Triangulation::with_super_triangle(100.0);
+    let mut cav = Cavity::new();
+    let mut hint = 0;
+    for i in 0..20 {
+        for j in 0..20 {
+            let p = [i as f64, j as f64];
+            let Located::In(home) = t.locate(hint, p) else { panic!("lost") };
+            t.insert_with(p, &[home], &mut cav).unwrap();
+            hint = cav.created[0];
+        }
+    }
+    t.sanity_check().unwrap();
+    assert_delaunay(&t);
+    // Duplicates are refused without damage.
+    let Located::In(home) = t.locate(hint, [3.0, 4.0]) else { panic!() };
+    assert!(t.insert_with([3.0, 4.0], &[home], &mut cav).is_none());
+    t.sanity_check().unwrap();
+}
+
+#[test]
+fn straight_walk_ends_in_the_containing_triangle() {
+    let mut t = random_triangulation(500, 3);
+    let mut rng = Lcg(99);
+    for _ in 0..500 {
+        let from = t.any_triangle() + (rng.next() * 50.0) as u32;
+        if !t.alive(from) {
+            continue;
+        }
+        let p = [rng.next(), rng.next()];
+        match t.walk(from, p, false) {
+            Located::In(home) => {
+                let [a, b, c] = t.corners(home);
+                for (u, v) in [(a, b), (b, c), (c, a)] {
+                    assert_ne!(orient(t.p(u), t.p(v), p), Orientation::Cw);
+                }
+            }
+            other => panic!("walk to {p:?} gave {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn constraints_are_recovered_and_fixed() {
+    let mut t = random_triangulation(800, 11);
+    // Constrain a zig-zag of existing vertices.
+    let ids: Vec<u32> = (3..t.pts.len() as u32).step_by(97).collect();
+    for w in ids.windows(2) {
+        let s = t.subsegs.len() as u32;
+        t.subsegs.push(Subsegment { a: w[0], b: w[1], curve: 0, ta: 0.0, tb: 1.0 });
+        match t.insert_constraint(w[0], w[1], s) {
+            Ok(()) => {
+                let e = t.find_edge(w[0], w[1]).expect("constraint edge present");
+                assert_eq!(t.seg[e as usize], s);
+            }
+            // A zig-zag may cross an earlier constraint; that must be reported, not forced.
+            Err(ConstrainError::CrossesFixed(..)) | Err(ConstrainError::VertexOnSegment(_)) => {}
+            Err(e) => panic!("{e:?}"),
+        }
+        t.sanity_check().unwrap();
+    }
+}
