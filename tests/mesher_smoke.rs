@@ -180,3 +180,61 @@ fn random_polygons() {
         }
     }
 }
+
+fn square(h: f64) -> Domain {
+    Domain {
+        loops: vec![polygon(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], h, 1)],
+        ..Default::default()
+    }
+}
+
+#[test]
+fn halving_h_about_quadruples_the_element_count() {
+    for h in [0.1, 0.05, 0.02] {
+        let a = mesh(&square(h), &Options::default()).unwrap().element_count() as f64;
+        let b = mesh(&square(h / 2.0), &Options::default()).unwrap().element_count() as f64;
+        let r = b / a;
+        assert!((3.0..=5.0).contains(&r), "h={h}: ratio {r}");
+    }
+}
+
+#[test]
+fn edges_near_a_density_point_follow_its_spacing() {
+    let mut d = square(0.1);
+    d.sizes.push(p2mesh::SizePoint { at: [0.5, 0.5], h: 0.01 });
+    let m = mesh(&d, &Options::default()).unwrap();
+    m.validate().unwrap();
+    // Edges with an end within h of the density point.
+    let mut lens = vec![];
+    for e in 0..m.element_count() {
+        let v = m.element(e);
+        for k in 0..3 {
+            let (a, b) = (m.point(v[k]), m.point(v[(k + 1) % 3]));
+            let near = |p: [f64; 2]| ((p[0] - 0.5).powi(2) + (p[1] - 0.5).powi(2)).sqrt() <= 0.01;
+            if near(a) || near(b) {
+                lens.push(((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt());
+            }
+        }
+    }
+    assert!(lens.len() >= 6, "only {} edges near the point", lens.len());
+    let mean = lens.iter().sum::<f64>() / lens.len() as f64;
+    eprintln!("{lens:?}");
+    assert!(mean > 0.01 / 1.5 && mean < 0.01 * 1.5, "mean edge near the density point {mean}");
+}
+
+#[test]
+fn identical_input_gives_identical_bytes() {
+    let d = Domain {
+        loops: vec![
+            polygon(&[[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]], 0.2, 1),
+            circle([2.0, 2.0], 1.0, 0.05, 7),
+        ],
+        ..Default::default()
+    };
+    let a = mesh(&d, &Options::default()).unwrap();
+    let b = mesh(&d, &Options::default()).unwrap();
+    let bits = |m: &p2mesh::Mesh| m.coords.iter().map(|c| c.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&a), bits(&b));
+    assert_eq!(a.elements, b.elements);
+    assert_eq!(a.neighbors, b.neighbors);
+}

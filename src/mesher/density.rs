@@ -14,6 +14,7 @@
 //!   strictly counter-clockwise, no node orphaned), decided exactly. Element shape proper is then
 //!   the business of refinement and smoothing.
 //!
+//! dd(q) is also capped at [`GRADING`] times the smallest spacing of the element's nodes.
 //! Accepted nodes carry dd(q) as their own density value, so the field keeps interpolating from
 //! the boundary spacings and the density points as the mesh fills in.
 
@@ -22,6 +23,12 @@ use crate::error::Result;
 use crate::geometry::{circumcenter, Point};
 use crate::mesh::NONE;
 use crate::triangulation::Located;
+
+/// Largest ratio between a new node's spacing and the smallest spacing of the element it falls
+/// in. Eq. (2) interpolates linearly, so next to a fine density point inside a coarse region the
+/// spacing would jump within one element; capping it grades the mesh geometrically instead
+/// (about ×1.25 per layer of elements).
+pub const GRADING: f64 = 1.25;
 
 /// Quality index of eq. (5): Q = (4/√3)·A/L², L the longest side (1 for equilateral).
 pub fn quality(a: Point, b: Point, c: Point) -> f64 {
@@ -64,7 +71,9 @@ impl Generator<'_> {
                 Located::In(home) if self.tri.inside[home as usize] => (cc, home),
                 _ => ([(pa[0] + pb[0] + pc[0]) / 3.0, (pa[1] + pb[1] + pc[1]) / 3.0], t),
             };
-            let dd = self.spacing_at(home, q);
+            let [x, y, z] = self.tri.corners(home);
+            let h_min = self.h[x as usize].min(self.h[y as usize]).min(self.h[z as usize]);
+            let dd = self.spacing_at(home, q).min(GRADING * h_min);
             // Shape test: the block must re-triangulate as a valid star around q.
             if !self.tri.open_cavity(q, &[home], NONE, &mut self.cav) {
                 continue;
