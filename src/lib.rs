@@ -29,6 +29,8 @@ mod error;
 mod geometry;
 mod mesh;
 mod mesher;
+mod quadratic;
+pub mod solver;
 mod triangulation;
 
 pub use domain::{Curve, Domain, Loop, Segment, SizePoint};
@@ -36,3 +38,7 @@ pub use error::{Error, Result};
 pub use geometry::Point;
 pub use mesh::{CurveSpan, Mesh, Report, NONE};
 pub use mesher::{mesh, Options};
+pub use quadratic::{
+    curved_element_ok, jacobian_bezier_coeffs, linearize, to_quadratic, to_quadratic_with_repairs,
+    MIN_JACOBIAN_RATIO,
+};

@@ -1,0 +1,345 @@
+//! 6-node elements from a 3-node mesh (the paper's §4), and back.
+//!
+//! One mid-side node per edge, generated once over the adjacency array: elements are scanned in
+//! order and side `i` of element `e` gets a new node when `neighbors[3 e + i] > e` or the side is
+//! on the boundary ([`NONE`]); the node is written into both elements at once. New ids follow the
+//! corners in creation order. Interior mid-nodes sit at the edge midpoints (eq. 6); boundary
+//! mid-nodes sit on the exact curve, at the parameter midpoint of the edge's [`CurveSpan`]
+//! (chord midpoint for straight segments and for meshes without spans).
+//!
+//! A curved side can fold its element. The Jacobian determinant of the isoparametric P2 map is a
+//! quadratic polynomial over the reference triangle; [`jacobian_bezier_coeffs`] gives its six
+//! Bernstein–Bézier coefficients, and all of them positive is sufficient for a positive Jacobian
+//! everywhere. An element that fails [`curved_element_ok`] gets the fewest of its curved mid-nodes
+//! put back on the chord (the element is then straight along those sides), counted in
+//! [`Report::curved_repairs`](crate::Report) and listed by [`to_quadratic_with_repairs`] so the
+//! mesher can refine there instead.
+//!
+//! [`CurveSpan`]: crate::CurveSpan
+
+use crate::error::{Error, Result};
+use crate::geometry::{midpoint, Point};
+use crate::mesh::{Mesh, Report, NONE};
+
+/// Smallest accepted ratio min / max of the Jacobian's Bézier coefficients in
+/// [`curved_element_ok`]: below it the element is too distorted for a usable P2 map.
+pub const MIN_JACOBIAN_RATIO: f64 = 0.05;
+
+/// An input mesh that p2mesh cannot work on (`line` 0: it does not come from a file).
+fn invalid(message: String) -> Error {
+    Error::InvalidMesh { line: 0, message }
+}
+
+/// Checks a mesh handed in by the caller, turning the checker's findings into
+/// [`Error::InvalidMesh`] (an invalid input is the caller's, not an internal, error).
+pub(crate) fn check_input(mesh: &Mesh) -> Result<()> {
+    mesh.validate().map_err(|e| match e {
+        Error::Internal { message } => invalid(message),
+        other => other,
+    })
+}
+
+/// The 6-node mesh of a 3-node mesh (see the module doc). Equivalent to
+/// [`to_quadratic_with_repairs`] without the list.
+pub fn to_quadratic(mesh: &Mesh) -> Result<Mesh> {
+    to_quadratic_with_repairs(mesh).map(|(m, _)| m)
+}
+
+/// The 6-node mesh of a 3-node mesh, and the boundary edges (ids into `boundary_edges / 3`) whose
+/// curved mid-node had to be put back on the chord to keep its element's Jacobian positive.
+///
+/// Errors: [`Error::InvalidMesh`] when the input is not a valid 3-node mesh or its
+/// `boundary_spans` do not match its boundary edges and curves; [`Error::TooLarge`] when the node
+/// ids would not fit in `u32`.
+pub fn to_quadratic_with_repairs(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
+    if mesh.order != 1 {
+        return Err(invalid(format!("to_quadratic needs a 3-node mesh, this one has order {}", mesh.order)));
+    }
+    check_input(mesh)?;
+    let n0 = mesh.node_count();
+    let ne = mesh.element_count();
+    let nb = mesh.boundary_edges.len() / 2;
+    let spans = &mesh.boundary_spans;
+    if !spans.is_empty() {
+        if spans.len() != nb {
+            return Err(invalid(format!("{} boundary spans for {} boundary edges", spans.len(), nb)));
+        }
+        if let Some((j, s)) = spans.iter().enumerate().find(|(_, s)| s.curve as usize >= mesh.curves.len()) {
+            return Err(invalid(format!(
+                "boundary edge {j} refers to curve {}, there are {}",
+                s.curve,
+                mesh.curves.len()
+            )));
+        }
+    }
+    // Every interior edge is seen twice and every boundary edge once.
+    let new_nodes = (3 * ne + nb) / 2;
+    let total = n0 as u64 + new_nodes as u64;
+    if total >= NONE as u64 {
+        return Err(Error::TooLarge { requested: total, limit: NONE as u64 - 1, what: "6-node mesh nodes" });
+    }
+    let mut coords = Vec::new();
+    let mut node_markers = Vec::new();
+    let mut elements = Vec::new();
+    let too_large = |what| Error::TooLarge { requested: total, limit: total, what };
+    coords.try_reserve_exact(2 * total as usize).map_err(|_| too_large("coordinate memory"))?;
+    node_markers.try_reserve_exact(total as usize).map_err(|_| too_large("node marker memory"))?;
+    elements.try_reserve_exact(6 * ne).map_err(|_| too_large("element memory"))?;
+    coords.extend_from_slice(&mesh.coords);
+    node_markers.extend_from_slice(&mesh.node_markers);
+    for v in mesh.elements.chunks_exact(3) {
+        elements.extend_from_slice(&[v[0], v[1], v[2], NONE, NONE, NONE]);
+    }
+
+    // Directed boundary side (a, b) → boundary edge id, for binary search.
+    let mut lookup: Vec<(u32, u32, u32)> =
+        mesh.boundary_edges.chunks_exact(2).enumerate().map(|(j, c)| (c[0], c[1], j as u32)).collect();
+    lookup.sort_unstable();
+    let find_edge = |a: u32, b: u32| -> Result<usize> {
+        lookup
+            .binary_search_by(|&(x, y, _)| (x, y).cmp(&(a, b)))
+            .map(|k| lookup[k].2 as usize)
+            .map_err(|_| Error::Internal { message: format!("boundary side {a}-{b} is not a boundary edge") })
+    };
+    let mut boundary_mid = vec![NONE; nb];
+    let mut curved = vec![false; nb];
+
+    let mut next = n0 as u32;
+    for e in 0..ne {
+        for i in 0..3 {
+            let (a, b) = (elements[6 * e + i], elements[6 * e + (i + 1) % 3]);
+            let nbr = mesh.neighbors[3 * e + i];
+            let chord = midpoint(mesh.point(a), mesh.point(b));
+            if nbr == NONE {
+                let j = find_edge(a, b)?;
+                let mut p = chord;
+                if let Some(s) = spans.get(j) {
+                    let c = &mesh.curves[s.curve as usize];
+                    if !c.is_line() {
+                        let q = c.point(0.5 * (s.t0 + s.t1));
+                        if q[0].is_finite() && q[1].is_finite() {
+                            p = q;
+                            curved[j] = true;
+                        }
+                    }
+                }
+                coords.extend_from_slice(&p);
+                node_markers.push(mesh.boundary_markers[j]);
+                elements[6 * e + 3 + i] = next;
+                boundary_mid[j] = next;
+                next += 1;
+            } else if nbr as usize > e {
+                let f = nbr as usize;
+                let s = (0..3)
+                    .find(|&s| elements[6 * f + s] == b && elements[6 * f + (s + 1) % 3] == a)
+                    .ok_or_else(|| Error::Internal {
+                        message: format!("element {f} does not share side {a}-{b}"),
+                    })?;
+                coords.extend_from_slice(&chord);
+                node_markers.push(0);
+                elements[6 * e + 3 + i] = next;
+                elements[6 * f + 3 + s] = next;
+                next += 1;
+            } else if elements[6 * e + 3 + i] == NONE {
+                return Err(Error::Internal { message: format!("element {e} side {i} got no mid-node") });
+            }
+        }
+    }
+
+    // Curved-element check and repair.
+    let mut repaired: Vec<u32> = Vec::new();
+    let mut repairs = 0u32;
+    for e in 0..ne {
+        let mut sides: Vec<(usize, usize)> = Vec::new(); // (side, boundary edge) of curved sides
+        for i in 0..3 {
+            if mesh.neighbors[3 * e + i] == NONE {
+                let j = find_edge(elements[6 * e + i], elements[6 * e + (i + 1) % 3])?;
+                if curved[j] {
+                    sides.push((i, j));
+                }
+            }
+        }
+        if sides.is_empty() {
+            continue;
+        }
+        let node_pts = |coords: &[f64]| -> [Point; 6] {
+            let mut p = [[0.0; 2]; 6];
+            for (k, q) in p.iter_mut().enumerate() {
+                let id = elements[6 * e + k] as usize;
+                *q = [coords[2 * id], coords[2 * id + 1]];
+            }
+            p
+        };
+        let p = node_pts(&coords);
+        if curved_element_ok(&p) {
+            continue;
+        }
+        // Fewest mid-nodes back on the chord; among equals, the best coefficient ratio.
+        let c = sides.len();
+        let mut best: Option<(u32, f64, usize)> = None; // (count, -ratio, mask)
+        for mask in 1usize..(1 << c) {
+            let mut q = p;
+            for (k, &(i, _)) in sides.iter().enumerate() {
+                if mask & (1 << k) != 0 {
+                    q[3 + i] = midpoint(q[i], q[(i + 1) % 3]);
+                }
+            }
+            if !curved_element_ok(&q) {
+                continue;
+            }
+            let key = (mask.count_ones(), -coeff_ratio(&jacobian_bezier_coeffs(&q)), mask);
+            if best.map_or(true, |b| (key.0, key.1) < (b.0, b.1)) {
+                best = Some(key);
+            }
+        }
+        let mask = best.map_or((1 << c) - 1, |b| b.2);
+        for (k, &(i, j)) in sides.iter().enumerate() {
+            if mask & (1 << k) != 0 {
+                let m = midpoint(p[i], p[(i + 1) % 3]);
+                let id = elements[6 * e + 3 + i] as usize;
+                coords[2 * id] = m[0];
+                coords[2 * id + 1] = m[1];
+                repaired.push(j as u32);
+            }
+        }
+        repairs += 1;
+    }
+    repaired.sort_unstable();
+
+    let mut boundary_edges = Vec::with_capacity(3 * nb);
+    for (j, c) in mesh.boundary_edges.chunks_exact(2).enumerate() {
+        boundary_edges.extend_from_slice(&[c[0], c[1], boundary_mid[j]]);
+    }
+    let mut report = mesh.report.clone();
+    report.curved_repairs = repairs;
+    let out = Mesh {
+        coords,
+        order: 2,
+        elements,
+        neighbors: mesh.neighbors.clone(),
+        node_markers,
+        boundary_edges,
+        boundary_markers: mesh.boundary_markers.clone(),
+        boundary_spans: mesh.boundary_spans.clone(),
+        curves: mesh.curves.clone(),
+        report,
+    };
+    out.validate()?;
+    Ok((out, repaired))
+}
+
+/// The 3-node mesh of a 6-node mesh: mid-nodes dropped, corners renumbered compactly in their
+/// old order (so `linearize(&to_quadratic(m)?)` gives `m` back). A 3-node mesh is returned as it
+/// is. Ids out of range (an invalid mesh) become [`NONE`]; [`Mesh::validate`] reports them.
+pub fn linearize(mesh: &Mesh) -> Mesh {
+    if mesh.order != 2 {
+        return mesh.clone();
+    }
+    let n = mesh.node_count();
+    let mut is_corner = vec![false; n];
+    for v in mesh.elements.chunks_exact(6) {
+        for &c in &v[..3] {
+            if let Some(f) = is_corner.get_mut(c as usize) {
+                *f = true;
+            }
+        }
+    }
+    let mut new_id = vec![NONE; n];
+    let mut coords = Vec::new();
+    let mut node_markers = Vec::new();
+    let mut next = 0u32;
+    for i in 0..n {
+        if is_corner[i] {
+            new_id[i] = next;
+            next += 1;
+            coords.extend_from_slice(&mesh.coords[2 * i..2 * i + 2]);
+            node_markers.push(mesh.node_markers.get(i).copied().unwrap_or(0));
+        }
+    }
+    let map = |v: u32| new_id.get(v as usize).copied().unwrap_or(NONE);
+    let elements = mesh.elements.chunks_exact(6).flat_map(|v| [map(v[0]), map(v[1]), map(v[2])]).collect();
+    let boundary_edges = mesh.boundary_edges.chunks_exact(3).flat_map(|c| [map(c[0]), map(c[1])]).collect();
+    Mesh {
+        coords,
+        order: 1,
+        elements,
+        neighbors: mesh.neighbors.clone(),
+        node_markers,
+        boundary_edges,
+        boundary_markers: mesh.boundary_markers.clone(),
+        boundary_spans: mesh.boundary_spans.clone(),
+        curves: mesh.curves.clone(),
+        report: Report { curved_repairs: 0, ..mesh.report.clone() },
+    }
+}
+
+/// The six Bernstein–Bézier coefficients of the Jacobian determinant of the isoparametric P2 map
+/// of `p = [v0, v1, v2, m01, m12, m20]` from the reference triangle (0,0), (1,0), (0,1), in the
+/// same order: `[at v0, at v1, at v2, edge 01, edge 12, edge 20]`. The corner coefficients are the
+/// determinant at the corners; a straight-sided element has all six equal to twice its area.
+pub fn jacobian_bezier_coeffs(p: &[Point; 6]) -> [f64; 6] {
+    // Bézier control points of the map: corners, and 2 m − (a + b) / 2 on the edges.
+    let ctl =
+        |m: Point, a: Point, b: Point| [2.0 * m[0] - 0.5 * (a[0] + b[0]), 2.0 * m[1] - 0.5 * (a[1] + b[1])];
+    let c = |i: usize, j: usize| -> Point {
+        match (i.min(j), i.max(j)) {
+            (0, 0) => p[0],
+            (1, 1) => p[1],
+            (2, 2) => p[2],
+            (0, 1) => ctl(p[3], p[0], p[1]),
+            (1, 2) => ctl(p[4], p[1], p[2]),
+            _ => ctl(p[5], p[2], p[0]),
+        }
+    };
+    let sub = |a: Point, b: Point| [a[0] - b[0], a[1] - b[1]];
+    let det = |a: Point, b: Point| a[0] * b[1] - a[1] * b[0];
+    // ∂x/∂ξ and ∂x/∂η are linear Bézier patches with coefficients 2·u_k and 2·v_k.
+    let u: [Point; 3] = [sub(c(0, 1), c(0, 0)), sub(c(1, 1), c(1, 0)), sub(c(2, 1), c(2, 0))];
+    let v: [Point; 3] = [sub(c(0, 2), c(0, 0)), sub(c(1, 2), c(1, 0)), sub(c(2, 2), c(2, 0))];
+    let mixed = |k: usize, l: usize| 2.0 * (det(u[k], v[l]) + det(u[l], v[k]));
+    [
+        4.0 * det(u[0], v[0]),
+        4.0 * det(u[1], v[1]),
+        4.0 * det(u[2], v[2]),
+        mixed(0, 1),
+        mixed(1, 2),
+        mixed(2, 0),
+    ]
+}
+
+fn coeff_ratio(c: &[f64; 6]) -> f64 {
+    let min = c.iter().copied().fold(f64::INFINITY, f64::min);
+    let max = c.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    min / max
+}
+
+/// True when the P2 element `p` (node order as in [`jacobian_bezier_coeffs`]) has every Bézier
+/// coefficient of its Jacobian positive and finite, and min / max at least
+/// [`MIN_JACOBIAN_RATIO`]: then its Jacobian is positive everywhere and not badly distorted.
+pub fn curved_element_ok(p: &[Point; 6]) -> bool {
+    let c = jacobian_bezier_coeffs(p);
+    c.iter().all(|x| x.is_finite() && *x > 0.0) && coeff_ratio(&c) >= MIN_JACOBIAN_RATIO
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn straight_element_has_constant_jacobian() {
+        let (a, b, c) = ([0.0, 0.0], [2.0, 0.5], [0.3, 1.7]);
+        let p = [a, b, c, midpoint(a, b), midpoint(b, c), midpoint(c, a)];
+        let want = crate::geometry::area2(a, b, c);
+        for x in jacobian_bezier_coeffs(&p) {
+            assert!((x - want).abs() < 1e-14 * want, "{x} vs {want}");
+        }
+        assert!(curved_element_ok(&p));
+    }
+
+    #[test]
+    fn mid_node_past_the_opposite_corner_folds() {
+        let (a, b, c) = ([0.0, 0.0], [1.0, 0.0], [0.5, 0.1]);
+        let p = [a, b, c, [0.5, 0.3], midpoint(b, c), midpoint(c, a)];
+        assert!(!curved_element_ok(&p));
+    }
+}
