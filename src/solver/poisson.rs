@@ -26,10 +26,10 @@ pub struct PoissonSolution {
 /// The 6-point rule (Strang & Fix / Dunavant degree 4): barycentric points and weights summing
 /// to 1 (multiply by the reference area 1/2).
 pub(crate) fn gauss6() -> [([f64; 3], f64); 6] {
-    const A: f64 = 0.445_948_490_915_964_886_3;
-    const WA: f64 = 0.223_381_589_678_011_465_7;
-    const B: f64 = 0.091_576_213_509_770_743_46;
-    const WB: f64 = 0.109_951_743_655_321_867_6;
+    const A: f64 = 0.445_948_490_915_964_9;
+    const WA: f64 = 0.223_381_589_678_011_5;
+    const B: f64 = 0.091_576_213_509_770_74;
+    const WB: f64 = 0.109_951_743_655_321_87;
     let (a1, b1) = (1.0 - 2.0 * A, 1.0 - 2.0 * B);
     [
         ([a1, A, A], WA),
@@ -46,10 +46,8 @@ pub(crate) fn gauss6() -> [([f64; 3], f64); 6] {
 pub(crate) fn shape(k: usize, l: [f64; 3], n: &mut [f64; 6], dn: &mut [[f64; 2]; 6]) -> usize {
     const DL: [[f64; 2]; 3] = [[-1.0, -1.0], [1.0, 0.0], [0.0, 1.0]];
     if k == 3 {
-        for i in 0..3 {
-            n[i] = l[i];
-            dn[i] = DL[i];
-        }
+        n[..3].copy_from_slice(&l);
+        dn[..3].copy_from_slice(&DL);
         return 3;
     }
     for i in 0..3 {

@@ -178,22 +178,19 @@ impl Skyline {
         for j in 0..n {
             let fj = self.first[j];
             let c0 = self.diag[j] - (j - fj);
-            let mut s = 0.0;
-            for r in fj..j {
-                s += self.values[c0 + (r - fj)] * b[r];
-            }
+            let s: f64 = self.values[c0..self.diag[j]].iter().zip(&b[fj..j]).map(|(l, y)| l * y).sum();
             b[j] -= s;
         }
-        for j in 0..n {
-            b[j] /= self.values[self.diag[j]];
+        for (j, x) in b.iter_mut().enumerate() {
+            *x /= self.values[self.diag[j]];
         }
         // Lᵀ x = z, columns right to left.
         for j in (0..n).rev() {
             let fj = self.first[j];
             let c0 = self.diag[j] - (j - fj);
             let xj = b[j];
-            for r in fj..j {
-                b[r] -= self.values[c0 + (r - fj)] * xj;
+            for (x, l) in b[fj..j].iter_mut().zip(&self.values[c0..self.diag[j]]) {
+                *x -= l * xj;
             }
         }
         Ok(())

@@ -1,5 +1,6 @@
 //! Structured test meshes built independently of the mesher: a polar disk with exact arc spans,
 //! rectangles and an equilateral triangle, plus node renumbering.
+#![allow(clippy::needless_range_loop)]
 #![allow(dead_code)]
 
 use p2mesh::{Curve, CurveSpan, Mesh, NONE};
