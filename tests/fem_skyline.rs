@@ -2,7 +2,7 @@
 //! profiles, its storage, and its errors.
 #![allow(clippy::needless_range_loop)]
 
-use p2mesh::solver::{Skyline, MAX_ENTRIES};
+use p2mesh::solver::{Skyline, MAX_ENTRIES, MAX_WORK};
 
 /// SplitMix64, seeded: reproducible test matrices without a dependency.
 struct Rng(u64);
@@ -167,6 +167,9 @@ fn rejects_what_it_cannot_do() {
     let e = Skyline::new(&vec![0; 30_000]).unwrap_err();
     assert_eq!(e.code(), "TOO_LARGE");
     assert!(matches!(e, p2mesh::Error::TooLarge { limit, .. } if limit == MAX_ENTRIES));
+    // 12 000 full columns fit in memory (7.2e7 entries) but need 2.9e11 multiply-adds: refused.
+    let e = Skyline::new(&vec![0; 12_000]).unwrap_err();
+    assert!(matches!(e, p2mesh::Error::TooLarge { limit, .. } if limit == MAX_WORK), "{e:?}");
     // Empty is fine.
     let mut s = Skyline::new(&[]).unwrap();
     assert_eq!(s.storage_len(), 0);

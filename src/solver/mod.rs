@@ -7,5 +7,5 @@ mod skyline;
 mod torsion;
 
 pub use poisson::{poisson, PoissonSolution};
-pub use skyline::{Skyline, MAX_ENTRIES};
+pub use skyline::{Skyline, MAX_ENTRIES, MAX_WORK};
 pub use torsion::{torsion, TorsionResult};

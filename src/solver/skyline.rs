@@ -12,6 +12,10 @@ use crate::error::{Error, Result};
 /// Hard cap on stored entries: 2²⁸ doubles (2 GiB), the largest single allocation wasm32 allows.
 pub const MAX_ENTRIES: u64 = 1 << 28;
 
+/// Hard cap on the factorisation work Σ_j h_j² / 2 (multiply-adds, `h_j` the column heights):
+/// about a minute natively, so a badly numbered large mesh is refused instead of hanging.
+pub const MAX_WORK: u64 = 1 << 36;
+
 /// A symmetric matrix in skyline storage (see the module doc).
 #[derive(Clone, Debug)]
 pub struct Skyline {
@@ -28,9 +32,10 @@ impl Skyline {
     /// A zero matrix of order `first.len()` whose column `j` is stored from row `first[j]`.
     ///
     /// Errors: [`Error::Internal`] if some `first[j] > j`; [`Error::TooLarge`] when the profile
-    /// exceeds [`MAX_ENTRIES`] or cannot be allocated.
+    /// exceeds [`MAX_ENTRIES`] or cannot be allocated, or factoring it would exceed [`MAX_WORK`].
     pub fn new(first: &[usize]) -> Result<Skyline> {
         let mut total: u64 = 0;
+        let mut work: u64 = 0;
         let mut diag = Vec::new();
         diag.try_reserve_exact(first.len()).map_err(|_| Error::TooLarge {
             requested: first.len() as u64,
@@ -52,6 +57,15 @@ impl Skyline {
                 });
             }
             diag.push(total as usize - 1);
+            let h = (j - f) as u64;
+            work = work.saturating_add(h * (h + 1) / 2);
+        }
+        if work > MAX_WORK {
+            return Err(Error::TooLarge {
+                requested: work,
+                limit: MAX_WORK,
+                what: "skyline factorisation work",
+            });
         }
         let mut values = Vec::new();
         values.try_reserve_exact(total as usize).map_err(|_| Error::TooLarge {
