@@ -45,8 +45,9 @@ pub fn to_quadratic(mesh: &Mesh) -> Result<Mesh> {
     to_quadratic_with_repairs(mesh).map(|(m, _)| m)
 }
 
-/// The 6-node mesh of a 3-node mesh, and the boundary edges (edge `j` is `boundary_edges[3j..3j + 3]`) whose
-/// curved mid-node had to be put back on the chord to keep its element's Jacobian positive.
+/// The 6-node mesh of a 3-node mesh, and the boundary edges (edge `j` is
+/// `boundary_edges[3j..3j + 3]`) whose curved mid-node had to be put back on the chord to keep
+/// its element's Jacobian positive.
 ///
 /// Errors: [`Error::InvalidMesh`] when the input is not a valid 3-node mesh or its
 /// `boundary_spans` do not match its boundary edges and curves; [`Error::TooLarge`] when the node
