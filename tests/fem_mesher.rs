@@ -72,8 +72,8 @@ fn generated_disk_converges_at_the_reference_rates() {
     let (s1, s2) = (slope(&hb, &e1), slope(&hb, &e2));
     assert!((1.6..2.5).contains(&s1), "P1 slope {s1}: {e1:?}");
     assert!(s2 > 3.5, "P2 slope {s2}: {e2:?}");
-    // REFERENCES: below 1e-6 at h = 0.1, about 5e-8 at h = 0.05, i.e. about 0.01 h⁴ (asserted: 0.02 h⁴), with h
-    // the boundary spacing.
+    // REFERENCES: below 1e-6 at h = 0.1, about 5e-8 at h = 0.05, i.e. about 0.01 h⁴ with h the
+    // boundary spacing; asserted with a margin: 0.02 h⁴.
     for (h, e) in hb.iter().zip(&e2) {
         assert!(*e < 0.02 * h.powi(4), "P2 error {e:e} at boundary spacing {h}");
     }
