@@ -17,6 +17,8 @@
 //!   │ node / element renumbering, profile metrics            renumber
 //!   ▼
 //! MSH · VTK · VTU · Triangle · JSON · SVG · pixels           io, render
+//!
+//! FE check: skyline LDLᵀ, P1 / P2 Poisson, torsion J           solver
 //! ```
 //!
 //! Conventions: y up; elements counter-clockwise; zero-based `u32` ids with [`NONE`] as the
