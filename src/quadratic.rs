@@ -83,9 +83,12 @@ pub fn to_quadratic_with_repairs(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     let mut node_markers = Vec::new();
     let mut elements = Vec::new();
     let too_large = |what| Error::TooLarge { requested: total, limit: total, what };
-    coords.try_reserve_exact(2 * total as usize).map_err(|_| too_large("coordinate memory"))?;
-    node_markers.try_reserve_exact(total as usize).map_err(|_| too_large("node marker memory"))?;
-    elements.try_reserve_exact(6 * ne).map_err(|_| too_large("element memory"))?;
+    let nodes = usize::try_from(total).map_err(|_| too_large("node count"))?;
+    let doubles = nodes.checked_mul(2).ok_or_else(|| too_large("coordinate memory"))?;
+    let ids = ne.checked_mul(6).ok_or_else(|| too_large("element memory"))?;
+    coords.try_reserve_exact(doubles).map_err(|_| too_large("coordinate memory"))?;
+    node_markers.try_reserve_exact(nodes).map_err(|_| too_large("node marker memory"))?;
+    elements.try_reserve_exact(ids).map_err(|_| too_large("element memory"))?;
     coords.extend_from_slice(&mesh.coords);
     node_markers.extend_from_slice(&mesh.node_markers);
     for v in mesh.elements.chunks_exact(3) {
