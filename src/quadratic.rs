@@ -17,9 +17,10 @@
 //!
 //! [`CurveSpan`]: crate::CurveSpan
 
+use crate::domain::Curve;
 use crate::error::{Error, Result};
 use crate::geometry::{midpoint, Point};
-use crate::mesh::{Mesh, Report, NONE};
+use crate::mesh::{CurveSpan, Mesh, Report, NONE};
 
 /// Smallest accepted ratio min / max of the Jacobian's Bézier coefficients in
 /// [`curved_element_ok`]: below it the element is too distorted for a usable P2 map.
@@ -116,17 +117,8 @@ pub fn to_quadratic_with_repairs(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
             let chord = midpoint(mesh.point(a), mesh.point(b));
             if nbr == NONE {
                 let j = find_edge(a, b)?;
-                let mut p = chord;
-                if let Some(s) = spans.get(j) {
-                    let c = &mesh.curves[s.curve as usize];
-                    if !c.is_line() {
-                        let q = c.point(0.5 * (s.t0 + s.t1));
-                        if q[0].is_finite() && q[1].is_finite() {
-                            p = q;
-                            curved[j] = true;
-                        }
-                    }
-                }
+                let (p, on_curve) = boundary_mid_node(&mesh.curves, spans.get(j), chord);
+                curved[j] = on_curve;
                 coords.extend_from_slice(&p);
                 node_markers.push(mesh.boundary_markers[j]);
                 elements[6 * e + 3 + i] = next;
@@ -230,6 +222,21 @@ pub fn to_quadratic_with_repairs(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     };
     out.validate()?;
     Ok((out, repaired))
+}
+
+/// Where the mid-node of a boundary edge goes: on its curve at the parameter midpoint of `span`,
+/// or at `chord` (the edge midpoint) when there is no span, the curve is a line or its point is
+/// not finite. The flag says whether the node is on a (non-straight) curve.
+pub(crate) fn boundary_mid_node(curves: &[Curve], span: Option<&CurveSpan>, chord: Point) -> (Point, bool) {
+    if let Some(s) = span {
+        if let Some(curve) = curves.get(s.curve as usize).filter(|c| !c.is_line()) {
+            let q = curve.point(0.5 * (s.t0 + s.t1));
+            if q[0].is_finite() && q[1].is_finite() {
+                return (q, true);
+            }
+        }
+    }
+    (chord, false)
 }
 
 /// The 3-node mesh of a 6-node mesh: mid-nodes dropped, corners renumbered compactly in their
