@@ -120,3 +120,55 @@ fn plate_with_a_hole_gets_mid_nodes_on_both_circles() {
     let exact = 16.0 - PI;
     assert!((area - exact).abs() < 1e-3 && (area - exact).abs() < 0.05 * (m3.linear_area() - exact).abs());
 }
+
+#[test]
+fn bezier_boundary_mid_nodes_sit_on_the_curve() {
+    let (a, b, c, d) = ([0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]);
+    let seg = |curve, marker| Segment { curve, marker, h_start: 0.25, h_end: 0.25 };
+    let bulge = Curve::Cubic { p: [b, [3.0, 0.5], [3.0, 1.5], c] };
+    let d_shape = Loop {
+        segments: vec![
+            seg(Curve::Line { a, b }, 1),
+            seg(bulge, 2),
+            seg(Curve::Line { a: c, b: d }, 3),
+            seg(Curve::Line { a: d, b: a }, 4),
+        ],
+    };
+    let dom = Domain { loops: vec![d_shape], ..Default::default() };
+    let m3 = mesh(&dom, &Options::default()).unwrap();
+    let m = p2_checked(&m3);
+    let mut on_bulge = 0;
+    for (j, e) in m.boundary_edges.chunks_exact(3).enumerate() {
+        let s = m.boundary_spans[j];
+        let k = m.point(e[2]);
+        if m.boundary_markers[j] == 2 {
+            on_bulge += 1;
+            assert!(matches!(m.curves[s.curve as usize], Curve::Cubic { .. }));
+            assert_eq!(k, m.curves[s.curve as usize].point(0.5 * (s.t0 + s.t1)));
+            let (p, q) = (m.point(e[0]), m.point(e[1]));
+            assert!(
+                (k[0] - 0.5 * (p[0] + q[0])).hypot(k[1] - 0.5 * (p[1] + q[1])) > 1e-4,
+                "curved, not the chord"
+            );
+        }
+    }
+    assert!(on_bulge >= 8, "{on_bulge}");
+    // P2 on the curved boundary converges much faster than P1: successive P2 values agree
+    // far better than successive P1 values.
+    let j = |h: f64, p2: bool| {
+        let seg = |curve, marker| Segment { curve, marker, h_start: h, h_end: h };
+        let l = Loop {
+            segments: vec![
+                seg(Curve::Line { a, b }, 1),
+                seg(bulge, 2),
+                seg(Curve::Line { a: c, b: d }, 3),
+                seg(Curve::Line { a: d, b: a }, 4),
+            ],
+        };
+        let m3 = mesh(&Domain { loops: vec![l], ..Default::default() }, &Options::default()).unwrap();
+        let m = if p2 { p2_checked(&m3) } else { m3 };
+        torsion(&renumber(&m, &sweep_order(&m))).unwrap().j
+    };
+    let (d1, d2) = ((j(0.2, false) - j(0.1, false)).abs(), (j(0.2, true) - j(0.1, true)).abs());
+    assert!(d2 < 0.05 * d1, "P1 change {d1:e}, P2 change {d2:e}");
+}
