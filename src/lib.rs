@@ -17,6 +17,8 @@
 //!   │ node / element renumbering, profile metrics            renumber
 //!   ▼
 //! MSH · VTK · VTU · Triangle · JSON · SVG · pixels           io, render
+//!
+//! FE check: skyline LDLᵀ, P1 / P2 Poisson, torsion J           solver
 //! ```
 //!
 //! Conventions: y up; elements counter-clockwise; zero-based `u32` ids with [`NONE`] as the
@@ -29,6 +31,8 @@ mod error;
 mod geometry;
 mod mesh;
 mod mesher;
+mod quadratic;
+pub mod solver;
 mod triangulation;
 
 pub use domain::{Curve, Domain, Loop, Segment, SizePoint};
@@ -36,3 +40,7 @@ pub use error::{Error, Result};
 pub use geometry::Point;
 pub use mesh::{CurveSpan, Mesh, Report, NONE};
 pub use mesher::{mesh, Options};
+pub use quadratic::{
+    curved_element_ok, jacobian_bezier_coeffs, linearize, to_quadratic, to_quadratic_with_repairs,
+    MIN_JACOBIAN_RATIO,
+};
