@@ -117,51 +117,65 @@ pub fn generate(
     size_field: Option<&SizeGrid>,
     options: &Options,
 ) -> Result<Mesh> {
-    options.check()?;
-    let total: usize = boundary.loops.iter().map(|l| l.len()).sum();
-    if total < 3 {
-        return Err(Error::InvalidDomain { message: "the boundary has fewer than three nodes".into() });
-    }
-    if total as u64 >= options.max_nodes as u64 {
-        return Err(Error::TooLarge {
-            requested: total as u64,
-            limit: options.max_nodes as u64,
-            what: "nodes",
-        });
-    }
-    // Translate to the bounding-box centre.
-    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    for n in boundary.loops.iter().flatten() {
-        for k in 0..2 {
-            lo[k] = lo[k].min(n.point[k]);
-            hi[k] = hi[k].max(n.point[k]);
-        }
-    }
-    let shift = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])];
-    let radius = (hi[0] - lo[0]).max(hi[1] - lo[1]);
-    if !(radius > 0.0 && radius.is_finite()) {
-        return Err(Error::InvalidDomain { message: "the boundary encloses no area".into() });
-    }
-    let mut g = Generator {
-        tri: build::enclosing(radius),
-        h: vec![f64::INFINITY; 3],
-        vcurve: vec![NONE; 3],
-        vt: vec![0.0; 3],
-        vmark: vec![0; 3],
-        shift,
-        curves: &boundary.curves,
-        markers: &boundary.markers,
-        size_field,
-        options,
-        report: Report { refinement_complete: true, ..Report::default() },
-        cav: Cavity::new(),
-    };
-    g.build(boundary, sizes)?;
-    g.check_budget_estimate()?;
-    g.density()?;
-    g.refine()?;
-    g.smooth();
+    let mut g = Generator::start(boundary, sizes, size_field, options)?;
     g.output()
+}
+
+impl<'a> Generator<'a> {
+    /// Runs the stages up to smoothing; [`Generator::output`] then gives the mesh.
+    pub(crate) fn start(
+        boundary: &'a Boundary,
+        sizes: &[SizePoint],
+        size_field: Option<&'a SizeGrid>,
+        options: &'a Options,
+    ) -> Result<Generator<'a>> {
+        options.check()?;
+        let total: usize = boundary.loops.iter().map(|l| l.len()).sum();
+        if total < 3 {
+            return Err(Error::InvalidDomain { message: "the boundary has fewer than three nodes".into() });
+        }
+        if total as u64 >= options.max_nodes as u64 {
+            return Err(Error::TooLarge {
+                requested: total as u64,
+                limit: options.max_nodes as u64,
+                what: "nodes",
+            });
+        }
+        // Translate to the bounding-box centre.
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for n in boundary.loops.iter().flatten() {
+            for k in 0..2 {
+                lo[k] = lo[k].min(n.point[k]);
+                hi[k] = hi[k].max(n.point[k]);
+            }
+        }
+        let shift = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])];
+        let radius = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+        if !(radius > 0.0 && radius.is_finite()) {
+            return Err(Error::InvalidDomain { message: "the boundary encloses no area".into() });
+        }
+        let mut g = Generator {
+            tri: build::enclosing(radius),
+            h: vec![f64::INFINITY; 3],
+            vcurve: vec![NONE; 3],
+            vt: vec![0.0; 3],
+            vmark: vec![0; 3],
+            shift,
+            curves: &boundary.curves,
+            markers: &boundary.markers,
+            size_field,
+            options,
+            report: Report { refinement_complete: true, ..Report::default() },
+            cav: Cavity::new(),
+            output_edges: Vec::new(),
+        };
+        g.build(boundary, sizes)?;
+        g.check_budget_estimate()?;
+        g.density()?;
+        g.refine()?;
+        g.smooth();
+        Ok(g)
+    }
 }
 
 /// The state shared by the stages.
@@ -182,6 +196,8 @@ pub(crate) struct Generator<'a> {
     pub options: &'a Options,
     pub report: Report,
     pub cav: Cavity,
+    /// Per boundary edge of the last output: its halfedge.
+    pub output_edges: Vec<u32>,
 }
 
 impl Generator<'_> {

@@ -7,7 +7,8 @@ use crate::mesh::{CurveSpan, Mesh, NONE};
 use crate::triangulation::next;
 
 impl Generator<'_> {
-    pub(super) fn output(&mut self) -> Result<Mesh> {
+    pub(crate) fn output(&mut self) -> Result<Mesh> {
+        let mut edge_halfedges = Vec::new();
         let tri = &self.tri;
         let nv = tri.pts.len();
         let mut node_id = vec![NONE; nv];
@@ -73,10 +74,12 @@ impl Generator<'_> {
                     let sub = tri.subsegs[s as usize];
                     let (t0, t1) = if sub.a == a { (sub.ta, sub.tb) } else { (sub.tb, sub.ta) };
                     boundary_spans.push(CurveSpan { curve: sub.curve, t0, t1 });
+                    edge_halfedges.push(e);
                     boundary_markers.push(self.markers.get(sub.curve as usize).copied().unwrap_or(0));
                 }
             }
         }
+        self.output_edges = edge_halfedges;
         Ok(Mesh {
             coords,
             order: 1,
@@ -89,6 +92,34 @@ impl Generator<'_> {
             curves: self.curves.to_vec(),
             report: self.report.clone(),
         })
+    }
+}
+
+impl Generator<'_> {
+    /// Splits the given boundary edges of the last [`Generator::output`] at their curve midpoints
+    /// (then restores the quality bounds around them). Returns how many were split.
+    pub(crate) fn split_output_edges(&mut self, edges: &[u32]) -> Result<u32> {
+        let halfedges: Vec<u32> = edges.iter().filter_map(|&i| self.output_edges.get(i as usize).copied()).collect();
+        let mut split = 0;
+        for e in halfedges {
+            // Output edges are only valid until the first split; re-find the edge by its ends.
+            let Some(&(a, b)) = self.output_edge_ends(e).as_ref() else { continue };
+            let Some(h) = self.tri.find_edge(a, b) else { continue };
+            if self.tri.seg[h as usize] != NONE && self.split_segment(h)? {
+                split += 1;
+            }
+        }
+        if split > 0 {
+            self.refine()?;
+        }
+        Ok(split)
+    }
+
+    fn output_edge_ends(&self, e: u32) -> Option<(u32, u32)> {
+        if !self.tri.alive(e / 3) {
+            return None;
+        }
+        Some((self.tri.tri[e as usize], self.tri.tri[next(e) as usize]))
     }
 }
 
