@@ -29,6 +29,7 @@ mod error;
 mod geometry;
 mod mesh;
 mod mesher;
+mod renumber;
 mod triangulation;
 
 pub use domain::{Curve, Domain, Loop, Segment, SizePoint};
@@ -36,3 +37,7 @@ pub use error::{Error, Result};
 pub use geometry::Point;
 pub use mesh::{CurveSpan, Mesh, Report, NONE};
 pub use mesher::{mesh, Options};
+pub use renumber::{
+    dof_metrics, element_front, element_order, metrics, node_order, renumber, Components, Front, Graph,
+    Method, Metrics, Renumbering,
+};

@@ -1,0 +1,148 @@
+//! The paper's element numbering for frontal solvers (§5.2) and the front it produces.
+//!
+//! Numbering: for `I = 1..NX` in the new node order, every element containing node `I` that has
+//! no number yet gets the next one (elements of one node in increasing old id), so the element
+//! order follows the node order and nodes leave the front early.
+//!
+//! Front: after assembling the element at position `k`, the front is the set of nodes that
+//! appear in elements at positions `≤ k` and also in some element at a position `> k` (the
+//! variables a frontal solver must keep). We report its maximum and its RMS over the `NEL`
+//! positions.
+
+/// The element order, new-to-old (`order[new] = old element`), following `node_new_to_old`.
+/// Never fails: ids of nodes the node order does not list (or out of its range) are numbered
+/// last, in old order, so the result is always a permutation of the elements. A trailing
+/// partial element is ignored; `nodes_per_element = 0` gives no elements.
+pub fn element_order(elements: &[u32], nodes_per_element: usize, node_new_to_old: &[u32]) -> Vec<u32> {
+    if nodes_per_element == 0 {
+        return Vec::new();
+    }
+    let ne = elements.len() / nodes_per_element;
+    let elements = &elements[..ne * nodes_per_element];
+    let n = node_new_to_old.len();
+    // Node → element incidence (nodes < n only), elements in increasing id.
+    let mut start = vec![0u32; n + 1];
+    for &v in elements {
+        if (v as usize) < n {
+            start[v as usize + 1] += 1;
+        }
+    }
+    for i in 0..n {
+        start[i + 1] += start[i];
+    }
+    let mut fill = start.clone();
+    let mut incidence = vec![0u32; start[n] as usize];
+    for (p, &v) in elements.iter().enumerate() {
+        if (v as usize) < n {
+            incidence[fill[v as usize] as usize] = (p / nodes_per_element) as u32;
+            fill[v as usize] += 1;
+        }
+    }
+    drop(fill);
+    let mut numbered = vec![false; ne];
+    let mut out = Vec::with_capacity(ne);
+    for &node in node_new_to_old {
+        let node = node as usize;
+        if node >= n {
+            continue;
+        }
+        for &e in &incidence[start[node] as usize..start[node + 1] as usize] {
+            if !numbered[e as usize] {
+                numbered[e as usize] = true;
+                out.push(e);
+            }
+        }
+    }
+    for (e, done) in numbered.iter().enumerate() {
+        if !done {
+            out.push(e as u32);
+        }
+    }
+    out
+}
+
+/// Size of the frontal-solver front.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Front {
+    /// Largest front over the element positions.
+    pub max: u64,
+    /// RMS of the front over the element positions.
+    pub rms: f64,
+}
+
+/// The front of assembling the elements in the order `element_new_to_old` (an invalid
+/// permutation: out-of-range entries are skipped, repeats count at their first position). Node
+/// ids `≥ n_nodes` are ignored.
+pub fn element_front(
+    elements: &[u32],
+    nodes_per_element: usize,
+    n_nodes: usize,
+    element_new_to_old: &[u32],
+) -> Front {
+    if nodes_per_element == 0 {
+        return Front::default();
+    }
+    let ne = elements.len() / nodes_per_element;
+    const UNSEEN: u32 = u32::MAX;
+    let mut first = vec![UNSEEN; n_nodes];
+    let mut last = vec![0u32; n_nodes];
+    let mut done = vec![false; ne];
+    let mut k = 0u32;
+    for &e in element_new_to_old {
+        let e = e as usize;
+        if e >= ne || done[e] {
+            continue;
+        }
+        done[e] = true;
+        for &v in &elements[e * nodes_per_element..(e + 1) * nodes_per_element] {
+            if let Some(f) = first.get_mut(v as usize) {
+                if *f == UNSEEN {
+                    *f = k;
+                }
+                last[v as usize] = k;
+            }
+        }
+        k += 1;
+    }
+    let positions = k as usize;
+    if positions == 0 {
+        return Front::default();
+    }
+    // A node is in the front after positions first..last-1.
+    let mut delta = vec![0i64; positions + 1];
+    for (f, l) in first.iter().zip(&last) {
+        if *f != UNSEEN && f < l {
+            delta[*f as usize] += 1;
+            delta[*l as usize] -= 1;
+        }
+    }
+    let (mut cur, mut max, mut sum_sq) = (0i64, 0i64, 0f64);
+    for d in &delta[..positions] {
+        cur += d;
+        max = max.max(cur);
+        sum_sq += (cur as f64) * (cur as f64);
+    }
+    Front { max: max as u64, rms: (sum_sq / positions as f64).sqrt() }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn strip_of_triangles() {
+        // Strip 0-1-2-3-4-5 with triangles (0,1,2) (1,3,2) (2,3,4) (3,5,4), given backwards.
+        let elements = [3, 5, 4, 2, 3, 4, 1, 3, 2, 0, 1, 2];
+        let order = element_order(&elements, 3, &[0, 1, 2, 3, 4, 5]);
+        assert_eq!(order, vec![3, 2, 1, 0]);
+        let f = element_front(&elements, 3, 6, &order);
+        // Fronts after each element: {1,2}, {2,3}, {3,4}, {} → max 2.
+        assert_eq!(f.max, 2);
+        assert!((f.rms - (12.0f64 / 4.0).sqrt()).abs() < 1e-12);
+        // Unlisted nodes: the order is still a permutation.
+        let mut o = element_order(&elements, 3, &[5]);
+        assert_eq!(o[0], 0);
+        o.sort();
+        assert_eq!(o, vec![0, 1, 2, 3]);
+    }
+}

@@ -1,0 +1,440 @@
+//! The node adjacency graph every renumbering method works on, in compressed sparse rows.
+//!
+//! Two nodes are adjacent when some element uses both (the paper's "neighbor", §5.1): the nodes of
+//! one element are all mutually adjacent, so for 6-node elements the mid-nodes are graph nodes
+//! with the same standing as the corners, exactly as they are rows of the stiffness matrix.
+//! Rows are sorted by id and hold no duplicates and no self-loops. The degree of a node is the
+//! size of its row (the paper's `dgr`).
+//!
+//! [`Levels`] is a reusable breadth-first level structure (the paper's neighbor levels `N_k`,
+//! GPS's rooted level structure): building one costs O(size of the component) and allocates
+//! nothing after the first build.
+
+use crate::error::{Error, Result};
+
+/// Symmetric adjacency of `n` nodes, no self-loops, rows sorted.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Graph {
+    /// Row `v` is `adjacency[offsets[v]..offsets[v + 1]]`.
+    offsets: Vec<u32>,
+    adjacency: Vec<u32>,
+}
+
+fn bad(message: String) -> Error {
+    Error::InvalidMesh { line: 0, message }
+}
+
+fn check_node_count(n_nodes: usize) -> Result<()> {
+    // Ids are u32 and u32::MAX is the NONE sentinel.
+    if n_nodes >= u32::MAX as usize {
+        return Err(Error::TooLarge { requested: n_nodes as u64, limit: u32::MAX as u64 - 1, what: "nodes" });
+    }
+    Ok(())
+}
+
+fn check_entries(entries: u64) -> Result<()> {
+    if entries > u32::MAX as u64 {
+        return Err(Error::TooLarge {
+            requested: entries,
+            limit: u32::MAX as u64,
+            what: "adjacency entries",
+        });
+    }
+    Ok(())
+}
+
+impl Graph {
+    /// The graph of a mesh: `elements` holds `nodes_per_element` node ids per element, every id
+    /// below `n_nodes`. Nodes that no element uses are isolated.
+    ///
+    /// Errors: a length that is not a multiple of `nodes_per_element`, an id out of range
+    /// ([`Error::InvalidMesh`]), or more nodes or adjacency entries than `u32` ids can address
+    /// ([`Error::TooLarge`]).
+    pub fn from_elements(elements: &[u32], nodes_per_element: usize, n_nodes: usize) -> Result<Graph> {
+        check_node_count(n_nodes)?;
+        if nodes_per_element == 0 {
+            if elements.is_empty() {
+                return Ok(Graph::isolated(n_nodes));
+            }
+            return Err(bad("zero nodes per element".into()));
+        }
+        if elements.len() % nodes_per_element != 0 {
+            return Err(bad(format!(
+                "{} element node ids are not a multiple of {nodes_per_element} per element",
+                elements.len()
+            )));
+        }
+        if let Some(pos) = elements.iter().position(|&v| v as usize >= n_nodes) {
+            return Err(bad(format!(
+                "element {} uses node {}, but there are only {n_nodes} nodes",
+                pos / nodes_per_element,
+                elements[pos]
+            )));
+        }
+        check_entries(elements.len() as u64)?;
+        // Node → element incidence by counting sort.
+        let mut inc_start = vec![0u32; n_nodes + 1];
+        for &v in elements {
+            inc_start[v as usize + 1] += 1;
+        }
+        for i in 0..n_nodes {
+            inc_start[i + 1] += inc_start[i];
+        }
+        let mut fill = inc_start.clone();
+        let mut incidence = vec![0u32; elements.len()];
+        for (pos, &v) in elements.iter().enumerate() {
+            let slot = &mut fill[v as usize];
+            incidence[*slot as usize] = (pos / nodes_per_element) as u32;
+            *slot += 1;
+        }
+        drop(fill);
+        // Rows: the other nodes of the incident elements, deduplicated with a marker array.
+        let mut mark = vec![u32::MAX; n_nodes];
+        let mut offsets = Vec::with_capacity(n_nodes + 1);
+        offsets.push(0u32);
+        let mut adjacency: Vec<u32> = Vec::with_capacity(elements.len() * 2);
+        for v in 0..n_nodes {
+            let row_start = adjacency.len();
+            for &e in &incidence[inc_start[v] as usize..inc_start[v + 1] as usize] {
+                let e = e as usize;
+                for &u in &elements[e * nodes_per_element..(e + 1) * nodes_per_element] {
+                    if u as usize != v && mark[u as usize] != v as u32 {
+                        mark[u as usize] = v as u32;
+                        adjacency.push(u);
+                    }
+                }
+            }
+            adjacency[row_start..].sort_unstable();
+            check_entries(adjacency.len() as u64)?;
+            offsets.push(adjacency.len() as u32);
+        }
+        Ok(Graph { offsets, adjacency })
+    }
+
+    /// The graph of an undirected edge list on `n_nodes` nodes; self-loops and repeated edges
+    /// are dropped. Errors as for [`Graph::from_elements`].
+    pub fn from_edges(n_nodes: usize, edges: &[[u32; 2]]) -> Result<Graph> {
+        check_node_count(n_nodes)?;
+        if let Some(pos) = edges.iter().position(|e| e[0] as usize >= n_nodes || e[1] as usize >= n_nodes) {
+            return Err(bad(format!(
+                "edge {pos} ({}, {}) leaves the {n_nodes} nodes",
+                edges[pos][0], edges[pos][1]
+            )));
+        }
+        check_entries(2 * edges.len() as u64)?;
+        let mut start = vec![0u32; n_nodes + 1];
+        for &[a, b] in edges {
+            if a != b {
+                start[a as usize + 1] += 1;
+                start[b as usize + 1] += 1;
+            }
+        }
+        for i in 0..n_nodes {
+            start[i + 1] += start[i];
+        }
+        let mut fill = start.clone();
+        let mut raw = vec![0u32; start[n_nodes] as usize];
+        for &[a, b] in edges {
+            if a != b {
+                raw[fill[a as usize] as usize] = b;
+                fill[a as usize] += 1;
+                raw[fill[b as usize] as usize] = a;
+                fill[b as usize] += 1;
+            }
+        }
+        drop(fill);
+        let mut offsets = Vec::with_capacity(n_nodes + 1);
+        offsets.push(0u32);
+        let mut adjacency = Vec::with_capacity(raw.len());
+        for v in 0..n_nodes {
+            let row_start = adjacency.len();
+            adjacency.extend_from_slice(&raw[start[v] as usize..start[v + 1] as usize]);
+            adjacency[row_start..].sort_unstable();
+            let mut w = row_start;
+            for r in row_start..adjacency.len() {
+                if w == row_start || adjacency[w - 1] != adjacency[r] {
+                    adjacency[w] = adjacency[r];
+                    w += 1;
+                }
+            }
+            adjacency.truncate(w);
+            offsets.push(adjacency.len() as u32);
+        }
+        Ok(Graph { offsets, adjacency })
+    }
+
+    fn isolated(n_nodes: usize) -> Graph {
+        Graph { offsets: vec![0; n_nodes + 1], adjacency: Vec::new() }
+    }
+
+    /// Number of nodes.
+    #[inline]
+    pub fn node_count(&self) -> usize {
+        self.offsets.len().saturating_sub(1)
+    }
+
+    /// Number of (undirected) edges.
+    #[inline]
+    pub fn edge_count(&self) -> usize {
+        self.adjacency.len() / 2
+    }
+
+    /// The neighbours of `v`, sorted by id (empty for an id out of range).
+    #[inline]
+    pub fn neighbors(&self, v: u32) -> &[u32] {
+        let v = v as usize;
+        match (self.offsets.get(v), self.offsets.get(v + 1)) {
+            (Some(&a), Some(&b)) => &self.adjacency[a as usize..b as usize],
+            _ => &[],
+        }
+    }
+
+    /// The degree of `v`: its number of neighbours (0 for an id out of range).
+    #[inline]
+    pub fn degree(&self, v: u32) -> u32 {
+        let v = v as usize;
+        match (self.offsets.get(v), self.offsets.get(v + 1)) {
+            (Some(&a), Some(&b)) => b - a,
+            _ => 0,
+        }
+    }
+
+    /// The connected components, each listed in breadth-first order from its smallest id, the
+    /// components in order of their smallest id.
+    pub fn components(&self) -> Components {
+        let n = self.node_count();
+        let mut seen = vec![false; n];
+        let mut nodes = Vec::with_capacity(n);
+        let mut starts = vec![0u32];
+        for root in 0..n {
+            if seen[root] {
+                continue;
+            }
+            seen[root] = true;
+            let mut head = nodes.len();
+            nodes.push(root as u32);
+            while head < nodes.len() {
+                let u = nodes[head];
+                head += 1;
+                for &w in self.neighbors(u) {
+                    if !seen[w as usize] {
+                        seen[w as usize] = true;
+                        nodes.push(w);
+                    }
+                }
+            }
+            starts.push(nodes.len() as u32);
+        }
+        Components { nodes, starts }
+    }
+}
+
+/// Connected components: component `c` is `nodes[starts[c]..starts[c + 1]]`.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Components {
+    pub nodes: Vec<u32>,
+    pub starts: Vec<u32>,
+}
+
+impl Components {
+    /// Number of components.
+    pub fn count(&self) -> usize {
+        self.starts.len().saturating_sub(1)
+    }
+
+    /// The nodes of component `c`.
+    pub fn get(&self, c: usize) -> &[u32] {
+        &self.nodes[self.starts[c] as usize..self.starts[c + 1] as usize]
+    }
+
+    /// The components in order.
+    pub fn iter(&self) -> impl Iterator<Item = &[u32]> + '_ {
+        (0..self.count()).map(move |c| self.get(c))
+    }
+}
+
+/// A rooted level structure: level 0 is the root, level `k + 1` holds the nodes first reached
+/// from level `k` (no node appears twice). Reusable: [`Levels::build`] overwrites it in time
+/// proportional to the root's component, using a stamp array instead of clearing.
+#[derive(Clone, Debug, Default)]
+pub struct Levels {
+    stamp: Vec<u32>,
+    current: u32,
+    level: Vec<u32>,
+    /// The reached nodes, level by level.
+    order: Vec<u32>,
+    /// Level `k` is `order[starts[k]..starts[k + 1]]`.
+    starts: Vec<u32>,
+    /// Sum of the degrees of the reached nodes (work done).
+    work: u64,
+}
+
+impl Levels {
+    /// A workspace for graphs of up to `n` nodes (it grows when needed).
+    pub fn new(n: usize) -> Levels {
+        Levels {
+            stamp: vec![0; n],
+            current: 0,
+            level: vec![0; n],
+            order: Vec::with_capacity(n),
+            starts: Vec::new(),
+            work: 0,
+        }
+    }
+
+    /// Builds the level structure of `root` in `graph`. Stops early and returns false as soon
+    /// as a finished level holds `width_limit` nodes or more (pass `u32::MAX` for no limit);
+    /// then only the levels built so far are valid. A root out of range gives an empty
+    /// structure.
+    pub fn build(&mut self, graph: &Graph, root: u32, width_limit: u32) -> bool {
+        let n = graph.node_count();
+        if self.stamp.len() < n {
+            self.stamp.resize(n, 0);
+            self.level.resize(n, 0);
+        }
+        self.current = self.current.wrapping_add(1);
+        if self.current == 0 {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.current = 1;
+        }
+        self.order.clear();
+        self.starts.clear();
+        self.work = 0;
+        if root as usize >= n {
+            self.starts.push(0);
+            return true;
+        }
+        let cur = self.current;
+        self.stamp[root as usize] = cur;
+        self.level[root as usize] = 0;
+        self.order.push(root);
+        self.starts.push(0);
+        let mut head = 0usize;
+        let mut k = 0u32;
+        loop {
+            let end = self.order.len();
+            self.starts.push(end as u32);
+            if end - head >= width_limit as usize && width_limit != u32::MAX {
+                return false;
+            }
+            if head == end {
+                // The last pushed start duplicates the previous one: drop the empty level.
+                self.starts.pop();
+                return true;
+            }
+            k += 1;
+            while head < end {
+                let u = self.order[head];
+                head += 1;
+                let row = graph.neighbors(u);
+                self.work += row.len() as u64 + 1;
+                for &w in row {
+                    let wi = w as usize;
+                    if self.stamp[wi] != cur {
+                        self.stamp[wi] = cur;
+                        self.level[wi] = k;
+                        self.order.push(w);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The depth `p`: index of the last level (0 for a lone root).
+    pub fn depth(&self) -> usize {
+        self.starts.len().saturating_sub(2)
+    }
+
+    /// The nodes of level `k`.
+    pub fn level(&self, k: usize) -> &[u32] {
+        match (self.starts.get(k), self.starts.get(k + 1)) {
+            (Some(&a), Some(&b)) => &self.order[a as usize..b as usize],
+            _ => &[],
+        }
+    }
+
+    /// The last level.
+    pub fn last(&self) -> &[u32] {
+        self.level(self.depth())
+    }
+
+    /// The largest level size.
+    pub fn width(&self) -> u32 {
+        self.starts.windows(2).map(|w| w[1] - w[0]).max().unwrap_or(0)
+    }
+
+    /// The level of `v`, or `None` when the last build did not reach it.
+    #[inline]
+    pub fn level_of(&self, v: u32) -> Option<u32> {
+        let vi = v as usize;
+        if vi < self.stamp.len() && self.stamp[vi] == self.current && self.current != 0 {
+            Some(self.level[vi])
+        } else {
+            None
+        }
+    }
+
+    /// Sum over the reached nodes of (degree + 1): the work of the last build.
+    pub fn work(&self) -> u64 {
+        self.work
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn triangle_elements_make_cliques() {
+        // Two triangles sharing edge 1-2, plus isolated node 4.
+        let g = Graph::from_elements(&[0, 1, 2, 2, 1, 3], 3, 5).unwrap();
+        assert_eq!(g.node_count(), 5);
+        assert_eq!(g.neighbors(0), &[1, 2]);
+        assert_eq!(g.neighbors(1), &[0, 2, 3]);
+        assert_eq!(g.neighbors(2), &[0, 1, 3]);
+        assert_eq!(g.neighbors(3), &[1, 2]);
+        assert_eq!(g.degree(4), 0);
+        assert_eq!(g.edge_count(), 5);
+        assert_eq!(g.components().count(), 2);
+    }
+
+    #[test]
+    fn six_node_element_is_a_six_clique() {
+        let g = Graph::from_elements(&[0, 1, 2, 3, 4, 5], 6, 6).unwrap();
+        for v in 0..6 {
+            assert_eq!(g.degree(v), 5);
+        }
+    }
+
+    #[test]
+    fn bad_input_is_an_error() {
+        assert!(Graph::from_elements(&[0, 1, 5], 3, 3).is_err());
+        assert!(Graph::from_elements(&[0, 1], 3, 3).is_err());
+        assert!(Graph::from_edges(2, &[[0, 2]]).is_err());
+        assert_eq!(Graph::from_elements(&[], 3, 0).unwrap().node_count(), 0);
+    }
+
+    #[test]
+    fn edges_dedup_and_drop_loops() {
+        let g = Graph::from_edges(3, &[[0, 1], [1, 0], [1, 1], [2, 1]]).unwrap();
+        assert_eq!(g.neighbors(1), &[0, 2]);
+        assert_eq!(g.edge_count(), 2);
+    }
+
+    #[test]
+    fn levels_of_a_path() {
+        let g = Graph::from_edges(5, &[[0, 1], [1, 2], [2, 3], [3, 4]]).unwrap();
+        let mut lv = Levels::new(5);
+        assert!(lv.build(&g, 2, u32::MAX));
+        assert_eq!(lv.depth(), 2);
+        assert_eq!(lv.width(), 2);
+        assert_eq!(lv.level(0), &[2]);
+        assert_eq!(lv.level(1), &[1, 3]);
+        assert_eq!(lv.last(), &[0, 4]);
+        assert_eq!(lv.level_of(4), Some(2));
+        assert!(lv.build(&g, 0, u32::MAX));
+        assert_eq!(lv.depth(), 4);
+        assert!(!lv.build(&g, 2, 2));
+        assert!(lv.build(&g, 4, 2));
+    }
+}

@@ -1,0 +1,159 @@
+//! Profile, bandwidth and wavefront of a symmetric matrix whose pattern is a graph, under a
+//! numbering (GPS 1976; Kumfert & Pothen 1997; the paper's §5.3).
+//!
+//! With rows `i = 0..n` in new order and `f_i` the first column with a nonzero in row `i`
+//! (`f_i ≤ i`, the diagonal counts):
+//! - half bandwidth `B = max (i − f_i)` (the paper's "maximum column height");
+//! - envelope `E = Σ (i − f_i)`, the diagonal excluded;
+//! - total profile `E + n` (the paper's "sum of each column height from the diagonal", Sloan's
+//!   profile), average profile `(E + n) / n`;
+//! - wavefront `wf_i = 1 + |{j > i : f_j ≤ i}|` (row `i` plus the later rows already begun), so
+//!   `Σ wf_i = n + E` and the average profile is the mean wavefront; RMS `sqrt(mean wf_i²)`.
+//!
+//! [`dof_metrics`] measures the matrix of `k` unknowns per node numbered node-major
+//! (`dof = k · node + j`), without building it.
+
+use super::graph::Graph;
+
+/// Profile measures of one numbering. All zero for an empty graph.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Metrics {
+    /// `max (i − f_i)`.
+    pub half_bandwidth: u64,
+    /// `Σ (i − f_i)`.
+    pub envelope: u64,
+    /// `envelope + n`.
+    pub total_profile: u64,
+    /// `total_profile / n` (the mean wavefront).
+    pub average_profile: f64,
+    pub max_wavefront: u64,
+    pub rms_wavefront: f64,
+}
+
+/// Old-to-new positions of the numbering `new_to_old`, completed to a permutation of
+/// `0..n`: entries out of range or repeated are skipped, nodes never listed follow in id order.
+pub fn positions(n: usize, new_to_old: &[u32]) -> Vec<u32> {
+    let mut pos = vec![u32::MAX; n];
+    let mut next = 0u32;
+    for &v in new_to_old {
+        if let Some(p) = pos.get_mut(v as usize) {
+            if *p == u32::MAX {
+                *p = next;
+                next += 1;
+            }
+        }
+    }
+    for p in pos.iter_mut() {
+        if *p == u32::MAX {
+            *p = next;
+            next += 1;
+        }
+    }
+    pos
+}
+
+/// Per row in new order: `i − f_i` and the front `c_i = wf_i − 1`.
+struct Rows {
+    /// `i − f_i` per new row.
+    reach: Vec<u32>,
+    /// `wf_i − 1` per new row.
+    front: Vec<u32>,
+}
+
+fn rows(graph: &Graph, new_to_old: &[u32]) -> Rows {
+    let n = graph.node_count();
+    let pos = positions(n, new_to_old);
+    let mut reach = vec![0u32; n];
+    // opened[f] = number of rows j > f whose first column is f.
+    let mut opened = vec![0u32; n];
+    for (v, &i) in pos.iter().enumerate() {
+        let f = graph.neighbors(v as u32).iter().map(|&u| pos[u as usize]).min().unwrap_or(i).min(i);
+        reach[i as usize] = i - f;
+        if f < i {
+            opened[f as usize] += 1;
+        }
+    }
+    let mut front = opened; // reused in place: front[i] overwrites opened[i] once read
+    let mut open = 0u32;
+    for i in 0..n {
+        open += front[i];
+        if reach[i] > 0 {
+            open -= 1; // row i is reached: it leaves the set of begun later rows
+        }
+        front[i] = open;
+    }
+    Rows { reach, front }
+}
+
+/// The profile measures of `graph` numbered by `new_to_old` (`order[new] = old`; an invalid
+/// permutation is completed as in [`positions`]).
+pub fn metrics(graph: &Graph, new_to_old: &[u32]) -> Metrics {
+    dof_metrics(graph, new_to_old, 1)
+}
+
+/// The profile measures of the matrix with `unknowns_per_node` unknowns per node, numbered
+/// node-major (`dof = k · node + j`), every unknown of a node coupled to every unknown of the
+/// node and of its neighbours. Row `k i + j` starts at column `k f_i`, so
+/// `B = k B₁ + k − 1`, `E = k² E₁ + n k (k − 1) / 2`, and the front of that row is
+/// `k c_i + (k − j)` where `c_i = wf_i − 1` of the node graph. Saturates at `u64::MAX`;
+/// `k = 0` gives all zeros.
+pub fn dof_metrics(graph: &Graph, new_to_old: &[u32], unknowns_per_node: u32) -> Metrics {
+    let n = graph.node_count();
+    let k = unknowns_per_node as u128;
+    if n == 0 || k == 0 {
+        return Metrics::default();
+    }
+    let r = rows(graph, new_to_old);
+    let b1 = r.reach.iter().copied().max().unwrap_or(0) as u128;
+    let e1: u128 = r.reach.iter().map(|&x| x as u128).sum();
+    let c_max = r.front.iter().copied().max().unwrap_or(0) as u128;
+    let nn = n as u128;
+    let sat = |x: u128| x.min(u64::MAX as u128) as u64;
+    let envelope = k * k * e1 + nn * k * (k - 1) / 2;
+    let total = envelope + nn * k;
+    let rows_total = nn * k;
+    // Σ_{m=1..k} (k c + m)² = k³c² + k²(k+1)c + k(k+1)(2k+1)/6, in f64 (it can pass u128).
+    let kf = k as f64;
+    let tail = kf * (kf + 1.0) * (2.0 * kf + 1.0) / 6.0;
+    let sum_sq: f64 = r
+        .front
+        .iter()
+        .map(|&c| {
+            let c = c as f64;
+            kf * kf * kf * c * c + kf * kf * (kf + 1.0) * c + tail
+        })
+        .sum();
+    Metrics {
+        half_bandwidth: sat(k * b1 + k - 1),
+        envelope: sat(envelope),
+        total_profile: sat(total),
+        average_profile: total as f64 / rows_total as f64,
+        max_wavefront: sat(k * (c_max + 1)),
+        rms_wavefront: (sum_sq / rows_total as f64).sqrt(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn positions_complete_a_bad_permutation() {
+        assert_eq!(positions(4, &[2, 2, 9, 0]), vec![1, 2, 0, 3]);
+        assert_eq!(positions(3, &[]), vec![0, 1, 2]);
+    }
+
+    #[test]
+    fn path_metrics() {
+        // Path 0-1-2 numbered 0,2,1: row 0 = node 0, row 1 = node 2 (f = 1), row 2 = node 1
+        // (f = 0). B = 2, E = 2.
+        let g = Graph::from_edges(3, &[[0, 1], [1, 2]]).unwrap();
+        let m = metrics(&g, &[0, 2, 1]);
+        assert_eq!(m.half_bandwidth, 2);
+        assert_eq!(m.envelope, 2);
+        assert_eq!(m.total_profile, 5);
+        // wf: rows 0 and 1 each have row 2 begun → 2, 2; row 2 → 1.
+        assert_eq!(m.max_wavefront, 2);
+        assert!((m.rms_wavefront - ((4.0 + 4.0 + 1.0) / 3.0f64).sqrt()).abs() < 1e-12);
+    }
+}

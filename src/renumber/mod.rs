@@ -1,0 +1,247 @@
+//! Node and element renumbering for small stiffness profiles (paper §5), with reverse
+//! Cuthill–McKee and Sloan on the same graph.
+//!
+//! ```text
+//! Mesh ──► Graph (nodes of an element mutually adjacent)        graph
+//!            │ pseudo-diameter ends                              diameter
+//!            ├─ Paper: §5.1, boundary start, level by level     paper
+//!            ├─ Rcm:   reverse Cuthill–McKee                     rcm
+//!            └─ Sloan: profile / wavefront priority              sloan
+//!          node order ──► element order (§5.2), front            elements
+//!          profile, bandwidth, wavefront (nodes or dofs)         metrics
+//! ```
+//!
+//! Conventions, stated once: a permutation is **new-to-old**, `order[new] = old`; every order
+//! is a permutation of `0..n` (also for disconnected graphs: components are numbered one after
+//! the other, in order of their smallest id; isolated nodes are components of one node); ties
+//! are broken by the smallest id, so results are deterministic. Every method runs in
+//! O(n + edges) or O(edges · log n) and allocates only O(n + edges) up front.
+
+mod diameter;
+mod elements;
+mod graph;
+mod metrics;
+mod paper;
+mod rcm;
+mod sloan;
+
+use std::fmt;
+use std::str::FromStr;
+
+use crate::error::{Error, Result};
+use crate::mesh::{Mesh, NONE};
+
+pub use elements::{element_front, element_order, Front};
+pub use graph::{Components, Graph};
+pub use metrics::{dof_metrics, metrics, Metrics};
+
+/// A node renumbering method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Method {
+    /// Keep the generator's order (metrics are still reported).
+    None,
+    /// The paper's §5.1 (see `renumber/paper.rs`).
+    Paper,
+    /// Reverse Cuthill–McKee from a pseudo-peripheral node.
+    Rcm,
+    /// Sloan's profile and wavefront reduction.
+    Sloan,
+    /// Whichever of Paper, Rcm and Sloan gives the smallest total profile (ties: Sloan, Rcm,
+    /// Paper).
+    Best,
+}
+
+impl Method {
+    /// The lower-case name (`"none"`, `"paper"`, `"rcm"`, `"sloan"`, `"best"`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Method::None => "none",
+            Method::Paper => "paper",
+            Method::Rcm => "rcm",
+            Method::Sloan => "sloan",
+            Method::Best => "best",
+        }
+    }
+}
+
+impl fmt::Display for Method {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl FromStr for Method {
+    type Err = Error;
+
+    fn from_str(s: &str) -> Result<Method> {
+        match s {
+            "none" => Ok(Method::None),
+            "paper" => Ok(Method::Paper),
+            "rcm" => Ok(Method::Rcm),
+            "sloan" => Ok(Method::Sloan),
+            "best" => Ok(Method::Best),
+            _ => Err(Error::BadOption {
+                name: "renumber".into(),
+                message: format!("\"{s}\" is not one of none, paper, rcm, sloan, best"),
+            }),
+        }
+    }
+}
+
+/// What [`renumber`] did: the method used and the node-graph metrics before and after, plus the
+/// frontal-solver front of the new element order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Renumbering {
+    /// The method that produced the order (never [`Method::Best`]).
+    pub method: Method,
+    pub before: Metrics,
+    pub after: Metrics,
+    /// Largest front over the new element order (see [`element_front`]).
+    pub max_front: u64,
+    /// RMS front over the new element order.
+    pub rms_front: f64,
+}
+
+/// The node order of `method`, new-to-old. `boundary[v]` marks the nodes the paper's method may
+/// start from (`None`: all nodes); the other methods ignore it. [`Method::None`] is the
+/// identity.
+pub fn node_order(graph: &Graph, method: Method, boundary: Option<&[bool]>) -> Vec<u32> {
+    choose(graph, method, boundary).1
+}
+
+/// The order and the method that made it (Best resolved).
+fn choose(graph: &Graph, method: Method, boundary: Option<&[bool]>) -> (Method, Vec<u32>) {
+    match method {
+        Method::None => (Method::None, (0..graph.node_count() as u32).collect()),
+        Method::Paper => (Method::Paper, paper::paper_order(graph, boundary)),
+        Method::Rcm => (Method::Rcm, rcm::rcm(graph)),
+        Method::Sloan => (Method::Sloan, sloan::sloan_order(graph)),
+        Method::Best => {
+            // Ties keep the earlier entry: Sloan, then Rcm, then Paper.
+            let mut best: Option<(u64, Method, Vec<u32>)> = None;
+            for m in [Method::Sloan, Method::Rcm, Method::Paper] {
+                let order = choose(graph, m, boundary).1;
+                let p = metrics(graph, &order).total_profile;
+                if best.as_ref().map_or(true, |b| p < b.0) {
+                    best = Some((p, m, order));
+                }
+            }
+            match best {
+                Some((_, m, order)) => (m, order),
+                None => (Method::Sloan, Vec::new()),
+            }
+        }
+    }
+}
+
+/// Whether `order` lists each of `0..n` exactly once.
+fn is_permutation(order: &[u32], n: usize) -> bool {
+    let mut seen = vec![false; n];
+    order.len() == n
+        && order.iter().all(|&v| match seen.get_mut(v as usize) {
+            Some(s) if !*s => {
+                *s = true;
+                true
+            }
+            _ => false,
+        })
+}
+
+fn invalid(message: String) -> Error {
+    Error::InvalidMesh { line: 0, message }
+}
+
+/// Renumbers the nodes of `mesh` with `method` and its elements by the paper's §5.2, returning
+/// the permuted mesh and what was measured. Permuted: `coords`, `elements` (each element keeps
+/// its node positions, so CCW and the 6-node mid-node order hold), `neighbors` (element ids
+/// remapped, sides unchanged), `node_markers`; `boundary_edges` get the new node ids (their
+/// order is unchanged); `boundary_markers`, `boundary_spans`, `curves` and `report` are copied.
+/// The paper's start node is taken among the nodes of `boundary_edges` (or, if there are none,
+/// the nodes with a nonzero marker). With [`Method::None`] nothing moves, but the metrics and the
+/// front of the current order are reported.
+///
+/// Errors: arrays whose lengths disagree or ids out of range ([`Error::InvalidMesh`]).
+pub fn renumber(mesh: &Mesh, method: Method) -> Result<(Mesh, Renumbering)> {
+    let k = mesh.nodes_per_element();
+    let n = mesh.node_count();
+    if mesh.coords.len() % 2 != 0 {
+        return Err(invalid("coords has an odd length".into()));
+    }
+    if mesh.elements.len() % k != 0 {
+        return Err(invalid(format!("elements length {} is not a multiple of {k}", mesh.elements.len())));
+    }
+    let ne = mesh.elements.len() / k;
+    if !mesh.neighbors.is_empty() && mesh.neighbors.len() != 3 * ne {
+        return Err(invalid(format!("neighbors has {} entries, expected {}", mesh.neighbors.len(), 3 * ne)));
+    }
+    if let Some(&bad) = mesh.neighbors.iter().find(|&&e| e != NONE && e as usize >= ne) {
+        return Err(invalid(format!("neighbour element {bad} out of range ({ne} elements)")));
+    }
+    if !mesh.node_markers.is_empty() && mesh.node_markers.len() != n {
+        return Err(invalid(format!("node_markers has {} entries for {n} nodes", mesh.node_markers.len())));
+    }
+    if let Some(&bad) = mesh.boundary_edges.iter().find(|&&v| v as usize >= n) {
+        return Err(invalid(format!("boundary edge node {bad} out of range ({n} nodes)")));
+    }
+    let graph = Graph::from_elements(&mesh.elements, k, n)?;
+
+    let mut boundary = vec![false; n];
+    for &v in &mesh.boundary_edges {
+        boundary[v as usize] = true;
+    }
+    if mesh.boundary_edges.is_empty() {
+        for (b, &m) in boundary.iter_mut().zip(&mesh.node_markers) {
+            *b = m != 0;
+        }
+    }
+    let any_boundary = boundary.iter().any(|&b| b);
+    let (used, node_new_to_old) = choose(&graph, method, any_boundary.then_some(&boundary[..]));
+    if !is_permutation(&node_new_to_old, n) {
+        return Err(Error::Internal { message: format!("{} order is not a permutation", used.as_str()) });
+    }
+    let identity: Vec<u32> = (0..n as u32).collect();
+    let before = metrics(&graph, &identity);
+    let after = metrics(&graph, &node_new_to_old);
+    let elem_new_to_old: Vec<u32> = if used == Method::None {
+        (0..ne as u32).collect()
+    } else {
+        element_order(&mesh.elements, k, &node_new_to_old)
+    };
+
+    let node_old_to_new = metrics::positions(n, &node_new_to_old);
+    let elem_old_to_new = metrics::positions(ne, &elem_new_to_old);
+    let map_node = |v: u32| node_old_to_new[v as usize];
+
+    let mut out = mesh.clone();
+    out.coords.clear();
+    for &old in &node_new_to_old {
+        let o = old as usize;
+        out.coords.extend_from_slice(&mesh.coords[2 * o..2 * o + 2]);
+    }
+    if !mesh.node_markers.is_empty() {
+        out.node_markers = node_new_to_old.iter().map(|&old| mesh.node_markers[old as usize]).collect();
+    }
+    out.elements.clear();
+    for &old in &elem_new_to_old {
+        let o = old as usize;
+        out.elements.extend(mesh.elements[k * o..k * o + k].iter().map(|&v| map_node(v)));
+    }
+    if !mesh.neighbors.is_empty() {
+        out.neighbors.clear();
+        for &old in &elem_new_to_old {
+            let o = old as usize;
+            out.neighbors.extend(mesh.neighbors[3 * o..3 * o + 3].iter().map(|&e| {
+                if e == NONE {
+                    NONE
+                } else {
+                    elem_old_to_new[e as usize]
+                }
+            }));
+        }
+    }
+    out.boundary_edges = mesh.boundary_edges.iter().map(|&v| map_node(v)).collect();
+
+    let front = element_front(&out.elements, k, n, &(0..ne as u32).collect::<Vec<_>>());
+    let report = Renumbering { method: used, before, after, max_front: front.max, rms_front: front.rms };
+    Ok((out, report))
+}

@@ -1,0 +1,122 @@
+//! Reverse Cuthill–McKee (Cuthill & McKee 1969; George 1971; George & Liu 1981).
+//!
+//! Per component: find a pseudo-diameter ([`super::diameter`]), number breadth-first from its
+//! end node (the last candidate, as George & Liu's FNROOT returns it), taking the unnumbered neighbours of each node in increasing degree (ties: smallest
+//! id), then reverse the component's numbers. Reversal never increases the envelope (Liu &
+//! Sherman 1976) and on 2D meshes usually lowers it by a few per cent. Components follow each
+//! other in order of their smallest id. O(n + edges + Σ d log d).
+
+use super::diameter::pseudo_diameter;
+use super::graph::{Graph, Levels};
+
+/// Appends to `out` the nodes of `start`'s component in Cuthill–McKee order (forward).
+/// `placed` marks numbered nodes (updated); `buf` is scratch.
+pub fn cuthill_mckee_from(
+    graph: &Graph,
+    start: u32,
+    placed: &mut [bool],
+    out: &mut Vec<u32>,
+    buf: &mut Vec<u32>,
+) {
+    let Some(p) = placed.get_mut(start as usize) else { return };
+    if *p {
+        return;
+    }
+    *p = true;
+    let mut head = out.len();
+    out.push(start);
+    while head < out.len() {
+        let u = out[head];
+        head += 1;
+        buf.clear();
+        for &w in graph.neighbors(u) {
+            if !placed[w as usize] {
+                placed[w as usize] = true;
+                buf.push(w);
+            }
+        }
+        buf.sort_unstable_by_key(|&w| (graph.degree(w), w));
+        out.extend_from_slice(buf);
+    }
+}
+
+/// The Cuthill–McKee order of every component (forward when `reverse` is false), as
+/// new-to-old: `order[new] = old`.
+pub fn cuthill_mckee(graph: &Graph, reverse: bool) -> Vec<u32> {
+    let n = graph.node_count();
+    let comps = graph.components();
+    let mut root = Levels::new(n);
+    let mut spare = Levels::new(n);
+    let mut cand = Vec::new();
+    let mut placed = vec![false; n];
+    let mut out = Vec::with_capacity(n);
+    let mut buf = Vec::new();
+    for nodes in comps.iter() {
+        let Some((_start, end)) = pseudo_diameter(graph, nodes, &mut root, &mut spare, &mut cand) else {
+            continue;
+        };
+        let first = out.len();
+        cuthill_mckee_from(graph, end, &mut placed, &mut out, &mut buf);
+        if reverse {
+            out[first..].reverse();
+        }
+    }
+    out
+}
+
+/// The reverse Cuthill–McKee order, new-to-old.
+pub fn rcm(graph: &Graph) -> Vec<u32> {
+    cuthill_mckee(graph, true)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::renumber::metrics::metrics;
+
+    /// A mesh-like graph: an `nx × ny` grid of cells, each split along a random diagonal, about
+    /// one cell in `hole` removed (holes, sometimes several components), nodes relabelled.
+    fn mesh_like(seed: u64, nx: u32, ny: u32, hole: u64) -> Graph {
+        let mut state = seed;
+        let mut next = move || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            state >> 33
+        };
+        let n = (nx + 1) * (ny + 1);
+        let mut label: Vec<u32> = (0..n).collect();
+        for i in (1..n as usize).rev() {
+            label.swap(i, (next() % (i as u64 + 1)) as usize);
+        }
+        let id = |i: u32, j: u32| label[(j * (nx + 1) + i) as usize];
+        let mut elements = Vec::new();
+        for j in 0..ny {
+            for i in 0..nx {
+                if next() % hole == 0 {
+                    continue;
+                }
+                let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+                if next() % 2 == 0 {
+                    elements.extend([a, b, c, a, c, d]);
+                } else {
+                    elements.extend([a, b, d, b, c, d]);
+                }
+            }
+        }
+        Graph::from_elements(&elements, 3, n as usize).unwrap()
+    }
+
+    #[test]
+    fn reversing_never_increases_the_envelope() {
+        let mut strictly = 0;
+        for seed in 0..40u64 {
+            let g = mesh_like(seed, 4 + (seed % 13) as u32, 3 + (seed % 7) as u32, 3 + seed % 9);
+            let forward = metrics(&g, &cuthill_mckee(&g, false));
+            let reverse = metrics(&g, &cuthill_mckee(&g, true));
+            assert!(reverse.envelope <= forward.envelope, "seed {seed}: {reverse:?} > {forward:?}");
+            assert_eq!(reverse.half_bandwidth, forward.half_bandwidth, "seed {seed}");
+            strictly += (reverse.envelope < forward.envelope) as u32;
+        }
+        // The saving is real on most of them, not a tie by construction.
+        assert!(strictly >= 20, "only {strictly} of 40 improved");
+    }
+}
