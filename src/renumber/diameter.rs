@@ -15,25 +15,27 @@ pub const CANDIDATES: usize = 5;
 /// Restarts allowed (each strictly deepens the root's level structure; on meshes 1–3 happen).
 pub const MAX_RESTARTS: usize = 32;
 
-/// The node of smallest degree in `nodes` (ties: smallest id); `None` when empty.
-pub fn min_degree_node(graph: &Graph, nodes: &[u32]) -> Option<u32> {
-    nodes.iter().copied().min_by_key(|&v| (graph.degree(v), v))
+/// The node of smallest degree in `nodes` (ties: smallest `key`); `None` when empty.
+pub fn min_degree_node(graph: &Graph, key: &[u32], nodes: &[u32]) -> Option<u32> {
+    nodes.iter().copied().min_by_key(|&v| (graph.degree(v), key[v as usize]))
 }
 
 /// The ends `(start, end)` of a pseudo-diameter of the component of `nodes` (which must be one
-/// whole component, e.g. from [`Graph::components`]). On return `root` holds the level structure
+/// whole component, e.g. from [`Graph::components`]); ties go to the smallest `key` (the
+/// original id, see `super::local`). On return `root` holds the level structure
 /// of `start`. `spare` is scratch. `start == end` for a single node; `None` for no nodes.
 pub fn pseudo_diameter(
     graph: &Graph,
+    key: &[u32],
     nodes: &[u32],
     root: &mut Levels,
     spare: &mut Levels,
     candidates: &mut Vec<u32>,
 ) -> Option<(u32, u32)> {
-    let mut start = min_degree_node(graph, nodes)?;
+    let mut start = min_degree_node(graph, key, nodes)?;
     root.build(graph, start, u32::MAX);
     for _ in 0..=MAX_RESTARTS {
-        shrink(graph, root.last(), candidates);
+        shrink(graph, key, root.last(), candidates);
         let mut best: Option<(u32, u32)> = None; // (width, node)
         let mut deeper = false;
         for &c in candidates.iter() {
@@ -59,16 +61,16 @@ pub fn pseudo_diameter(
         }
     }
     // Restart cap reached: the deepest root found, and its smallest-degree last node.
-    let end = min_degree_node(graph, root.last()).unwrap_or(start);
+    let end = min_degree_node(graph, key, root.last()).unwrap_or(start);
     Some((start, end))
 }
 
 /// The last-level nodes of smallest degree, one per distinct degree, at most [`CANDIDATES`],
-/// in increasing degree (ties: smallest id).
-fn shrink(graph: &Graph, last: &[u32], out: &mut Vec<u32>) {
+/// in increasing degree (ties: smallest key).
+fn shrink(graph: &Graph, key: &[u32], last: &[u32], out: &mut Vec<u32>) {
     out.clear();
     out.extend_from_slice(last);
-    out.sort_unstable_by_key(|&v| (graph.degree(v), v));
+    out.sort_unstable_by_key(|&v| (graph.degree(v), key[v as usize]));
     out.dedup_by_key(|v| graph.degree(*v));
     out.truncate(CANDIDATES);
 }
@@ -85,7 +87,7 @@ mod tests {
         let mut b = Levels::new(10);
         let mut c = Vec::new();
         let nodes: Vec<u32> = (0..10).collect();
-        let (s, e) = pseudo_diameter(&g, &nodes, &mut a, &mut b, &mut c).unwrap();
+        let (s, e) = pseudo_diameter(&g, &nodes, &nodes, &mut a, &mut b, &mut c).unwrap();
         assert_eq!(a.depth(), 9);
         assert!((s == 0 && e == 9) || (s == 9 && e == 0));
     }
@@ -111,7 +113,7 @@ mod tests {
         let mut b = Levels::new(0);
         let mut c = Vec::new();
         let nodes: Vec<u32> = (0..nx * ny).collect();
-        let (s, e) = pseudo_diameter(&g, &nodes, &mut a, &mut b, &mut c).unwrap();
+        let (s, e) = pseudo_diameter(&g, &nodes, &nodes, &mut a, &mut b, &mut c).unwrap();
         assert_eq!(a.depth(), 7);
         assert_eq!(a.level(0), &[s]);
         assert_eq!(a.level_of(e), Some(7));

@@ -199,6 +199,43 @@ impl Graph {
         }
     }
 
+    /// The same graph with node `new_to_old[v]` renamed `v` (`new_to_old` must be a
+    /// permutation of the nodes, `old_to_new` its inverse); rows stay sorted. Old rows are read
+    /// in order and written to their new place, so only the id lookups jump around.
+    pub(crate) fn relabel(&self, new_to_old: &[u32], old_to_new: &[u32]) -> Graph {
+        let n = self.node_count();
+        let mut offsets = Vec::with_capacity(n + 1);
+        offsets.push(0u32);
+        let mut end = 0u32;
+        for &old in new_to_old {
+            end += self.degree(old);
+            offsets.push(end);
+        }
+        let mut adjacency = vec![0u32; self.adjacency.len()];
+        for old in 0..n {
+            let new = old_to_new[old] as usize;
+            let dst = &mut adjacency[offsets[new] as usize..offsets[new + 1] as usize];
+            for (d, &u) in dst.iter_mut().zip(self.neighbors(old as u32)) {
+                *d = old_to_new[u as usize];
+            }
+        }
+        for v in 0..n {
+            adjacency[offsets[v] as usize..offsets[v + 1] as usize].sort_unstable();
+        }
+        Graph { offsets, adjacency }
+    }
+
+    /// Mean `|u − v|` over the adjacency entries: how far apart in memory neighbours sit.
+    pub(crate) fn mean_span(&self) -> f64 {
+        let mut sum = 0u64;
+        for v in 0..self.node_count() {
+            for &u in self.neighbors(v as u32) {
+                sum += (u as i64 - v as i64).unsigned_abs();
+            }
+        }
+        sum as f64 / self.adjacency.len().max(1) as f64
+    }
+
     /// The connected components, each listed in breadth-first order from its smallest id, the
     /// components in order of their smallest id.
     pub fn components(&self) -> Components {

@@ -20,6 +20,7 @@
 mod diameter;
 mod elements;
 mod graph;
+mod local;
 mod metrics;
 mod paper;
 mod rcm;
@@ -111,17 +112,27 @@ pub fn node_order(graph: &Graph, method: Method, boundary: Option<&[bool]>) -> V
 
 /// The order and the method that made it (Best resolved).
 fn choose(graph: &Graph, method: Method, boundary: Option<&[bool]>) -> (Method, Vec<u32>) {
-    match method {
-        Method::None => (Method::None, (0..graph.node_count() as u32).collect()),
-        Method::Paper => (Method::Paper, paper::paper_order(graph, boundary)),
-        Method::Rcm => (Method::Rcm, rcm::rcm(graph)),
-        Method::Sloan => (Method::Sloan, sloan::sloan_order(graph)),
-        Method::Best => {
-            // Ties keep the earlier entry: Sloan, then Rcm, then Paper.
+    if method == Method::None {
+        return (Method::None, (0..graph.node_count() as u32).collect());
+    }
+    let local = local::Local::new(graph);
+    let flags = boundary.map(|b| local.flags(b));
+    let run = |m: Method| -> Vec<u32> {
+        let (g, key) = (&*local.graph, &local.key[..]);
+        match m {
+            Method::Paper => paper::paper_order(g, key, flags.as_deref()),
+            Method::Rcm => rcm::rcm(g, key),
+            _ => sloan::sloan_order(g, key),
+        }
+    };
+    let (used, order) = match method {
+        Method::Paper | Method::Rcm | Method::Sloan => (method, run(method)),
+        _ => {
+            // Best: ties keep the earlier entry: Sloan, then Rcm, then Paper.
             let mut best: Option<(u64, Method, Vec<u32>)> = None;
             for m in [Method::Sloan, Method::Rcm, Method::Paper] {
-                let order = choose(graph, m, boundary).1;
-                let p = metrics(graph, &order).total_profile;
+                let order = run(m);
+                let p = metrics(&local.graph, &order).total_profile;
                 if best.as_ref().map_or(true, |b| p < b.0) {
                     best = Some((p, m, order));
                 }
@@ -131,7 +142,8 @@ fn choose(graph: &Graph, method: Method, boundary: Option<&[bool]>) -> (Method, 
                 None => (Method::Sloan, Vec::new()),
             }
         }
-    }
+    };
+    (used, local.to_original(order))
 }
 
 /// Whether `order` lists each of `0..n` exactly once.
@@ -244,4 +256,45 @@ pub fn renumber(mesh: &Mesh, method: Method) -> Result<(Mesh, Renumbering)> {
     let front = element_front(&out.elements, k, n, &(0..ne as u32).collect::<Vec<_>>());
     let report = Renumbering { method: used, before, after, max_front: front.max, rms_front: front.rms };
     Ok((out, report))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A `side × side` triangle grid with shuffled labels (far-apart neighbours).
+    fn shuffled_grid(side: u32) -> Graph {
+        let n = (side * side) as usize;
+        let mut label: Vec<u32> = (0..n as u32).collect();
+        let mut state = 17u64;
+        for i in (1..n).rev() {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            label.swap(i, ((state >> 33) % (i as u64 + 1)) as usize);
+        }
+        let id = |i: u32, j: u32| label[(j * side + i) as usize];
+        let mut elements = Vec::new();
+        for j in 0..side - 1 {
+            for i in 0..side - 1 {
+                let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+                if (i * 7 + j * 3) % 5 == 0 {
+                    elements.extend([a, b, d, b, c, d]);
+                } else {
+                    elements.extend([a, b, c, a, c, d]);
+                }
+            }
+        }
+        Graph::from_elements(&elements, 3, n).unwrap()
+    }
+
+    #[test]
+    fn relabelled_runs_give_the_same_orders() {
+        let g = shuffled_grid(190);
+        let n = g.node_count();
+        assert!(n >= local::MIN_NODES && g.mean_span() > local::MAX_SPAN);
+        let key: Vec<u32> = (0..n as u32).collect();
+        let flags: Vec<bool> = (0..n).map(|v| v % 7 == 0).collect();
+        assert_eq!(node_order(&g, Method::Rcm, None), rcm::rcm(&g, &key));
+        assert_eq!(node_order(&g, Method::Sloan, None), sloan::sloan_order(&g, &key));
+        assert_eq!(node_order(&g, Method::Paper, Some(&flags)), paper::paper_order(&g, &key, Some(&flags)));
+    }
 }

@@ -39,7 +39,8 @@ pub const WORK_FACTOR: u64 = 16;
 
 /// The paper's node order, new-to-old (`order[new] = old`). `boundary[v]` says whether node `v`
 /// may be the initial `s` (nodes past the end of the slice may not); `None` allows every node.
-pub fn paper_order(graph: &Graph, boundary: Option<&[bool]>) -> Vec<u32> {
+/// Ties go to the smallest `key`.
+pub fn paper_order(graph: &Graph, key: &[u32], boundary: Option<&[bool]>) -> Vec<u32> {
     let n = graph.node_count();
     let comps = graph.components();
     let mut ls = Levels::new(n);
@@ -55,14 +56,14 @@ pub fn paper_order(graph: &Graph, boundary: Option<&[bool]>) -> Vec<u32> {
             on_boundary.extend(nodes.iter().copied().filter(|&v| flags.get(v as usize) == Some(&true)));
         }
         let pool = if on_boundary.is_empty() { nodes } else { &on_boundary[..] };
-        let Some(s0) = min_degree_node(graph, pool) else { continue };
-        let (s, t) = find_ends(graph, s0, nodes.len(), &mut ls, &mut lt, &mut check);
+        let Some(s0) = min_degree_node(graph, key, pool) else { continue };
+        let (s, t) = find_ends(graph, key, s0, nodes.len(), &mut ls, &mut lt, &mut check);
         // (2) i): the end of larger degree starts (exchange when dgr(s) < dgr(t)).
         let start = if graph.degree(s) < graph.degree(t) { t } else { s };
         if start != s || ls.level_of(start) != Some(0) {
             ls.build(graph, start, u32::MAX);
         }
-        number_levels(graph, &ls, &mut numbered, &mut out, &mut b);
+        number_levels(graph, key, &ls, &mut numbered, &mut out, &mut b);
     }
     out
 }
@@ -70,6 +71,7 @@ pub fn paper_order(graph: &Graph, boundary: Option<&[bool]>) -> Vec<u32> {
 /// Part (1): returns `(s, t)`; on return `ls` holds the levels of `s`.
 fn find_ends(
     graph: &Graph,
+    key: &[u32],
     s0: u32,
     comp_size: usize,
     ls: &mut Levels,
@@ -86,7 +88,7 @@ fn find_ends(
         // and v) removes it.
         check.clear();
         check.extend_from_slice(ls.last());
-        check.sort_unstable_by_key(|&v| (graph.degree(v), v));
+        check.sort_unstable_by_key(|&v| (graph.degree(v), key[v as usize]));
         for &t in check.iter() {
             if spent >= budget {
                 break 'iii;
@@ -102,13 +104,14 @@ fn find_ends(
         }
         break;
     }
-    let t = min_degree_node(graph, ls.last()).unwrap_or(s);
+    let t = min_degree_node(graph, key, ls.last()).unwrap_or(s);
     (s, t)
 }
 
 /// Part (2) ii)–iii): numbers the component of `levels` level by level.
 fn number_levels(
     graph: &Graph,
+    key: &[u32],
     levels: &Levels,
     numbered: &mut [bool],
     out: &mut Vec<u32>,
@@ -140,7 +143,7 @@ fn number_levels(
                     .filter(|&w| !numbered[w as usize] && levels.level_of(w) == Some(next)),
             );
             // iii-3) in increasing degree.
-            b.sort_unstable_by_key(|&w| (graph.degree(w), w));
+            b.sort_unstable_by_key(|&w| (graph.degree(w), key[w as usize]));
             for &w in b.iter() {
                 numbered[w as usize] = true;
                 out.push(w);
@@ -152,7 +155,7 @@ fn number_levels(
         if out.len() - level_end < expected {
             b.clear();
             b.extend(levels.level(k + 1).iter().copied().filter(|&w| !numbered[w as usize]));
-            b.sort_unstable_by_key(|&w| (graph.degree(w), w));
+            b.sort_unstable_by_key(|&w| (graph.degree(w), key[w as usize]));
             for &w in b.iter() {
                 numbered[w as usize] = true;
                 out.push(w);

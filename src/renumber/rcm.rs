@@ -13,6 +13,7 @@ use super::graph::{Graph, Levels};
 /// `placed` marks numbered nodes (updated); `buf` is scratch.
 pub fn cuthill_mckee_from(
     graph: &Graph,
+    key: &[u32],
     start: u32,
     placed: &mut [bool],
     out: &mut Vec<u32>,
@@ -35,14 +36,14 @@ pub fn cuthill_mckee_from(
                 buf.push(w);
             }
         }
-        buf.sort_unstable_by_key(|&w| (graph.degree(w), w));
+        buf.sort_unstable_by_key(|&w| (graph.degree(w), key[w as usize]));
         out.extend_from_slice(buf);
     }
 }
 
 /// The Cuthill–McKee order of every component (forward when `reverse` is false), as
-/// new-to-old: `order[new] = old`.
-pub fn cuthill_mckee(graph: &Graph, reverse: bool) -> Vec<u32> {
+/// new-to-old: `order[new] = old`. Ties go to the smallest `key`.
+pub fn cuthill_mckee(graph: &Graph, key: &[u32], reverse: bool) -> Vec<u32> {
     let n = graph.node_count();
     let comps = graph.components();
     let mut root = Levels::new(n);
@@ -52,11 +53,11 @@ pub fn cuthill_mckee(graph: &Graph, reverse: bool) -> Vec<u32> {
     let mut out = Vec::with_capacity(n);
     let mut buf = Vec::new();
     for nodes in comps.iter() {
-        let Some((_start, end)) = pseudo_diameter(graph, nodes, &mut root, &mut spare, &mut cand) else {
+        let Some((_start, end)) = pseudo_diameter(graph, key, nodes, &mut root, &mut spare, &mut cand) else {
             continue;
         };
         let first = out.len();
-        cuthill_mckee_from(graph, end, &mut placed, &mut out, &mut buf);
+        cuthill_mckee_from(graph, key, end, &mut placed, &mut out, &mut buf);
         if reverse {
             out[first..].reverse();
         }
@@ -65,8 +66,8 @@ pub fn cuthill_mckee(graph: &Graph, reverse: bool) -> Vec<u32> {
 }
 
 /// The reverse Cuthill–McKee order, new-to-old.
-pub fn rcm(graph: &Graph) -> Vec<u32> {
-    cuthill_mckee(graph, true)
+pub fn rcm(graph: &Graph, key: &[u32]) -> Vec<u32> {
+    cuthill_mckee(graph, key, true)
 }
 
 #[cfg(test)]
@@ -110,8 +111,9 @@ mod tests {
         let mut strictly = 0;
         for seed in 0..40u64 {
             let g = mesh_like(seed, 4 + (seed % 13) as u32, 3 + (seed % 7) as u32, 3 + seed % 9);
-            let forward = metrics(&g, &cuthill_mckee(&g, false));
-            let reverse = metrics(&g, &cuthill_mckee(&g, true));
+            let id: Vec<u32> = (0..g.node_count() as u32).collect();
+            let forward = metrics(&g, &cuthill_mckee(&g, &id, false));
+            let reverse = metrics(&g, &cuthill_mckee(&g, &id, true));
             assert!(reverse.envelope <= forward.envelope, "seed {seed}: {reverse:?} > {forward:?}");
             assert_eq!(reverse.half_bandwidth, forward.half_bandwidth, "seed {seed}");
             strictly += (reverse.envelope < forward.envelope) as u32;

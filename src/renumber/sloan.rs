@@ -27,137 +27,160 @@ const ACTIVE: u8 = 2;
 const POSTACTIVE: u8 = 3;
 const OUT: u32 = u32::MAX;
 
-/// Sloan's order, new-to-old (`order[new] = old`).
-pub fn sloan_order(graph: &Graph) -> Vec<u32> {
+/// Sloan's order, new-to-old (`order[new] = old`). Ties go to the smallest `key`.
+pub fn sloan_order(graph: &Graph, key: &[u32]) -> Vec<u32> {
     let n = graph.node_count();
     let comps = graph.components();
     let mut root = Levels::new(n);
     let mut spare = Levels::new(n);
     let mut cand = Vec::new();
-    let mut status = vec![INACTIVE; n];
-    let mut heap = Heap { items: Vec::new(), pos: vec![OUT; n], prio: vec![0; n] };
+    let mut heap =
+        Heap { items: Vec::new(), node: vec![NodeState { prio: 0, pos: OUT, status: INACTIVE }; n] };
     let mut out = Vec::with_capacity(n);
     for nodes in comps.iter() {
-        let Some((s, e)) = pseudo_diameter(graph, nodes, &mut root, &mut spare, &mut cand) else {
+        let Some((s, e)) = pseudo_diameter(graph, key, nodes, &mut root, &mut spare, &mut cand) else {
             continue;
         };
-        // Distances to e.
+        // Distances to e, and the initial priorities.
         root.build(graph, e, u32::MAX);
         for &v in nodes {
             let dist = root.level_of(v).unwrap_or(0) as i64;
-            heap.prio[v as usize] = W2 * dist - W1 * (graph.degree(v) as i64 + 1);
+            heap.node[v as usize].prio = W2 * dist - W1 * (graph.degree(v) as i64 + 1);
         }
-        number_component(graph, s, &mut status, &mut heap, &mut out);
+        number_component(graph, key, s, &mut heap, &mut out);
     }
     out
 }
 
-fn number_component(graph: &Graph, s: u32, status: &mut [u8], heap: &mut Heap, out: &mut Vec<u32>) {
-    status[s as usize] = PREACTIVE;
-    heap.push(s);
+fn number_component(graph: &Graph, key: &[u32], s: u32, heap: &mut Heap, out: &mut Vec<u32>) {
+    heap.node[s as usize].status = PREACTIVE;
+    heap.push(s, key[s as usize]);
     while let Some(i) = heap.pop() {
         let iu = i as usize;
-        if status[iu] == PREACTIVE {
+        if heap.node[iu].status == PREACTIVE {
             // Step 7: i leaves the increment of each neighbour; inactive neighbours become
             // preactive.
             for &j in graph.neighbors(i) {
-                let ju = j as usize;
                 heap.raise(j, W1);
-                if status[ju] == INACTIVE {
-                    status[ju] = PREACTIVE;
-                    heap.push(j);
+                let st = &mut heap.node[j as usize].status;
+                if *st == INACTIVE {
+                    *st = PREACTIVE;
+                    heap.push(j, key[j as usize]);
                 }
             }
         }
         // Step 8.
-        status[iu] = POSTACTIVE;
+        heap.node[iu].status = POSTACTIVE;
         out.push(i);
         // Step 9: preactive neighbours join the front.
         for &j in graph.neighbors(i) {
             let ju = j as usize;
-            if status[ju] != PREACTIVE {
+            if heap.node[ju].status != PREACTIVE {
                 continue;
             }
-            status[ju] = ACTIVE;
+            heap.node[ju].status = ACTIVE;
             heap.raise(j, W1);
             for &k in graph.neighbors(j) {
-                let ku = k as usize;
-                if status[ku] != POSTACTIVE {
-                    heap.raise(k, W1);
-                }
-                if status[ku] == INACTIVE {
-                    status[ku] = PREACTIVE;
-                    heap.push(k);
+                match heap.node[k as usize].status {
+                    POSTACTIVE => {}
+                    INACTIVE => {
+                        heap.raise(k, W1);
+                        heap.node[k as usize].status = PREACTIVE;
+                        heap.push(k, key[k as usize]);
+                    }
+                    _ => heap.raise(k, W1),
                 }
             }
         }
     }
 }
 
-/// Max-heap of node ids keyed by `(prio[v], smaller id first)`, with positions for raising keys.
+/// Per node: the priority (kept here while the node is outside the heap), its heap slot
+/// ([`OUT`] when outside) and its status.
+#[derive(Clone, Copy)]
+struct NodeState {
+    prio: i64,
+    pos: u32,
+    status: u8,
+}
+
+/// A heap entry: the priority lives in the entry while the node is queued, so sifting reads
+/// only the heap array.
+#[derive(Clone, Copy)]
+struct Item {
+    prio: i64,
+    key: u32,
+    node: u32,
+}
+
+impl Item {
+    /// Greater priority first, then the smaller key.
+    #[inline]
+    fn above(&self, other: &Item) -> bool {
+        self.prio > other.prio || (self.prio == other.prio && self.key < other.key)
+    }
+}
+
+/// Max-heap of the preactive and active nodes with positions for raising priorities.
 struct Heap {
-    items: Vec<u32>,
-    pos: Vec<u32>,
-    prio: Vec<i64>,
+    items: Vec<Item>,
+    node: Vec<NodeState>,
 }
 
 impl Heap {
-    #[inline]
-    fn above(&self, a: u32, b: u32) -> bool {
-        let (pa, pb) = (self.prio[a as usize], self.prio[b as usize]);
-        pa > pb || (pa == pb && a < b)
-    }
-
-    fn push(&mut self, v: u32) {
-        if self.pos[v as usize] != OUT {
+    fn push(&mut self, v: u32, key: u32) {
+        let st = self.node[v as usize];
+        if st.pos != OUT {
             return;
         }
-        self.items.push(v);
-        self.pos[v as usize] = (self.items.len() - 1) as u32;
+        self.items.push(Item { prio: st.prio, key, node: v });
         self.sift_up(self.items.len() - 1);
     }
 
-    /// Adds `by` (≥ 0) to the priority of `v`, restoring the heap when `v` is in it.
+    /// Adds `by` (≥ 0) to the priority of `v`.
     #[inline]
     fn raise(&mut self, v: u32, by: i64) {
-        let vu = v as usize;
-        self.prio[vu] = self.prio[vu].saturating_add(by);
-        let p = self.pos[vu];
-        if p != OUT {
-            self.sift_up(p as usize);
+        let st = &mut self.node[v as usize];
+        if st.pos == OUT {
+            st.prio = st.prio.saturating_add(by);
+        } else {
+            let p = st.pos as usize;
+            self.items[p].prio = self.items[p].prio.saturating_add(by);
+            self.sift_up(p);
         }
     }
 
     fn pop(&mut self) -> Option<u32> {
         let top = *self.items.first()?;
         let last = self.items.pop()?;
-        self.pos[top as usize] = OUT;
+        let st = &mut self.node[top.node as usize];
+        st.pos = OUT;
+        st.prio = top.prio;
         if !self.items.is_empty() {
             self.items[0] = last;
-            self.pos[last as usize] = 0;
             self.sift_down(0);
         }
-        Some(top)
+        Some(top.node)
     }
 
     fn sift_up(&mut self, mut i: usize) {
-        let v = self.items[i];
+        let it = self.items[i];
         while i > 0 {
             let parent = (i - 1) / 2;
             let p = self.items[parent];
-            if !self.above(v, p) {
+            if !it.above(&p) {
                 break;
             }
             self.items[i] = p;
-            self.pos[p as usize] = i as u32;
+            self.node[p.node as usize].pos = i as u32;
             i = parent;
         }
-        self.items[i] = v;
-        self.pos[v as usize] = i as u32;
+        self.items[i] = it;
+        self.node[it.node as usize].pos = i as u32;
     }
 
     fn sift_down(&mut self, mut i: usize) {
-        let v = self.items[i];
+        let it = self.items[i];
         let len = self.items.len();
         loop {
             let l = 2 * i + 1;
@@ -165,16 +188,16 @@ impl Heap {
                 break;
             }
             let r = l + 1;
-            let c = if r < len && self.above(self.items[r], self.items[l]) { r } else { l };
-            let cv = self.items[c];
-            if !self.above(cv, v) {
+            let c = if r < len && self.items[r].above(&self.items[l]) { r } else { l };
+            let ci = self.items[c];
+            if !ci.above(&it) {
                 break;
             }
-            self.items[i] = cv;
-            self.pos[cv as usize] = i as u32;
+            self.items[i] = ci;
+            self.node[ci.node as usize].pos = i as u32;
             i = c;
         }
-        self.items[i] = v;
-        self.pos[v as usize] = i as u32;
+        self.items[i] = it;
+        self.node[it.node as usize].pos = i as u32;
     }
 }
