@@ -32,6 +32,7 @@ mod geometry;
 mod mesh;
 mod mesher;
 mod quadratic;
+pub mod renumber;
 pub mod solver;
 mod triangulation;
 
@@ -44,3 +45,4 @@ pub use quadratic::{
     curved_element_ok, jacobian_bezier_coeffs, linearize, to_quadratic, to_quadratic_with_repairs,
     MIN_JACOBIAN_RATIO,
 };
+pub use renumber::{renumber, Method, Metrics, Renumbering};
