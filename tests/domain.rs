@@ -344,12 +344,16 @@ fn crossings_and_touches_are_errors() {
         r#"["M 1 0 A 1 1 0 0 1 -1 0 A 1 1 0 0 1 1 0 Z", "M 2.5 0 A 1 1 0 0 1 0.5 0 A 1 1 0 0 1 2.5 0 Z"]"#,
         // Two circles touching at (1, 0).
         r#"["M 1 0 A 1 1 0 0 1 -1 0 A 1 1 0 0 1 1 0 Z", "M 3 0 A 1 1 0 0 1 1 0 A 1 1 0 0 1 3 0 Z"]"#,
+        // The same circle twice, and a half disc sharing the circle's upper arc: the curves
+        // overlap along a stretch, which splitting cannot resolve.
+        r#"["M 1 0 A 1 1 0 0 1 -1 0 A 1 1 0 0 1 1 0 Z", "M 1 0 A 1 1 0 0 1 -1 0 A 1 1 0 0 1 1 0 Z"]"#,
+        r#"["M 1 0 A 1 1 0 0 1 -1 0 A 1 1 0 0 1 1 0 Z", "M 0 1 A 1 1 0 0 1 -1 0 L 0 0 Z"]"#,
         // An inner circle tangent to the outer one at (0, -1), away from any corner.
         r#"["M 1 0 A 1 1 0 0 1 -1 0 A 1 1 0 0 1 1 0 Z", "M 0.5 -0.5 A 0.5 0.5 0 0 1 -0.5 -0.5 A 0.5 0.5 0 0 1 0.5 -0.5 Z"]"#,
     ];
     for b in bad {
-        let d = Domain::from_json(&format!(r#"{{ "boundary": {b}, "h": 0.3 }}"#)).unwrap();
-        match discretize(&d, 1_000_000) {
+        let d = Domain::from_json(&format!(r#"{{ "boundary": {b}, "h": 0.01 }}"#)).unwrap();
+        match discretize(&d, 200_000) {
             Err(Error::SelfIntersection { .. }) => {}
             other => panic!("{b}: {other:?}"),
         }
@@ -393,6 +397,17 @@ fn every_error_variant_from_a_literal_input() {
         Err(Error::UnknownOption { key }) => assert_eq!(key, "boundary[1].hh"),
         other => panic!("{other:?}"),
     }
+    // Errors name the boundary entry and the segment as written.
+    assert_eq!(
+        Domain::from_json(
+            r#"{ "boundary": ["M0 0 L1 0 L0 1 Z M5 5 L6 5 L6 6 Z", "M0 0 L0 0 L1 0 L1e999 1 Z"] }"#
+        ),
+        Err(Error::NonFinite { loop_index: 1, segment: 2 })
+    );
+    assert_eq!(
+        Domain::from_json(r#"{ "boundary": ["M0 0 L1 0 L0 1 Z M5 5 L6 5 L7 5 Z"] }"#),
+        Err(Error::DegenerateLoop { loop_index: 0 })
+    );
     match Domain::from_json(r#"{ "boundary": ["M0 0 L1 0 L0 1 Z", "M5 5 L6 5 L6 6"] }"#) {
         Err(Error::InvalidPath { loop_index: 1, offset: 14, .. }) => {}
         other => panic!("{other:?}"),

@@ -398,9 +398,22 @@ fn in_polygon(poly: &[Point], p: Point) -> bool {
 
 /// Splits chords on curves that meet other chords until no contacts remain.
 fn repair_contacts(b: &mut Boundary, min_chord: f64, used: &mut u64, limit: u64) -> Result<()> {
+    let mut first_count = None;
     for _ in 0..MAX_ROUNDS {
         let pts: Vec<Vec<Point>> = b.loops.iter().map(|l| l.iter().map(|n| n.point).collect()).collect();
         let contacts = find_contacts(&pts, 1 << 16);
+        // Contacts from coarse chords go away as chords split; curves that overlap along a stretch
+        // make them multiply instead. That is a real intersection: stop before the node budget.
+        let first = *first_count.get_or_insert(contacts.len());
+        if let Some(c) = contacts.first() {
+            if contacts.len() > 64 && contacts.len() > 2 * first {
+                return Err(Error::SelfIntersection {
+                    loop_a: c.a.0 as usize,
+                    loop_b: c.b.0 as usize,
+                    at: c.at,
+                });
+            }
+        }
         let mut splits = Vec::new();
         if contacts.is_empty() {
             // No crossings; a whole loop may still sit between a chord and its curve.

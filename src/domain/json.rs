@@ -170,6 +170,7 @@ fn entry_loops(
     default_h: f64,
     out: &mut Vec<Loop>,
     corners: &mut Vec<Vec<Point>>,
+    origin: &mut Vec<(usize, Vec<usize>)>,
 ) -> Result<()> {
     let at = format!("boundary[{k}]");
     if let PerLoop::Each(h) = &e.h {
@@ -238,6 +239,7 @@ fn entry_loops(
             .collect();
         out.push(Loop { segments });
         corners.push(sp.segments.iter().map(|g| g.start).collect());
+        origin.push((k, sp.segments.iter().map(|g| g.index).collect()));
     }
     Ok(())
 }
@@ -275,8 +277,10 @@ pub(crate) fn domain_from_value(v: &Value) -> Result<Domain> {
     };
     let mut loops = Vec::new();
     let mut corners = Vec::new();
+    // Per domain loop: its boundary entry and the written index of each kept segment.
+    let mut origin = Vec::new();
     for (k, e) in raw.iter().enumerate() {
-        entry_loops(e, k, default_h, &mut loops, &mut corners)?;
+        entry_loops(e, k, default_h, &mut loops, &mut corners, &mut origin)?;
     }
 
     let sizes = match obj.get("sizes") {
@@ -326,8 +330,25 @@ pub(crate) fn domain_from_value(v: &Value) -> Result<Domain> {
     };
 
     let d = Domain { loops, sizes, size_field, corners };
-    d.validate()?;
+    d.validate().map_err(|e| to_entry_numbering(e, &origin))?;
     Ok(d)
+}
+
+/// Renumbers a validation error from domain loops and kept segments to boundary entries and
+/// segments as written.
+fn to_entry_numbering(e: Error, origin: &[(usize, Vec<usize>)]) -> Error {
+    let entry = |l: usize| origin.get(l).map_or(l, |o| o.0);
+    let written = |l: usize, s: usize| origin.get(l).and_then(|o| o.1.get(s)).copied().unwrap_or(s);
+    match e {
+        Error::NonFinite { loop_index, segment } => {
+            Error::NonFinite { loop_index: entry(loop_index), segment: written(loop_index, segment) }
+        }
+        Error::ZeroLength { loop_index, segment } => {
+            Error::ZeroLength { loop_index: entry(loop_index), segment: written(loop_index, segment) }
+        }
+        Error::DegenerateLoop { loop_index } => Error::DegenerateLoop { loop_index: entry(loop_index) },
+        other => other,
+    }
 }
 
 #[cfg(test)]
