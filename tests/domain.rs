@@ -478,3 +478,127 @@ fn million_chords_are_checked_in_near_linear_time() {
     eprintln!("{} nodes in {:?}", b.node_count(), t.elapsed());
     assert!(b.node_count() > 1_000_000);
 }
+
+/// A small deterministic generator for the no-panic sweeps.
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 >> 33
+    }
+    fn pick<'a>(&mut self, from: &'a [&'a str]) -> &'a str {
+        from[(self.next() % from.len() as u64) as usize]
+    }
+}
+
+#[test]
+fn random_path_data_never_panics() {
+    let mut r = Lcg(7);
+    let garbage = ["M", "l", "Z", " ", ",", "-", ".", "e", "1e999", "--", "11", "A", "0", "9"];
+    let cmds = ["L", "l", "H", "h", "V", "v", "C", "c", "S", "s", "Q", "q", "T", "t", "A", "a", "Z", "M"];
+    let (mut accepted, mut meshed) = (0, 0);
+    for _ in 0..1500 {
+        let mut d = format!("M {} {}", r.next() % 5, r.next() % 5);
+        for _ in 0..1 + r.next() % 6 {
+            let c = r.pick(&cmds);
+            let args = match c {
+                "L" | "l" | "T" | "t" | "M" => 2,
+                "H" | "h" | "V" | "v" => 1,
+                "C" | "c" => 6,
+                "S" | "s" | "Q" | "q" => 4,
+                "A" | "a" => 7,
+                _ => 0,
+            };
+            d.push_str(&format!(" {c}"));
+            for k in 0..args {
+                let v = if (c == "A" || c == "a") && (k == 3 || k == 4) {
+                    (r.next() % 2) as i64
+                } else {
+                    (r.next() % 9) as i64 - 4
+                };
+                d.push_str(&format!(" {v}"));
+            }
+            if r.next() % 8 == 0 {
+                d.push_str(r.pick(&garbage));
+            }
+        }
+        if r.next() % 5 != 0 {
+            d.push_str(" Z");
+        }
+        let text = format!(r#"{{ "boundary": ["{d}"], "h": 0.5 }}"#);
+        if let Ok(dom) = Domain::from_json(&text) {
+            accepted += 1;
+            assert!(dom.area().is_finite(), "{d}");
+            if let Ok(b) = discretize(&dom, 20_000) {
+                meshed += 1;
+                assert!(dom.area() > 0.0, "{d}");
+                check_on_curves(&dom, &b);
+            }
+        }
+    }
+    assert!(accepted > 150 && meshed > 50, "the sweep should reach the discretiser ({accepted}, {meshed})");
+}
+
+#[test]
+fn random_polygons_are_accepted_exactly_when_simple() {
+    // Random polygons on a small integer grid: accepted exactly when, after merging repeated
+    // consecutive points, the vertices are distinct, the area is not zero, no side folds back
+    // onto the next and no two other sides meet (checked here independently, in integers).
+    type P = [i64; 2];
+    let cross = |o: P, a: P, b: P| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+    let on = |a: P, b: P, q: P| {
+        cross(a, b, q) == 0
+            && q[0] >= a[0].min(b[0])
+            && q[0] <= a[0].max(b[0])
+            && q[1] >= a[1].min(b[1])
+            && q[1] <= a[1].max(b[1])
+    };
+    let meet = |a: P, b: P, c: P, d: P| {
+        let (d1, d2) = (cross(a, b, c).signum(), cross(a, b, d).signum());
+        let (d3, d4) = (cross(c, d, a).signum(), cross(c, d, b).signum());
+        (d1 * d2 < 0 && d3 * d4 < 0) || on(a, b, c) || on(a, b, d) || on(c, d, a) || on(c, d, b)
+    };
+    let mut r = Lcg(11);
+    let (mut ok, mut bad) = (0, 0);
+    for _ in 0..600 {
+        let k = 3 + (r.next() % 3) as usize;
+        let raw: Vec<P> = (0..k).map(|_| [(r.next() % 4) as i64, (r.next() % 4) as i64]).collect();
+        let mut p: Vec<P> = Vec::new();
+        for &q in &raw {
+            if p.last() != Some(&q) {
+                p.push(q);
+            }
+        }
+        while p.len() > 1 && p.first() == p.last() {
+            p.pop();
+        }
+        let n = p.len();
+        let distinct = (0..n).all(|i| (0..i).all(|j| p[i] != p[j]));
+        let area2: i64 = (0..n).map(|i| p[i][0] * p[(i + 1) % n][1] - p[(i + 1) % n][0] * p[i][1]).sum();
+        let all_collinear = (0..n).all(|i| cross(p[0], p[1 % n], p[i]) == 0);
+        let fold = (0..n).any(|i| {
+            let (a, b, c) = (p[i], p[(i + 1) % n], p[(i + 2) % n]);
+            cross(a, b, c) == 0 && (a[0] - b[0]) * (c[0] - b[0]) + (a[1] - b[1]) * (c[1] - b[1]) > 0
+        });
+        let sides_meet = (0..n).any(|i| {
+            (0..n).any(|j| {
+                j != i
+                    && j != (i + 1) % n
+                    && i != (j + 1) % n
+                    && meet(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n])
+            })
+        });
+        let simple = n >= 3 && distinct && !all_collinear && !fold && !sides_meet;
+        let pts: Vec<String> = raw.iter().map(|q| format!("[{}, {}]", q[0], q[1])).collect();
+        let text = format!(r#"{{ "boundary": [{{ "points": [{}] }}], "h": 10 }}"#, pts.join(","));
+        let result = Domain::from_json(&text).and_then(|d| discretize(&d, 1000).map(|_| ()));
+        assert_eq!(result.is_ok(), simple, "{text}: {result:?}");
+        if simple {
+            ok += 1;
+            assert_ne!(area2, 0);
+        } else {
+            bad += 1;
+        }
+    }
+    assert!(ok > 50 && bad > 50, "{ok} {bad}");
+}

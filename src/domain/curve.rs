@@ -273,3 +273,90 @@ fn quadratic_roots(a: f64, b: f64, c: f64) -> Vec<f64> {
     }
     v
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    fn samples() -> Vec<Curve> {
+        vec![
+            Curve::Line { a: [1.0, -2.0], b: [3.5, 4.0] },
+            Curve::Quad { p: [[0.0, 0.0], [2.0, 5.0], [4.0, -1.0]] },
+            Curve::Cubic { p: [[0.0, 0.0], [1.0, 3.0], [3.0, -3.0], [4.0, 1.0]] },
+            Curve::Cubic { p: [[1.0, 1.0], [5.0, 2.0], [-2.0, 2.0], [1.0, 1.5]] },
+            Curve::Arc { center: [2.0, 1.0], rx: 3.0, ry: 1.0, phi: 0.4, theta0: -1.0, dtheta: 4.0 },
+            Curve::Arc { center: [-1.0, 0.5], rx: 1.0, ry: 2.0, phi: -2.0, theta0: 2.0, dtheta: -5.5 },
+        ]
+    }
+
+    /// ½ ∫ (x y' − y x') dt by composite Simpson with many panels (independent of the closed forms).
+    fn area_numeric(c: &Curve) -> f64 {
+        let n = 20000;
+        let f = |t: f64| {
+            let (p, d) = (c.point(t), c.tangent(t));
+            0.5 * (p[0] * d[1] - p[1] * d[0])
+        };
+        let h = 1.0 / n as f64;
+        let mut s = f(0.0) + f(1.0);
+        for k in 1..n {
+            s += if k % 2 == 1 { 4.0 } else { 2.0 } * f(k as f64 * h);
+        }
+        s * h / 3.0
+    }
+
+    #[test]
+    fn area_terms_match_quadrature() {
+        for c in samples() {
+            let (a, n) = (c.area_term(), area_numeric(&c));
+            assert!((a - n).abs() < 1e-10 * (1.0 + n.abs()), "{c:?}: {a} vs {n}");
+            // Moving the origin changes a single term by o × (end − start) / 2.
+            let o = [10.0, -7.0];
+            let (p0, p1) = (c.point(0.0), c.point(1.0));
+            let shift = 0.5 * (o[0] * (p1[1] - p0[1]) - o[1] * (p1[0] - p0[0]));
+            assert!((c.area_term_about(o) + shift - a).abs() < 1e-10 * (1.0 + a.abs()));
+        }
+        // A full circle of radius r encloses πr².
+        let c = Curve::Arc { center: [5.0, 5.0], rx: 2.0, ry: 2.0, phi: 0.0, theta0: 0.3, dtheta: 2.0 * PI };
+        assert!((c.area_term() - 4.0 * PI).abs() < 1e-13);
+    }
+
+    #[test]
+    fn bounds_contain_the_curve_and_arcs_are_tight() {
+        for c in samples() {
+            let b = c.bounds();
+            let mut seen = [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY];
+            for k in 0..=4000 {
+                let p = c.point(k as f64 / 4000.0);
+                assert!(
+                    p[0] >= b[0] - 1e-12
+                        && p[0] <= b[2] + 1e-12
+                        && p[1] >= b[1] - 1e-12
+                        && p[1] <= b[3] + 1e-12
+                );
+                seen = [seen[0].min(p[0]), seen[1].min(p[1]), seen[2].max(p[0]), seen[3].max(p[1])];
+            }
+            if !matches!(c, Curve::Quad { .. } | Curve::Cubic { .. }) {
+                for i in 0..4 {
+                    assert!((seen[i] - b[i]).abs() < 1e-5, "{c:?} {i}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn y_turns_split_into_monotone_pieces() {
+        for c in samples() {
+            let mut cuts = vec![0.0];
+            cuts.extend(c.y_turns());
+            cuts.push(1.0);
+            for w in cuts.windows(2) {
+                let ys: Vec<f64> =
+                    (0..=200).map(|k| c.point(w[0] + (w[1] - w[0]) * k as f64 / 200.0)[1]).collect();
+                let up = ys.windows(2).all(|v| v[1] >= v[0] - 1e-12);
+                let down = ys.windows(2).all(|v| v[1] <= v[0] + 1e-12);
+                assert!(up || down, "{c:?} on {w:?}");
+            }
+        }
+    }
+}
