@@ -215,7 +215,7 @@ impl Domain {
         total
     }
 
-    /// Checks what the mesher relies on: finite coordinates within ±[`MAX_COORD`], spacings
+    /// Checks what the mesher relies on: finite coordinates within ±1e60, spacings
     /// positive and finite, no zero-length segment, every loop closed and enclosing area, valid
     /// size points and size field. (Crossings are found by [`discretize`].)
     pub fn validate(&self) -> Result<()> {
