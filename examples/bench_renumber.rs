@@ -6,7 +6,7 @@
 
 use std::time::Instant;
 
-use p2mesh::{element_order, metrics, node_order, Graph, Method};
+use p2mesh::renumber::{element_order, metrics, node_order, Graph, Method};
 
 fn grid_elements(side: u32, label: &[u32]) -> Vec<u32> {
     let id = |i: u32, j: u32| label[(j * side + i) as usize];

@@ -31,6 +31,8 @@ mod error;
 mod geometry;
 mod mesh;
 mod mesher;
+mod options;
+mod pipeline;
 mod quadratic;
 pub mod renumber;
 pub mod solver;
@@ -40,7 +42,9 @@ pub use domain::{Curve, Domain, Loop, Segment, SizePoint};
 pub use error::{Error, Result};
 pub use geometry::Point;
 pub use mesh::{CurveSpan, Mesh, Report, NONE};
-pub use mesher::{mesh, Options};
+pub use mesher::generate;
+pub use options::Options;
+pub use pipeline::mesh;
 pub use quadratic::{
     curved_element_ok, jacobian_bezier_coeffs, linearize, to_quadratic, to_quadratic_with_repairs,
     MIN_JACOBIAN_RATIO,

@@ -4,10 +4,8 @@
 
 use std::collections::BTreeMap;
 
-use p2mesh::{
-    dof_metrics, element_front, element_order, metrics, node_order, renumber, Graph, Mesh, Method, Metrics,
-    NONE,
-};
+use p2mesh::renumber::{dof_metrics, element_front, element_order, metrics, node_order, Graph};
+use p2mesh::{renumber, Mesh, Method, Metrics, NONE};
 
 // ---------------------------------------------------------------- seeded randomness
 

@@ -12,105 +12,15 @@ mod output;
 mod refine;
 mod smooth;
 
-use crate::domain::{discretize, Boundary, Domain, SizeGrid, SizePoint};
+use crate::domain::{Boundary, SizeGrid, SizePoint};
 use crate::error::{Error, Result};
 use crate::geometry::Point;
 use crate::mesh::{Mesh, Report, NONE};
+use crate::options::Options;
 use crate::triangulation::{Cavity, Triangulation};
 
-/// Meshing options. Every field has a documented default ([`Options::default`]).
-#[derive(Clone, Debug, PartialEq)]
-pub struct Options {
-    /// Minimum angle bound in degrees for Delaunay refinement. Default 25; 0 disables
-    /// refinement; at most 34. Termination is guaranteed up to about 28.6° away from input
-    /// angles below 60° (Ruppert / Shewchuk); up to 34° it works in practice, and the node budget
-    /// stops it otherwise.
-    pub min_angle: f64,
-    /// Optional upper bound on element area. Default `None`.
-    pub max_area: Option<f64>,
-    /// Space-test factor α of the paper's eq. (3). Default √2.
-    pub alpha: f64,
-    /// Smoothing sweeps (eq. 4). Default 3.
-    pub smooth: u32,
-    /// Let boundary nodes slide along their curve while smoothing. Default false.
-    pub smooth_boundary: bool,
-    /// Cap on the number of nodes (a request that would pass it is an error). Default 10 million.
-    pub max_nodes: u32,
-}
-
-impl Default for Options {
-    fn default() -> Self {
-        Options {
-            min_angle: 25.0,
-            max_area: None,
-            alpha: std::f64::consts::SQRT_2,
-            smooth: 3,
-            smooth_boundary: false,
-            max_nodes: 10_000_000,
-        }
-    }
-}
-
-impl Options {
-    /// Sets [`Options::min_angle`].
-    pub fn with_min_angle(mut self, degrees: f64) -> Self {
-        self.min_angle = degrees;
-        self
-    }
-    /// Sets [`Options::max_area`].
-    pub fn with_max_area(mut self, area: Option<f64>) -> Self {
-        self.max_area = area;
-        self
-    }
-    /// Sets [`Options::alpha`].
-    pub fn with_alpha(mut self, alpha: f64) -> Self {
-        self.alpha = alpha;
-        self
-    }
-    /// Sets [`Options::smooth`].
-    pub fn with_smooth(mut self, sweeps: u32) -> Self {
-        self.smooth = sweeps;
-        self
-    }
-    /// Sets [`Options::max_nodes`].
-    pub fn with_max_nodes(mut self, cap: u32) -> Self {
-        self.max_nodes = cap;
-        self
-    }
-
-    /// Checks every field's range.
-    pub fn check(&self) -> Result<()> {
-        let bad =
-            |name: &str, message: &str| Err(Error::BadOption { name: name.into(), message: message.into() });
-        if !(self.min_angle >= 0.0 && self.min_angle <= 34.0) {
-            return bad("minAngle", "must be between 0 and 34 degrees");
-        }
-        if let Some(a) = self.max_area {
-            if !(a > 0.0 && a.is_finite()) {
-                return bad("maxArea", "must be a positive number");
-            }
-        }
-        if !(self.alpha >= 1.0 && self.alpha <= 4.0) {
-            return bad("alpha", "must be between 1 and 4");
-        }
-        if self.smooth > 1000 {
-            return bad("smooth", "at most 1000 sweeps");
-        }
-        if self.max_nodes < 3 {
-            return bad("maxNodes", "must be at least 3");
-        }
-        Ok(())
-    }
-}
-
-/// Meshes `domain` with 3-node elements.
-pub fn mesh(domain: &Domain, options: &Options) -> Result<Mesh> {
-    options.check()?;
-    let boundary = discretize(domain, options.max_nodes)?;
-    generate(&boundary, &domain.sizes, domain.size_field.as_ref(), options)
-}
-
-/// Meshes an already discretised boundary (see [`discretize`]).
+/// Meshes an already discretised boundary (see [`crate::domain::discretize`]) with 3-node
+/// elements.
 pub fn generate(
     boundary: &Boundary,
     sizes: &[SizePoint],

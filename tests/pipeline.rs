@@ -1,0 +1,88 @@
+//! The whole pipeline: generation, 6-node elements with repair, renumbering.
+use p2mesh::renumber::{metrics, Graph};
+use p2mesh::{mesh, Curve, Domain, Loop, Method, Options, Segment};
+
+fn polygon(pts: &[[f64; 2]], h: f64, marker: i32) -> Loop {
+    let n = pts.len();
+    Loop {
+        segments: (0..n)
+            .map(|i| Segment {
+                curve: Curve::Line { a: pts[i], b: pts[(i + 1) % n] },
+                marker,
+                h_start: h,
+                h_end: h,
+            })
+            .collect(),
+    }
+}
+
+fn circle(c: [f64; 2], r: f64, h: f64, marker: i32) -> Loop {
+    let half = |th0: f64| Segment {
+        curve: Curve::Arc { center: c, rx: r, ry: r, phi: 0.0, theta0: th0, dtheta: std::f64::consts::PI },
+        marker,
+        h_start: h,
+        h_end: h,
+    };
+    Loop { segments: vec![half(0.0), half(std::f64::consts::PI)] }
+}
+
+fn plate() -> Domain {
+    Domain {
+        loops: vec![
+            polygon(&[[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]], 0.4, 1),
+            circle([1.2, 1.2], 0.6, 0.15, 2),
+            circle([2.8, 2.8], 0.5, 0.15, 3),
+        ],
+        ..Default::default()
+    }
+}
+
+#[test]
+fn six_node_plate_is_valid_with_mid_nodes_on_the_holes() {
+    let m = mesh(&plate(), &Options::default().with_order(2)).unwrap();
+    m.validate().unwrap();
+    assert_eq!(m.order, 2);
+    for (k, e) in m.boundary_edges.chunks_exact(3).enumerate() {
+        let mid = m.point(e[2]);
+        match m.boundary_markers[k] {
+            2 => assert!(((mid[0] - 1.2f64).hypot(mid[1] - 1.2) - 0.6).abs() < 1e-12),
+            3 => assert!(((mid[0] - 2.8f64).hypot(mid[1] - 2.8) - 0.5).abs() < 1e-12),
+            _ => {}
+        }
+    }
+    // Every curved element has a positive Jacobian everywhere (Bézier bound).
+    for e in 0..m.element_count() {
+        let v = m.element(e);
+        let p: [[f64; 2]; 6] = std::array::from_fn(|i| m.point(v[i]));
+        assert!(p2mesh::jacobian_bezier_coeffs(&p).iter().all(|&c| c > 0.0), "element {e}");
+    }
+}
+
+#[test]
+fn paper_renumbering_reduces_profile_and_bandwidth_five_fold() {
+    // A few hundred nodes, as in the paper's Table 1.
+    for d in [
+        plate(),
+        Domain {
+            loops: vec![polygon(&[[0.0, 0.0], [3.0, 0.0], [3.0, 1.0], [0.0, 1.0]], 0.12, 1)],
+            ..Default::default()
+        },
+    ] {
+        let own = mesh(&d, &Options::default().with_renumber(Method::None)).unwrap();
+        assert!((150..1500).contains(&own.node_count()), "{} nodes", own.node_count());
+        let (renumbered, report) = p2mesh::renumber(&own, Method::Paper).unwrap();
+        renumbered.validate().unwrap();
+        let profile_ratio = report.before.total_profile as f64 / report.after.total_profile as f64;
+        let band_ratio = report.before.half_bandwidth as f64 / report.after.half_bandwidth as f64;
+        eprintln!("{} nodes: profile x{profile_ratio:.2}, half bandwidth x{band_ratio:.2}", own.node_count());
+        assert!(profile_ratio >= 5.0 && band_ratio >= 5.0);
+        // The default ordering is the smallest profile of the three methods.
+        let best = mesh(&d, &Options::default()).unwrap();
+        let g = Graph::from_elements(&best.elements, 3, best.node_count()).unwrap();
+        let identity: Vec<u32> = (0..best.node_count() as u32).collect();
+        let best_profile = metrics(&g, &identity).total_profile;
+        for method in [Method::Paper, Method::Rcm, Method::Sloan] {
+            assert!(best_profile <= p2mesh::renumber(&own, method).unwrap().1.after.total_profile);
+        }
+    }
+}
