@@ -86,3 +86,40 @@ fn paper_renumbering_reduces_profile_and_bandwidth_five_fold() {
         }
     }
 }
+
+#[test]
+fn sliding_boundary_nodes_stay_on_their_curves() {
+    let mut o = Options::default();
+    o.smooth_boundary = true;
+    o.smooth = 5;
+    let d = plate();
+    let m = mesh(&d, &o).unwrap();
+    m.validate().unwrap();
+    assert!(m.report.smoothing_moves > 0);
+    for (k, e) in m.boundary_edges.chunks_exact(2).enumerate() {
+        for &v in e {
+            let p = m.point(v);
+            match m.boundary_markers[k] {
+                2 => assert!(((p[0] - 1.2f64).hypot(p[1] - 1.2) - 0.6).abs() < 1e-12),
+                3 => assert!(((p[0] - 2.8f64).hypot(p[1] - 2.8) - 0.5).abs() < 1e-12),
+                _ => assert!(
+                    p[0].abs() < 1e-12
+                        || p[1].abs() < 1e-12
+                        || (p[0] - 4.0).abs() < 1e-12
+                        || (p[1] - 4.0).abs() < 1e-12
+                ),
+            }
+        }
+        let span = m.boundary_spans[k];
+        let c = m.curves[span.curve as usize];
+        let (a, b) = (m.point(e[0]), m.point(e[1]));
+        let (ca, cb) = (c.point(span.t0), c.point(span.t1));
+        assert!(
+            (ca[0] - a[0]).hypot(ca[1] - a[1]) < 1e-12 && (cb[0] - b[0]).hypot(cb[1] - b[1]) < 1e-12,
+            "span {k} off its nodes"
+        );
+    }
+    // Same area as without sliding, to the chord tolerance.
+    let fixed = mesh(&d, &Options::default()).unwrap();
+    assert!((m.linear_area() - fixed.linear_area()).abs() < 0.02);
+}

@@ -1,14 +1,18 @@
 //! Paper eq. (4): area-weighted barycentric smoothing, then Delaunay restored by edge flips.
 //!
-//! Each sweep visits the interior nodes in order and moves node p to Σ aᵢ·cᵢ / Σ aᵢ, the
-//! centroids cᵢ of the elements around it weighted by their areas aᵢ. A move is kept only if every
-//! element around p stays strictly counter-clockwise (exact test) and the worst quality Q among
-//! them does not drop. Boundary nodes stay where they are.
+//! Each sweep visits the nodes in order and moves node p to Σ aᵢ·cᵢ / Σ aᵢ, the centroids cᵢ of
+//! the elements around it weighted by their areas aᵢ. A move is kept only if every triangle
+//! around p stays strictly counter-clockwise (exact test), p does not enter the diametral circle
+//! of a boundary edge, and the worst quality Q among the elements around p does not drop.
+//! Boundary nodes stay where they are unless [`crate::Options::smooth_boundary`] is set: then a
+//! node inside a curve (not a corner) slides along its exact curve, to the curve point nearest to
+//! the barycentre between its two boundary neighbours.
 
 use super::density::quality;
 use super::Generator;
-use crate::geometry::{area2, orient, Orientation, Point};
-use crate::triangulation::next;
+use crate::geometry::{area2, dist2, orient, Orientation, Point};
+use crate::mesh::NONE;
+use crate::triangulation::{next, prev};
 
 impl Generator<'_> {
     pub(super) fn smooth(&mut self) {
@@ -18,56 +22,18 @@ impl Generator<'_> {
         for _ in 0..sweeps {
             let mut moved = 0u32;
             for v in 3..n {
-                if self.vcurve[v as usize] != crate::mesh::NONE {
+                let on_curve = self.vcurve[v as usize] != NONE;
+                if on_curve && !self.options.smooth_boundary {
                     continue;
                 }
                 if !self.tri.ring(v, &mut ring) {
                     continue;
                 }
-                if ring.iter().any(|&e| !self.tri.inside[(e / 3) as usize]) {
-                    continue;
-                }
-                // Area-weighted centroid of the surrounding elements.
-                let p = self.tri.p(v);
-                let (mut sx, mut sy, mut sa) = (0.0, 0.0, 0.0);
-                let mut worst = f64::INFINITY;
-                for &e in &ring {
-                    let b = self.tri.p(self.tri.tri[next(e) as usize]);
-                    let c = self.tri.p(self.tri.tri[next(next(e)) as usize]);
-                    let a = 0.5 * area2(p, b, c);
-                    sx += a * (p[0] + b[0] + c[0]) / 3.0;
-                    sy += a * (p[1] + b[1] + c[1]) / 3.0;
-                    sa += a;
-                    worst = worst.min(quality(p, b, c));
-                }
-                if !(sa > 0.0) {
-                    continue;
-                }
-                let target: Point = [sx / sa, sy / sa];
-                if !(target[0].is_finite() && target[1].is_finite()) || target == p {
-                    continue;
-                }
-                let mut ok = true;
-                let mut new_worst = f64::INFINITY;
-                for &e in &ring {
-                    let b = self.tri.p(self.tri.tri[next(e) as usize]);
-                    let c = self.tri.p(self.tri.tri[next(next(e)) as usize]);
-                    if orient(target, b, c) != Orientation::Ccw {
-                        ok = false;
-                        break;
+                let Some((target, t_new)) = self.smoothing_target(v, &ring, on_curve) else { continue };
+                if self.try_move(v, &ring, target) {
+                    if let Some(t) = t_new {
+                        self.slide_parameters(v, &ring, t);
                     }
-                    // Never into the lens between a boundary edge and its curve.
-                    let opposite = next(e);
-                    if self.tri.seg[opposite as usize] != crate::mesh::NONE
-                        && self.inside_diametral(opposite, target)
-                    {
-                        ok = false;
-                        break;
-                    }
-                    new_worst = new_worst.min(quality(target, b, c));
-                }
-                if ok && new_worst >= worst {
-                    self.tri.pts[v as usize] = target;
                     moved += 1;
                 }
             }
@@ -82,6 +48,132 @@ impl Generator<'_> {
                 .filter(|&e| self.tri.alive(e / 3) && self.tri.inside[(e / 3) as usize])
                 .collect();
             self.report.smoothing_flips += self.tri.legalize(&mut stack);
+        }
+    }
+
+    /// Where eq. (4) would put `v`, and for a sliding boundary node its new curve parameter.
+    fn smoothing_target(&self, v: u32, ring: &[u32], on_curve: bool) -> Option<(Point, Option<f64>)> {
+        let p = self.tri.p(v);
+        let (mut sx, mut sy, mut sa) = (0.0, 0.0, 0.0);
+        for &e in ring {
+            if !self.tri.inside[(e / 3) as usize] {
+                if on_curve {
+                    continue;
+                }
+                return None;
+            }
+            let b = self.tri.p(self.tri.tri[next(e) as usize]);
+            let c = self.tri.p(self.tri.tri[prev(e) as usize]);
+            let a = 0.5 * area2(p, b, c);
+            sx += a * (p[0] + b[0] + c[0]) / 3.0;
+            sy += a * (p[1] + b[1] + c[1]) / 3.0;
+            sa += a;
+        }
+        if !(sa > 0.0) {
+            return None;
+        }
+        let target: Point = [sx / sa, sy / sa];
+        if !(target[0].is_finite() && target[1].is_finite()) || target == p {
+            return None;
+        }
+        if !on_curve {
+            return Some((target, None));
+        }
+        // Sliding: only between two boundary neighbours on the same curve.
+        let curve = self.vcurve[v as usize];
+        let t = self.vt[v as usize];
+        let mut range = (f64::NAN, f64::NAN);
+        for &e in ring {
+            let s = self.tri.seg[e as usize];
+            if s == NONE {
+                continue;
+            }
+            let sub = self.tri.subsegs[s as usize];
+            if sub.curve != curve {
+                return None;
+            }
+            if sub.a == v {
+                range.1 = sub.tb;
+            } else if sub.b == v {
+                range.0 = sub.ta;
+            }
+        }
+        let (lo, hi) = range;
+        if !(lo < t && t < hi) {
+            return None;
+        }
+        let cv = self.curves.get(curve as usize)?;
+        let goal = [target[0] + self.shift[0], target[1] + self.shift[1]];
+        // Golden-section search for the nearest curve point, kept well inside (lo, hi).
+        let (mut a, mut b) = (lo + 0.25 * (t - lo), hi - 0.25 * (hi - t));
+        let g = 0.618_033_988_749_894_9;
+        let f = |s: f64| dist2(cv.point(s), goal);
+        let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
+        let (mut f1, mut f2) = (f(x1), f(x2));
+        for _ in 0..40 {
+            if f1 < f2 {
+                b = x2;
+                x2 = x1;
+                f2 = f1;
+                x1 = b - g * (b - a);
+                f1 = f(x1);
+            } else {
+                a = x1;
+                x1 = x2;
+                f1 = f2;
+                x2 = a + g * (b - a);
+                f2 = f(x2);
+            }
+        }
+        let s = 0.5 * (a + b);
+        let q = cv.point(s);
+        let q = [q[0] - self.shift[0], q[1] - self.shift[1]];
+        (q[0].is_finite() && q[1].is_finite() && q != p).then_some((q, Some(s)))
+    }
+
+    /// Moves `v` to `target` when every triangle around it stays valid and the worst quality of
+    /// the domain elements around it does not drop.
+    fn try_move(&mut self, v: u32, ring: &[u32], target: Point) -> bool {
+        let p = self.tri.p(v);
+        let (mut worst, mut new_worst) = (f64::INFINITY, f64::INFINITY);
+        for &e in ring {
+            let bv = self.tri.tri[next(e) as usize];
+            let b = self.tri.p(bv);
+            let c = self.tri.p(self.tri.tri[prev(e) as usize]);
+            if orient(target, b, c) != Orientation::Ccw {
+                return false;
+            }
+            // Never into the lens between a boundary edge and its curve.
+            let opposite = next(e);
+            if self.tri.seg[opposite as usize] != NONE && self.inside_diametral(opposite, target) {
+                return false;
+            }
+            if self.tri.inside[(e / 3) as usize] {
+                worst = worst.min(quality(p, b, c));
+                new_worst = new_worst.min(quality(target, b, c));
+            }
+        }
+        if new_worst < worst {
+            return false;
+        }
+        self.tri.pts[v as usize] = target;
+        true
+    }
+
+    /// After sliding boundary node `v` to parameter `t`, updates its two subsegments.
+    fn slide_parameters(&mut self, v: u32, ring: &[u32], t: f64) {
+        self.vt[v as usize] = t;
+        for &e in ring {
+            let s = self.tri.seg[e as usize];
+            if s == NONE {
+                continue;
+            }
+            let sub = &mut self.tri.subsegs[s as usize];
+            if sub.a == v {
+                sub.ta = t;
+            } else if sub.b == v {
+                sub.tb = t;
+            }
         }
     }
 }
