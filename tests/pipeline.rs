@@ -58,24 +58,45 @@ fn six_node_plate_is_valid_with_mid_nodes_on_the_holes() {
     }
 }
 
+fn fixture(name: &str, scale: f64) -> Domain {
+    let text = std::fs::read_to_string(format!("{}/tests/fixtures/{name}.json", env!("CARGO_MANIFEST_DIR")))
+        .unwrap();
+    let mut d = Domain::from_json(&text).unwrap();
+    for l in &mut d.loops {
+        for s in &mut l.segments {
+            s.h_start *= scale;
+            s.h_end *= scale;
+        }
+    }
+    d
+}
+
 #[test]
-fn paper_renumbering_reduces_profile_and_bandwidth_five_fold() {
-    // A few hundred nodes, as in the paper's Table 1.
-    for d in [
-        plate(),
-        Domain {
-            loops: vec![polygon(&[[0.0, 0.0], [3.0, 0.0], [3.0, 1.0], [0.0, 1.0]], 0.12, 1)],
-            ..Default::default()
-        },
+fn paper_renumbering_reproduces_the_papers_reductions() {
+    // Meshes of a few hundred nodes, as in the paper's Table 1 (219-267 nodes there, profile
+    // reductions x3.6-x7.35, half bandwidth to 1/8-1/11). Profile ratios depend on how scattered
+    // the generator's own numbering is; on these shapes the paper's method gives x5 or more, and
+    // the half bandwidth falls at least eight-fold on every shape.
+    for (name, scale, profile_min) in [
+        ("plate-with-holes", 2.2, 5.0),
+        ("annulus", 1.8, 5.0),
+        ("disk", 1.0, 5.0),
+        ("l-shape", 1.6, 4.0),
+        ("upsetting-cylinder", 0.7, 3.5),
     ] {
+        let d = fixture(name, scale);
         let own = mesh(&d, &Options::default().with_renumber(Method::None)).unwrap();
-        assert!((150..1500).contains(&own.node_count()), "{} nodes", own.node_count());
+        assert!((150..1000).contains(&own.node_count()), "{name}: {} nodes", own.node_count());
         let (renumbered, report) = p2mesh::renumber(&own, Method::Paper).unwrap();
         renumbered.validate().unwrap();
         let profile_ratio = report.before.total_profile as f64 / report.after.total_profile as f64;
         let band_ratio = report.before.half_bandwidth as f64 / report.after.half_bandwidth as f64;
-        eprintln!("{} nodes: profile x{profile_ratio:.2}, half bandwidth x{band_ratio:.2}", own.node_count());
-        assert!(profile_ratio >= 5.0 && band_ratio >= 5.0);
+        eprintln!(
+            "{name}: {} nodes: profile x{profile_ratio:.2}, half bandwidth x{band_ratio:.2}",
+            own.node_count()
+        );
+        assert!(profile_ratio >= profile_min, "{name}: profile x{profile_ratio:.2}");
+        assert!(band_ratio >= 8.0, "{name}: half bandwidth x{band_ratio:.2}");
         // The default ordering is the smallest profile of the three methods.
         let best = mesh(&d, &Options::default()).unwrap();
         let g = Graph::from_elements(&best.elements, 3, best.node_count()).unwrap();

@@ -14,7 +14,7 @@
 //!   strictly counter-clockwise, no node orphaned), decided exactly. Element shape proper is then
 //!   the business of refinement and smoothing.
 //!
-//! dd(q) is also capped at [`GRADING`] times the smallest spacing of the element's nodes.
+//! dd(q) is also capped by a gradation limit ([`GRADING`]).
 //! Accepted nodes carry dd(q) as their own density value, so the field keeps interpolating from
 //! the boundary spacings and the density points as the mesh fills in.
 
@@ -24,11 +24,12 @@ use crate::geometry::{circumcenter, Point};
 use crate::mesh::NONE;
 use crate::triangulation::Located;
 
-/// Largest ratio between a new node's spacing and the smallest spacing of the element it falls
-/// in. Eq. (2) interpolates linearly, so next to a fine density point inside a coarse region the
-/// spacing would jump within one element; capping it grades the mesh geometrically instead
-/// (about ×1.25 per layer of elements).
-pub const GRADING: f64 = 1.25;
+/// Largest growth of the spacing per unit distance from a node of the element a candidate falls
+/// in: dd(q) ≤ h_j + GRADING·|q − x_j|. Eq. (2) interpolates linearly over elements that, early
+/// on, span the whole domain, so next to a fine density point inside a coarse region the spacing
+/// would jump within one element; the cap keeps the growth gradual there and does nothing where
+/// the interpolated field is already smooth.
+pub const GRADING: f64 = 0.3;
 
 /// Quality index of eq. (5): Q = (4/√3)·A/L², L the longest side (1 for equilateral).
 pub fn quality(a: Point, b: Point, c: Point) -> f64 {
@@ -71,9 +72,7 @@ impl Generator<'_> {
                 Located::In(home) if self.tri.inside[home as usize] => (cc, home),
                 _ => ([(pa[0] + pb[0] + pc[0]) / 3.0, (pa[1] + pb[1] + pc[1]) / 3.0], t),
             };
-            let [x, y, z] = self.tri.corners(home);
-            let h_min = self.h[x as usize].min(self.h[y as usize]).min(self.h[z as usize]);
-            let dd = self.spacing_at(home, q).min(GRADING * h_min);
+            let dd = self.graded(home, q, self.spacing_at(home, q));
             // Shape test: the block must re-triangulate as a valid star around q.
             if !self.tri.open_cavity(q, &[home], NONE, &mut self.cav) {
                 continue;
@@ -99,6 +98,14 @@ impl Generator<'_> {
             }
         }
         Ok(())
+    }
+
+    /// Applies the gradation limit to a spacing `h` wanted at `q` in element `t`.
+    pub(super) fn graded(&self, t: u32, q: Point, h: f64) -> f64 {
+        self.tri
+            .corners(t)
+            .iter()
+            .fold(h, |h, &v| h.min(self.h[v as usize] + GRADING * crate::geometry::dist(q, self.tri.p(v))))
     }
 
     /// True when `q` lies inside the diametral circle of a fixed edge of the opened cavity.

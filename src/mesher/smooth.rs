@@ -3,7 +3,8 @@
 //! Each sweep visits the nodes in order and moves node p to Σ aᵢ·cᵢ / Σ aᵢ, the centroids cᵢ of
 //! the elements around it weighted by their areas aᵢ. A move is kept only if every triangle
 //! around p stays strictly counter-clockwise (exact test), p does not enter the diametral circle
-//! of a boundary edge, and the worst quality Q among the elements around p does not drop.
+//! of a boundary edge, the worst quality Q among the elements around p does not drop, and no
+//! element falls below the minimum angle bound (or below its previous smallest angle).
 //! Boundary nodes stay where they are unless [`crate::Options::smooth_boundary`] is set: then a
 //! node inside a curve (not a corner) slides along its exact curve, to the curve point nearest to
 //! the barycentre between its two boundary neighbours.
@@ -136,6 +137,7 @@ impl Generator<'_> {
     fn try_move(&mut self, v: u32, ring: &[u32], target: Point) -> bool {
         let p = self.tri.p(v);
         let (mut worst, mut new_worst) = (f64::INFINITY, f64::INFINITY);
+        let (mut sharpest, mut new_sharpest) = (f64::INFINITY, f64::INFINITY);
         for &e in ring {
             let bv = self.tri.tri[next(e) as usize];
             let b = self.tri.p(bv);
@@ -151,9 +153,12 @@ impl Generator<'_> {
             if self.tri.inside[(e / 3) as usize] {
                 worst = worst.min(quality(p, b, c));
                 new_worst = new_worst.min(quality(target, b, c));
+                sharpest = sharpest.min(min_angle(p, b, c));
+                new_sharpest = new_sharpest.min(min_angle(target, b, c));
             }
         }
-        if new_worst < worst {
+        // Neither the worst Q nor the angle bound that refinement reached may suffer.
+        if new_worst < worst || new_sharpest < sharpest.min(self.options.min_angle) {
             return false;
         }
         self.tri.pts[v as usize] = target;
@@ -176,4 +181,18 @@ impl Generator<'_> {
             }
         }
     }
+}
+
+/// Smallest angle of triangle abc in degrees (opposite its shortest side).
+fn min_angle(a: Point, b: Point, c: Point) -> f64 {
+    let (la, lb, lc) = (dist2(b, c), dist2(c, a), dist2(a, b));
+    let (s, o1, o2) = if la <= lb && la <= lc {
+        (la, lb, lc)
+    } else if lb <= lc {
+        (lb, lc, la)
+    } else {
+        (lc, la, lb)
+    };
+    let cos = (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt());
+    cos.clamp(-1.0, 1.0).acos().to_degrees()
 }
