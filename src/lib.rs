@@ -27,12 +27,18 @@
 mod domain;
 mod error;
 mod geometry;
+mod io;
 mod mesh;
 mod mesher;
+mod quality;
 mod triangulation;
 
 pub use domain::{Curve, Domain, Loop, Segment, SizePoint};
 pub use error::{Error, Result};
 pub use geometry::Point;
+pub use io::{read_msh, write, write_triangle, Format};
 pub use mesh::{CurveSpan, Mesh, Report, NONE};
 pub use mesher::{mesh, Options};
+pub use quality::{
+    element_angle_range, element_quality, quality_stats, triangle_angles, triangle_quality, QualityStats,
+};
