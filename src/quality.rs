@@ -185,7 +185,7 @@ mod tests {
         assert!(triangle_quality([0.0, 0.0], [0.0, 1.0], [1.0, 0.0]) < 0.0);
         assert_eq!(triangle_quality([0.0, 0.0], [1.0, 0.0], [2.0, 0.0]), 0.0);
         assert_eq!(triangle_quality([1.0, 1.0], [1.0, 1.0], [1.0, 1.0]), 0.0);
-        assert_eq!(triangle_angles([0.0, 0.0], [1.0, 0.0], [2.0, 0.0]), [180.0, 0.0, 0.0]);
+        assert_eq!(triangle_angles([0.0, 0.0], [1.0, 0.0], [2.0, 0.0]), [0.0, 180.0, 0.0]);
     }
 
     #[test]
