@@ -93,6 +93,7 @@ fn file_errors_have_codes_and_status_1() {
     let o = p2mesh(&["stats", bad.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).starts_with("p2mesh: error INVALID_MESH: mesh file, line 5:"), "{}", stderr(&o));
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -120,4 +121,5 @@ fn stats_of_an_msh_file() {
             assert_eq!(read_msh(&std::fs::read_to_string(&path).unwrap()).unwrap().elements, m.elements);
         }
     }
+    let _ = std::fs::remove_dir_all(&dir);
 }

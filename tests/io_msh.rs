@@ -229,3 +229,57 @@ fn empty_mesh_round_trip_is_an_error_not_a_panic() {
         assert_eq!(read_msh(&text).unwrap_err().code(), "INVALID_MESH");
     }
 }
+
+/// Files written by Gmsh 4.15 itself (fixtures made by `gmsh` from PyPI): a 2 × 1 plate with a
+/// hole of radius 0.25 at (0.7, 0.5); physical curve 3 "wall" (the rectangle), physical curve 5
+/// without a name (the hole), physical surface 11 "plate"; 3-node and 6-node, MSH 4.1 and 2.2.
+fn fixture(name: &str) -> Mesh {
+    let path = format!("{}/tests/fixtures/{name}", env!("CARGO_MANIFEST_DIR"));
+    let m = read_msh(&std::fs::read_to_string(&path).unwrap()).unwrap_or_else(|e| panic!("{name}: {e}"));
+    m.validate().unwrap();
+    m
+}
+
+#[test]
+fn reads_files_written_by_gmsh() {
+    for p in [1, 2] {
+        let m = fixture(&format!("gmsh-plate-hole-p{p}-v41.msh"));
+        let m22 = fixture(&format!("gmsh-plate-hole-p{p}-v22.msh"));
+        assert_same_mesh(&m, &m22, &format!("P{p}: 4.1 vs 2.2"));
+        assert_eq!(m.order, p);
+        let on_hole = |i: u32| {
+            let q = m.point(i);
+            ((q[0] - 0.7).hypot(q[1] - 0.5) - 0.25).abs() < 1e-9
+        };
+        let on_rect = |i: u32| {
+            let q = m.point(i);
+            q[0] == 0.0 || q[0] == 2.0 || q[1] == 0.0 || q[1] == 1.0
+        };
+        let be = p as usize + 1;
+        let mut seen = [0; 2];
+        for (c, &mk) in m.boundary_edges.chunks(be).zip(&m.boundary_markers) {
+            match mk {
+                3 => {
+                    assert!(c.iter().all(|&v| on_rect(v)));
+                    seen[0] += 1;
+                }
+                5 => {
+                    assert!(c.iter().all(|&v| on_hole(v)), "P{p}: hole edge {c:?} (mid-nodes on the circle)");
+                    seen[1] += 1;
+                }
+                other => panic!("P{p}: marker {other}"),
+            }
+            assert_eq!(m.node_markers[c[0] as usize], mk);
+        }
+        assert!(seen[0] >= 6 && seen[1] >= 6, "{seen:?}");
+        // The area lies between the plate minus the circle and the plate minus its inscribed
+        // polygon (corner triangles of P2 elements are straight too).
+        let hole = std::f64::consts::PI * 0.25 * 0.25;
+        let a = m.linear_area();
+        assert!(a > 2.0 - hole && a < 2.0 - hole + 0.05, "P{p}: area {a}");
+        // The writers round-trip what Gmsh wrote.
+        for format in [Format::Msh41, Format::Msh22] {
+            assert_same_mesh(&m, &read_msh(&write(&m, format).unwrap()).unwrap(), "rewrite");
+        }
+    }
+}
