@@ -17,6 +17,8 @@
 //!   │ node / element renumbering, profile metrics            renumber
 //!   ▼
 //! MSH · VTK · VTU · Triangle · JSON · SVG · pixels           io, render
+//!
+//! FE check: skyline LDLᵀ, P1 / P2 Poisson, torsion J           solver
 //! ```
 //!
 //! Conventions: y up; elements counter-clockwise; zero-based `u32` ids with [`NONE`] as the
@@ -30,7 +32,10 @@ mod geometry;
 mod io;
 mod mesh;
 mod mesher;
+mod quadratic;
 mod quality;
+pub mod renumber;
+pub mod solver;
 mod triangulation;
 
 pub use domain::{Curve, Domain, Loop, Segment, SizePoint};
@@ -39,6 +44,11 @@ pub use geometry::Point;
 pub use io::{read_msh, write, write_triangle, Format};
 pub use mesh::{CurveSpan, Mesh, Report, NONE};
 pub use mesher::{mesh, Options};
+pub use quadratic::{
+    curved_element_ok, jacobian_bezier_coeffs, linearize, to_quadratic, to_quadratic_with_repairs,
+    MIN_JACOBIAN_RATIO,
+};
 pub use quality::{
     element_angle_range, element_quality, quality_stats, triangle_angles, triangle_quality, QualityStats,
 };
+pub use renumber::{renumber, Method, Metrics, Renumbering};
