@@ -123,3 +123,107 @@ fn stats_of_an_msh_file() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `m` with its node ids shuffled (a bad numbering), deterministic.
+fn shuffled(m: &p2mesh::Mesh) -> p2mesh::Mesh {
+    let n = m.node_count();
+    let mut perm: Vec<u32> = (0..n as u32).collect(); // old → new
+    let mut s = 99u64;
+    for i in (1..n).rev() {
+        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        perm.swap(i, ((s >> 33) % (i as u64 + 1)) as usize);
+    }
+    let mut out = m.clone();
+    for (old, &new) in perm.iter().enumerate() {
+        out.coords[2 * new as usize] = m.coords[2 * old];
+        out.coords[2 * new as usize + 1] = m.coords[2 * old + 1];
+        out.node_markers[new as usize] = m.node_markers[old];
+    }
+    out.elements = m.elements.iter().map(|&v| perm[v as usize]).collect();
+    out.boundary_edges = m.boundary_edges.iter().map(|&v| perm[v as usize]).collect();
+    out.validate().unwrap();
+    out
+}
+
+#[test]
+fn renumber_prints_metrics_and_writes_the_mesh() {
+    let dir = scratch("renumber");
+    for (name, m) in io_support::meshes() {
+        let m = shuffled(&m);
+        let input = dir.join(format!("{name}.msh"));
+        std::fs::write(&input, write(&m, Format::Msh41).unwrap()).unwrap();
+        for method in ["paper", "rcm", "sloan", "best"] {
+            let output = dir.join(format!("{name}-{method}.msh"));
+            let o = p2mesh(&[
+                "renumber",
+                input.to_str().unwrap(),
+                "--method",
+                method,
+                "-o",
+                output.to_str().unwrap(),
+            ]);
+            assert!(o.status.success(), "{}", stderr(&o));
+            let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+            let before = v["before"]["totalProfile"].as_u64().unwrap();
+            let after = v["after"]["totalProfile"].as_u64().unwrap();
+            assert!(after < before, "{name} {method}: {after} !< {before}");
+            // The same as the library, and the written file is the library's renumbered mesh.
+            let (lib_mesh, lib) = p2mesh::renumber(&m, method.parse().unwrap()).unwrap();
+            assert_eq!(v["method"].as_str().unwrap(), lib.method.as_str());
+            assert_eq!(after, lib.after.total_profile);
+            assert_eq!(v["after"]["halfBandwidth"].as_u64().unwrap(), lib.after.half_bandwidth);
+            let back = read_msh(&std::fs::read_to_string(&output).unwrap()).unwrap();
+            io_support::assert_same_mesh(&lib_mesh, &back, &format!("{name} {method}"));
+            // `stats` on the output measures the new numbering.
+            let s = p2mesh(&["stats", output.to_str().unwrap()]);
+            assert!(s.status.success(), "{}", stderr(&s));
+            let sv: serde_json::Value = serde_json::from_str(&stdout(&s)).unwrap();
+            assert_eq!(sv["profile"]["totalProfile"].as_u64().unwrap(), after);
+            assert_eq!(sv["profile"]["envelope"], v["after"]["envelope"]);
+        }
+        // Without -o only the metrics are printed; -o - is refused.
+        let o = p2mesh(&["renumber", input.to_str().unwrap()]);
+        assert!(o.status.success());
+        assert_eq!(
+            serde_json::from_str::<serde_json::Value>(&stdout(&o)).unwrap()["before"]["totalProfile"]
+                .as_u64()
+                .is_some(),
+            true
+        );
+        let o = p2mesh(&["renumber", input.to_str().unwrap(), "-o", "-"]);
+        assert_eq!(o.status.code(), Some(2));
+        let o = p2mesh(&["renumber", input.to_str().unwrap(), "--method", "gps"]);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(stderr(&o).starts_with("p2mesh: error BAD_OPTION: option method:"), "{}", stderr(&o));
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn renumber_writes_other_formats() {
+    let dir = scratch("renumber-formats");
+    let (_, m) = io_support::meshes().remove(1);
+    let input = dir.join("q.msh");
+    std::fs::write(&input, write(&m, Format::Msh22).unwrap()).unwrap();
+    for ext in ["vtk", "vtu", "json", "svg", "node"] {
+        let output = dir.join(format!("q.{ext}"));
+        let o = p2mesh(&["renumber", input.to_str().unwrap(), "-o", output.to_str().unwrap()]);
+        assert!(o.status.success(), "{ext}: {}", stderr(&o));
+        let text = std::fs::read_to_string(&output).unwrap();
+        assert!(!text.is_empty());
+        if ext == "json" {
+            let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+            assert_eq!(v["elements"].as_array().unwrap().len(), m.elements.len());
+        }
+    }
+    // Triangle's three files side by side.
+    for ext in ["ele", "poly"] {
+        assert!(dir.join(format!("q.{ext}")).exists(), "q.{ext}");
+    }
+    // --format overrides the extension.
+    let out = dir.join("q.txt");
+    let o = p2mesh(&["renumber", input.to_str().unwrap(), "--format=msh2", "-o", out.to_str().unwrap()]);
+    assert!(o.status.success());
+    assert!(std::fs::read_to_string(&out).unwrap().starts_with("$MeshFormat\n2.2 0 8\n"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -4,7 +4,10 @@
 //! unknown flags rejected. Results go to stdout (or `-o FILE`); errors go to stderr as
 //! `p2mesh: error CODE: message` with exit code 2 for usage errors and 1 for everything else.
 
-use p2mesh::{quality_stats, read_msh, write, write_triangle, Format, Mesh, Options, QualityStats};
+use p2mesh::{
+    quality_stats, read_msh, to_quadratic, write, write_triangle, Format, Mesh, Method, Metrics, Options,
+    QualityStats, Renumbering,
+};
 use std::fmt::Write as _;
 use std::process::ExitCode;
 
@@ -44,11 +47,14 @@ Options:
 const RENUMBER_HELP: &str = "\
 p2mesh renumber MESH.msh [options]
 
-Reads a Gmsh MSH file (4.1 or 2.2, 3- or 6-node triangles), renumbers its nodes and prints the
-profile metrics before and after as JSON to stdout.
+Reads a Gmsh MSH file (4.1 or 2.2, 3- or 6-node triangles), renumbers its nodes (and orders the
+elements to match) and prints the method used and the profile metrics before and after as JSON
+to stdout: {method, before, after, maxFront, rmsFront}, each metrics object holding
+halfBandwidth, envelope, totalProfile, averageProfile, maxWavefront, rmsWavefront.
 
 Options:
-  --method METHOD       paper|rcm|sloan|best (default best)
+  --method METHOD       paper|rcm|sloan|best|none (default best; best keeps the smallest total
+                        profile of paper, rcm and sloan; none only measures)
   --format FORMAT       format of the renumbered mesh: msh|msh2|vtk|vtu|node|json|svg;
                         default from the -o extension, else msh
   -o, --output FILE     write the renumbered mesh to FILE (`-` is not allowed: stdout holds
@@ -59,9 +65,10 @@ Options:
 const STATS_HELP: &str = "\
 p2mesh stats FILE
 
-Reads a Gmsh MSH file (4.1 or 2.2) and prints as JSON: node, element and boundary edge counts,
-the quality statistics (Q of the paper's eq. 5, angles, histograms, worst elements) and the
-profile metrics of the file's node numbering.
+Reads a Gmsh MSH file (4.1 or 2.2) and prints as JSON: node, element and boundary edge counts
+(nodes, elements, order, boundaryEdges), the quality statistics (quality: Q of the
+paper's eq. 5, angles in degrees, histograms, worst elements) and the profile metrics of the
+file's node numbering (profile, with the element front of the file's element order).
 
 Options:
   -h, --help            this text
@@ -251,10 +258,10 @@ fn cmd_mesh(rest: &[String]) -> Result<(), Failure> {
     let domain = read_domain(&text)?;
     let mut mesh = p2mesh::mesh(&domain, &options)?;
     if order == 2 {
-        mesh = quadratic(&mesh)?;
+        mesh = to_quadratic(&mesh)?;
     }
     if let Some(method) = method {
-        mesh = renumber(&mesh, method)?.0;
+        mesh = p2mesh::renumber(&mesh, method)?.0;
     }
     emit(&mesh, format, args.get("--output"))
 }
@@ -272,14 +279,11 @@ fn cmd_renumber(rest: &[String]) -> Result<(), Failure> {
         return Err(bad_value("output", "stdout holds the metrics: give a file name"));
     }
     let mesh = read_msh(&read_text(&input)?)?;
-    let Some(method) = method else {
-        return Err(bad_value("method", "must be one of paper, rcm, sloan, best"));
-    };
-    let (renumbered, report) = renumber(&mesh, method)?;
+    let (renumbered, report) = p2mesh::renumber(&mesh, method.unwrap_or(Method::None))?;
     if let Some(path) = args.get("--output") {
         emit(&renumbered, format, Some(path))?;
     }
-    println!("{report}");
+    println!("{}", renumbering_json(&report));
     Ok(())
 }
 
@@ -306,23 +310,58 @@ fn cmd_stats(rest: &[String]) -> Result<(), Failure> {
         mesh.order,
         mesh.boundary_markers.len()
     );
-    if let Some(profile) = profile_json(&mesh)? {
-        let _ = write!(out, ",\"profile\":{profile}");
-    }
+    let _ = write!(out, ",\"profile\":{}", profile_json(&mesh)?);
     out.push('}');
     println!("{out}");
     Ok(())
 }
 
-// --- The pieces that come from other modules of the library -------------------------------
-
-/// A renumbering method name; `None` for `"none"`.
-fn parse_method(s: &str, flag: &str) -> Result<Option<()>, Failure> {
-    match s {
-        "none" => Ok(None),
-        "paper" | "rcm" | "sloan" | "best" => Ok(Some(())),
-        _ => Err(bad_value(flag, "must be one of paper, rcm, sloan, none, best")),
+/// A renumbering method from its name; `None` for `"none"`.
+fn parse_method(s: &str, flag: &str) -> Result<Option<Method>, Failure> {
+    match s.parse::<Method>() {
+        Ok(Method::None) => Ok(None),
+        Ok(m) => Ok(Some(m)),
+        Err(_) => Err(bad_value(flag, "must be one of paper, rcm, sloan, none, best")),
     }
+}
+
+/// `x` as a JSON number (`null` when not finite), shortest round-trip digits.
+fn num(x: f64) -> String {
+    serde_json::to_string(&x).unwrap_or_else(|_| "null".into())
+}
+
+fn metrics_json(m: &Metrics) -> String {
+    format!(
+        "{{\"halfBandwidth\":{},\"envelope\":{},\"totalProfile\":{},\"averageProfile\":{},\"maxWavefront\":{},\"rmsWavefront\":{}}}",
+        m.half_bandwidth,
+        m.envelope,
+        m.total_profile,
+        num(m.average_profile),
+        m.max_wavefront,
+        num(m.rms_wavefront)
+    )
+}
+
+fn renumbering_json(r: &Renumbering) -> String {
+    format!(
+        "{{\"method\":\"{}\",\"before\":{},\"after\":{},\"maxFront\":{},\"rmsFront\":{}}}",
+        r.method.as_str(),
+        metrics_json(&r.before),
+        metrics_json(&r.after),
+        r.max_front,
+        num(r.rms_front)
+    )
+}
+
+/// The profile metrics and element front of the mesh's own numbering.
+fn profile_json(mesh: &Mesh) -> Result<String, Failure> {
+    let (_, r) = p2mesh::renumber(mesh, Method::None)?;
+    Ok(format!(
+        "{},\"front\":{{\"max\":{},\"rms\":{}}}",
+        metrics_json(&r.before),
+        r.max_front,
+        num(r.rms_front)
+    ))
 }
 
 fn not_yet(what: &str) -> Failure {
@@ -335,18 +374,6 @@ fn not_yet(what: &str) -> Failure {
 
 fn read_domain(_text: &str) -> Result<p2mesh::Domain, Failure> {
     Err(not_yet("reading the domain JSON"))
-}
-
-fn quadratic(_mesh: &Mesh) -> Result<Mesh, Failure> {
-    Err(not_yet("6-node elements"))
-}
-
-fn renumber(_mesh: &Mesh, _method: ()) -> Result<(Mesh, String), Failure> {
-    Err(not_yet("renumbering"))
-}
-
-fn profile_json(_mesh: &Mesh) -> Result<Option<String>, Failure> {
-    Ok(None)
 }
 
 fn run(args: &[String]) -> Result<(), Failure> {
