@@ -68,7 +68,8 @@ p2mesh stats FILE
 Reads a Gmsh MSH file (4.1 or 2.2) and prints as JSON: node, element and boundary edge counts
 (nodes, elements, order, boundaryEdges), the quality statistics (quality: Q of the
 paper's eq. 5, angles in degrees, histograms, worst elements) and the profile metrics of the
-file's node numbering (profile, with the element front of the file's element order).
+file's node numbering (profile) and the frontal-solver front of its element order (front:
+max, rms).
 
 Options:
   -h, --help            this text
