@@ -34,7 +34,7 @@ pub struct QualityStats {
 /// The quality index of triangle abc (eq. 5): 1 when equilateral, ≤ 0 when degenerate or clockwise.
 pub fn triangle_quality(a: Point, b: Point, c: Point) -> f64 {
     let l2 = dist2(a, b).max(dist2(b, c)).max(dist2(c, a));
-    if !(l2 > 0.0) {
+    if l2.is_nan() || l2 <= 0.0 {
         return 0.0;
     }
     let q = F * 0.5 * area2(a, b, c) / l2;

@@ -227,8 +227,11 @@ fn json_mesh() {
     }
 }
 
-/// Parses the `d` of the two SVG paths into segments `(start, control or None, end)`.
-fn svg_paths(text: &str) -> Vec<Vec<([f64; 2], Option<[f64; 2]>, [f64; 2])>> {
+/// One drawn side: start, Bézier control point (None for a straight side), end.
+type Side = ([f64; 2], Option<[f64; 2]>, [f64; 2]);
+
+/// Parses the `d` of the two SVG paths into sides.
+fn svg_paths(text: &str) -> Vec<Vec<Side>> {
     text.match_indices("<path d=\"")
         .map(|(i, p)| {
             let d = &text[i + p.len()..];
