@@ -82,11 +82,16 @@ struct Failure {
     usage: bool,
 }
 
+/// Errors of the library, from the input files or the meshing itself.
 impl From<p2mesh::Error> for Failure {
     fn from(e: p2mesh::Error) -> Self {
-        let usage = matches!(e, p2mesh::Error::BadOption { .. } | p2mesh::Error::UnknownOption { .. });
-        Failure { code: e.code().to_string(), message: e.to_string(), usage }
+        Failure { code: e.code().to_string(), message: e.to_string(), usage: false }
     }
+}
+
+/// A library error caused by the command line (a flag or its value).
+fn usage_err(e: p2mesh::Error) -> Failure {
+    Failure { usage: true, ..e.into() }
 }
 
 fn usage(code: &str, message: String) -> Failure {
@@ -128,7 +133,7 @@ fn parse(args: &[String], flags: &[(&'static str, &[&str])]) -> Result<Args, Fai
             };
             let Some(&(name, _)) = flags.iter().find(|(n, aliases)| *n == key || aliases.contains(&key))
             else {
-                return Err(p2mesh::Error::UnknownOption { key: key.to_string() }.into());
+                return Err(usage_err(p2mesh::Error::UnknownOption { key: key.to_string() }));
             };
             let value = match inline {
                 Some(v) => v,
@@ -162,13 +167,13 @@ fn one_input(args: &Args, what: &str) -> Result<String, Failure> {
 }
 
 fn bad_value(name: &str, message: &str) -> Failure {
-    p2mesh::Error::BadOption { name: name.into(), message: message.into() }.into()
+    usage_err(p2mesh::Error::BadOption { name: name.into(), message: message.into() })
 }
 
 /// The output format: `--format`, else the `-o` extension, else `fallback`.
 fn output_format(args: &Args, fallback: Format) -> Result<Format, Failure> {
     if let Some(f) = args.get("--format") {
-        return f.parse::<Format>().map_err(Failure::from);
+        return f.parse::<Format>().map_err(usage_err);
     }
     let ext = args.get("--output").and_then(|o| std::path::Path::new(o).extension()).and_then(|e| e.to_str());
     Ok(match ext {
@@ -252,7 +257,7 @@ fn cmd_mesh(rest: &[String]) -> Result<(), Failure> {
         let n = v.parse::<u32>().map_err(|_| bad_value("smooth", "must be a whole number of sweeps"))?;
         options = options.with_smooth(n);
     }
-    options.check()?;
+    options.check().map_err(usage_err)?;
     let method = parse_method(args.get("--renumber").unwrap_or("none"), "renumber")?;
     let format = output_format(&args, Format::Json)?;
     let text = read_text(&input)?;
@@ -391,7 +396,7 @@ fn run(args: &[String]) -> Result<(), Failure> {
         Some("renumber") => cmd_renumber(&args[1..]),
         Some("stats") => cmd_stats(&args[1..]),
         Some(other) if other.starts_with('-') => {
-            Err(p2mesh::Error::UnknownOption { key: other.into() }.into())
+            Err(usage_err(p2mesh::Error::UnknownOption { key: other.into() }))
         }
         Some(other) => {
             Err(usage("BAD_OPTION", format!("unknown command \"{other}\" (mesh, renumber, stats)")))
