@@ -32,6 +32,8 @@ mod geometry;
 mod io;
 mod mesh;
 mod mesher;
+mod options;
+mod pipeline;
 mod quadratic;
 mod quality;
 pub mod renumber;
@@ -43,7 +45,9 @@ pub use error::{Error, Result};
 pub use geometry::Point;
 pub use io::{read_msh, write, write_triangle, Format};
 pub use mesh::{CurveSpan, Mesh, Report, NONE};
-pub use mesher::{mesh, Options};
+pub use mesher::generate;
+pub use options::Options;
+pub use pipeline::mesh;
 pub use quadratic::{
     curved_element_ok, jacobian_bezier_coeffs, linearize, to_quadratic, to_quadratic_with_repairs,
     MIN_JACOBIAN_RATIO,
