@@ -5,7 +5,7 @@
 //! `p2mesh: error CODE: message` with exit code 2 for usage errors and 1 for everything else.
 
 use p2mesh::{
-    quality_stats, read_msh, to_quadratic, write, write_triangle, Format, Mesh, Method, Metrics, Options,
+    quality_stats, read_msh, write, write_triangle, Domain, Format, Mesh, Method, Metrics, Options,
     QualityStats, Renumbering,
 };
 use std::fmt::Write as _;
@@ -31,12 +31,14 @@ p2mesh mesh DOMAIN.json [options]
 Meshes the domain in DOMAIN.json (the p2mesh domain JSON) and writes the mesh.
 
 Options:
-  --order 1|2           3-node (1, default) or curved 6-node (2) elements
+  --order 1|2           3-node (1, default) or 6-node (2) elements, boundary mid-nodes on the
+                        exact curves
   --min-angle DEG       minimum angle bound for refinement, 0..34 degrees (default 25;
                         0 disables refinement)
   --max-area A          upper bound on element area (default: none)
   --smooth N            smoothing sweeps, 0..1000 (default 3)
-  --renumber METHOD     node renumbering: paper|rcm|sloan|none|best (default none)
+  --renumber METHOD     node renumbering: paper|rcm|sloan|none|best (default best: the smallest
+                        total profile of paper, rcm and sloan)
   --format FORMAT       msh (Gmsh 4.1) | msh2 (Gmsh 2.2) | vtk | vtu | node (Triangle
                         .node/.ele/.poly) | json | svg; default from the -o extension, else json
   -o, --output FILE     output file (default: stdout; `-` is stdout). With --format node the
@@ -239,12 +241,13 @@ fn cmd_mesh(rest: &[String]) -> Result<(), Failure> {
         return Ok(());
     }
     let input = one_input(&args, "DOMAIN.json")?;
-    let order = match args.get("--order") {
-        None | Some("1") => 1,
-        Some("2") => 2,
-        Some(_) => return Err(bad_value("order", "must be 1 or 2")),
-    };
     let mut options = Options::default();
+    match args.get("--order") {
+        None => {}
+        Some("1") => options = options.with_order(1),
+        Some("2") => options = options.with_order(2),
+        Some(_) => return Err(bad_value("order", "must be 1 or 2")),
+    }
     if let Some(v) = args.get("--min-angle") {
         let deg = v.parse::<f64>().map_err(|_| bad_value("minAngle", "must be a number of degrees"))?;
         options = options.with_min_angle(deg);
@@ -257,18 +260,14 @@ fn cmd_mesh(rest: &[String]) -> Result<(), Failure> {
         let n = v.parse::<u32>().map_err(|_| bad_value("smooth", "must be a whole number of sweeps"))?;
         options = options.with_smooth(n);
     }
+    if let Some(v) = args.get("--renumber") {
+        let method = parse_method(v, "renumber")?;
+        options = options.with_renumber(method.unwrap_or(Method::None));
+    }
     options.check().map_err(usage_err)?;
-    let method = parse_method(args.get("--renumber").unwrap_or("none"), "renumber")?;
     let format = output_format(&args, Format::Json)?;
-    let text = read_text(&input)?;
-    let domain = read_domain(&text)?;
-    let mut mesh = p2mesh::mesh(&domain, &options)?;
-    if order == 2 {
-        mesh = to_quadratic(&mesh)?;
-    }
-    if let Some(method) = method {
-        mesh = p2mesh::renumber(&mesh, method)?.0;
-    }
+    let domain = read_domain(&read_text(&input)?)?;
+    let mesh = p2mesh::mesh(&domain, &options)?;
     emit(&mesh, format, args.get("--output"))
 }
 
@@ -370,16 +369,13 @@ fn profile_json(mesh: &Mesh) -> Result<String, Failure> {
     ))
 }
 
-fn not_yet(what: &str) -> Failure {
-    Failure {
+/// Stand-in until `Domain::from_json` lands on main.
+fn read_domain(_text: &str) -> Result<Domain, Failure> {
+    Err(Failure {
         code: "NOT_AVAILABLE".into(),
-        message: format!("{what} is not in this build yet"),
+        message: "reading the domain JSON is not in this build yet".into(),
         usage: false,
-    }
-}
-
-fn read_domain(_text: &str) -> Result<p2mesh::Domain, Failure> {
-    Err(not_yet("reading the domain JSON"))
+    })
 }
 
 fn run(args: &[String]) -> Result<(), Failure> {
