@@ -36,13 +36,16 @@ fn plate() -> Domain {
 
 #[test]
 fn generated_mesh_round_trips_through_msh() {
-    let m = mesh(&plate(), &Options::default()).unwrap();
-    m.validate().unwrap();
-    for format in [Format::Msh41, Format::Msh22] {
-        let back = read_msh(&write(&m, format).unwrap()).unwrap();
-        assert_same_mesh(&m, &back, &format!("{format:?}"));
-    }
-    for format in [Format::Vtk, Format::Vtu, Format::Json, Format::Svg, Format::TriangleNode] {
-        assert!(!write(&m, format).unwrap().is_empty());
+    for order in [1, 2] {
+        let m = mesh(&plate(), &Options::default().with_order(order)).unwrap();
+        m.validate().unwrap();
+        assert_eq!(m.order, order);
+        for format in [Format::Msh41, Format::Msh22] {
+            let back = read_msh(&write(&m, format).unwrap()).unwrap();
+            assert_same_mesh(&m, &back, &format!("order {order} {format:?}"));
+        }
+        for format in [Format::Vtk, Format::Vtu, Format::Json, Format::Svg, Format::TriangleNode] {
+            assert!(!write(&m, format).unwrap().is_empty());
+        }
     }
 }
