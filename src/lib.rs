@@ -40,7 +40,7 @@ pub mod renumber;
 pub mod solver;
 mod triangulation;
 
-pub use domain::{Curve, Domain, Loop, Segment, SizePoint};
+pub use domain::{discretize, Boundary, BoundaryNode, Curve, Domain, Loop, Segment, SizeGrid, SizePoint};
 pub use error::{Error, Result};
 pub use geometry::Point;
 pub use io::{read_msh, write, write_triangle, Format};
