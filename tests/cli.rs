@@ -227,3 +227,91 @@ fn renumber_writes_other_formats() {
     assert!(std::fs::read_to_string(&out).unwrap().starts_with("$MeshFormat\n2.2 0 8\n"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A 4 × 3 plate with a circular hole (two arcs), marker 1 outside (the default for entry 0) and
+/// 9 on the hole.
+const PLATE: &str = r#"{ "boundary": ["M 0 0 L 4 0 L 4 3 L 0 3 Z",
+    { "path": "M 1.2 1.5 A 0.8 0.8 0 0 0 2.8 1.5 A 0.8 0.8 0 0 0 1.2 1.5 Z", "h": 0.2, "marker": 9 }],
+  "h": 0.5 }"#;
+
+#[test]
+fn mesh_writes_what_the_library_makes() {
+    let dir = scratch("mesh");
+    let domain = dir.join("plate.json");
+    std::fs::write(&domain, PLATE).unwrap();
+    let d = p2mesh::Domain::from_json(PLATE).unwrap();
+    for (order, method) in [("1", "none"), ("2", "sloan"), ("2", "paper")] {
+        let out = dir.join(format!("plate-{order}-{method}.msh"));
+        let o = p2mesh(&[
+            "mesh",
+            domain.to_str().unwrap(),
+            "--order",
+            order,
+            "--min-angle",
+            "27",
+            "--smooth",
+            "2",
+            "--renumber",
+            method,
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(stdout(&o).is_empty());
+        let opts = p2mesh::Options::default()
+            .with_order(order.parse().unwrap())
+            .with_min_angle(27.0)
+            .with_smooth(2)
+            .with_renumber(method.parse().unwrap());
+        let lib = p2mesh::mesh(&d, &opts).unwrap();
+        let back = read_msh(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        back.validate().unwrap();
+        io_support::assert_same_mesh(&lib, &back, &format!("order {order} {method}"));
+        let mut markers = back.boundary_markers.clone();
+        markers.sort_unstable();
+        markers.dedup();
+        assert_eq!(markers, vec![1, 9]);
+    }
+    // Default: the mesh JSON on stdout, the same mesh as the library's defaults.
+    let o = p2mesh(&["mesh", domain.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let lib = p2mesh::mesh(&d, &p2mesh::Options::default()).unwrap();
+    assert_eq!(stdout(&o), write(&lib, Format::Json).unwrap());
+    // Formats by flag and by extension; Triangle's three files.
+    let o = p2mesh(&["mesh", domain.to_str().unwrap(), "--format", "svg"]);
+    assert!(stdout(&o).starts_with("<svg"));
+    let vtu = dir.join("plate.vtu");
+    assert!(p2mesh(&["mesh", domain.to_str().unwrap(), "-o", vtu.to_str().unwrap()]).status.success());
+    assert_eq!(std::fs::read_to_string(&vtu).unwrap(), write(&lib, Format::Vtu).unwrap());
+    let node = dir.join("tri.node");
+    assert!(p2mesh(&["mesh", domain.to_str().unwrap(), "--format", "node", "-o", node.to_str().unwrap()])
+        .status
+        .success());
+    let (n, e, p) = p2mesh::write_triangle(&lib).unwrap();
+    assert_eq!(std::fs::read_to_string(&node).unwrap(), n);
+    assert_eq!(std::fs::read_to_string(dir.join("tri.ele")).unwrap(), e);
+    assert_eq!(std::fs::read_to_string(dir.join("tri.poly")).unwrap(), p);
+    let o = p2mesh(&["mesh", domain.to_str().unwrap(), "--format", "node"]);
+    assert_eq!(o.status.code(), Some(2), "node needs -o");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn mesh_reports_domain_errors() {
+    let dir = scratch("mesh-errors");
+    let cases = [
+        (r#"{ "boundary": ["M 0 0 L 1 0 L 1 1 Z"], "hh": 1 }"#, "UNKNOWN_OPTION"),
+        (r#"{ "boundary": ["M 0 0 L 1 0 Q"] }"#, "INVALID_PATH"),
+        ("not json", "INVALID_DOMAIN"),
+        (r#"{ "boundary": ["M 0 0 L 2 2 L 2 0 L 0 2 Z"] }"#, "SELF_INTERSECTION"),
+    ];
+    for (i, (text, code)) in cases.iter().enumerate() {
+        let path = dir.join(format!("d{i}.json"));
+        std::fs::write(&path, text).unwrap();
+        let o = p2mesh(&["mesh", path.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(1), "{text}: {}", stderr(&o));
+        assert!(stderr(&o).starts_with(&format!("p2mesh: error {code}: ")), "{text}: {}", stderr(&o));
+        assert!(stdout(&o).is_empty());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -266,7 +266,7 @@ fn cmd_mesh(rest: &[String]) -> Result<(), Failure> {
     }
     options.check().map_err(usage_err)?;
     let format = output_format(&args, Format::Json)?;
-    let domain = read_domain(&read_text(&input)?)?;
+    let domain = Domain::from_json(&read_text(&input)?)?;
     let mesh = p2mesh::mesh(&domain, &options)?;
     emit(&mesh, format, args.get("--output"))
 }
@@ -367,15 +367,6 @@ fn profile_json(mesh: &Mesh) -> Result<String, Failure> {
         r.max_front,
         num(r.rms_front)
     ))
-}
-
-/// Stand-in until `Domain::from_json` lands on main.
-fn read_domain(_text: &str) -> Result<Domain, Failure> {
-    Err(Failure {
-        code: "NOT_AVAILABLE".into(),
-        message: "reading the domain JSON is not in this build yet".into(),
-        usage: false,
-    })
 }
 
 fn run(args: &[String]) -> Result<(), Failure> {
