@@ -268,6 +268,13 @@ fn cmd_mesh(rest: &[String]) -> Result<(), Failure> {
     let format = output_format(&args, Format::Json)?;
     let domain = Domain::from_json(&read_text(&input)?)?;
     let mesh = p2mesh::mesh(&domain, &options)?;
+    if !mesh.report.refinement_complete {
+        eprintln!(
+            "p2mesh: warning: the node budget ran out before every element met the angle bound \
+             ({} elements left worse)",
+            mesh.report.unresolved.len()
+        );
+    }
     emit(&mesh, format, args.get("--output"))
 }
 
