@@ -31,17 +31,6 @@ use crate::triangulation::Located;
 /// the interpolated field is already smooth.
 pub const GRADING: f64 = 0.3;
 
-/// Quality index of eq. (5): Q = (4/√3)·A/L², L the longest side (1 for equilateral).
-pub fn quality(a: Point, b: Point, c: Point) -> f64 {
-    let area = 0.5 * crate::geometry::area2(a, b, c);
-    let l2 = crate::geometry::dist2(a, b).max(crate::geometry::dist2(b, c)).max(crate::geometry::dist2(c, a));
-    if l2 > 0.0 {
-        4.0 / 3f64.sqrt() * area / l2
-    } else {
-        0.0
-    }
-}
-
 impl Generator<'_> {
     pub(super) fn density(&mut self) -> Result<()> {
         let alpha = self.options.alpha;

@@ -9,10 +9,10 @@
 //! node inside a curve (not a corner) slides along its exact curve, to the curve point nearest to
 //! the barycentre between its two boundary neighbours.
 
-use super::density::quality;
 use super::Generator;
 use crate::geometry::{area2, dist2, orient, Orientation, Point};
 use crate::mesh::NONE;
+use crate::quality::triangle_quality as quality;
 use crate::triangulation::{next, prev};
 
 impl Generator<'_> {
