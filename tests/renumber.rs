@@ -495,6 +495,50 @@ fn shuffled_six_node_grid_profiles_drop_fivefold() {
     }
 }
 
+/// Mesh-like graphs that are not structured: cells of an `nx × ny` grid split along random
+/// diagonals, about one cell in twelve removed (holes, ragged boundary).
+fn irregular_elements(rng: &mut Rng, nx: u32, ny: u32) -> Vec<u32> {
+    let id = |i: u32, j: u32| j * (nx + 1) + i;
+    let mut elements = Vec::new();
+    for j in 0..ny {
+        for i in 0..nx {
+            if rng.below(12) == 0 {
+                continue;
+            }
+            let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+            if rng.below(2) == 0 {
+                elements.extend([a, b, c, a, c, d]);
+            } else {
+                elements.extend([a, b, d, b, c, d]);
+            }
+        }
+    }
+    elements
+}
+
+#[test]
+fn sloan_beats_rcm_beats_forward_numbering_on_irregular_meshes() {
+    // REFERENCES.md: Sloan's envelope is 8–16 % below RCM's and its max wavefront 13–21 % below
+    // on 2D triangle meshes; reversing Cuthill–McKee saves 6–9 %. Summed over seeded meshes:
+    // Sloan ≥ 5 % below RCM (envelope and max wavefront), RCM ≥ 3 % below the paper's forward
+    // level-by-level numbering.
+    let mut rng = Rng(5);
+    let (mut sloan, mut rcm, mut paper) = (Metrics::default(), Metrics::default(), Metrics::default());
+    for _ in 0..10 {
+        let (nx, ny) = (20 + rng.below(30) as u32, 10 + rng.below(30) as u32);
+        let elements = irregular_elements(&mut rng, nx, ny);
+        let g = Graph::from_elements(&elements, 3, ((nx + 1) * (ny + 1)) as usize).unwrap();
+        for (m, acc) in [(Method::Sloan, &mut sloan), (Method::Rcm, &mut rcm), (Method::Paper, &mut paper)] {
+            let r = metrics(&g, &node_order(&g, m, None));
+            acc.envelope += r.envelope;
+            acc.max_wavefront += r.max_wavefront;
+        }
+    }
+    assert!(sloan.envelope * 100 <= rcm.envelope * 95, "sloan {sloan:?} rcm {rcm:?}");
+    assert!(sloan.max_wavefront * 100 <= rcm.max_wavefront * 95, "sloan {sloan:?} rcm {rcm:?}");
+    assert!(rcm.envelope * 100 <= paper.envelope * 97, "rcm {rcm:?} paper {paper:?}");
+}
+
 // ---------------------------------------------------------------- the permuted mesh
 
 fn check_renumbered(mesh: &Mesh, out: &Mesh) {
@@ -643,33 +687,5 @@ fn brute_force_agrees_on_mesh_graphs() {
     for m in METHODS {
         let o = node_order(&g, m, None);
         assert_same(&metrics(&g, &o), &brute(&adj, &o));
-    }
-}
-
-#[test]
-#[ignore]
-fn print_numbers() {
-    let g = Graph::from_edges(10, &BOOST_EDGES).unwrap();
-    for m in METHODS {
-        let o = node_order(&g, m, None);
-        println!("boost {m}: {:?} {:?}", o, metrics(&g, &o));
-    }
-    let mut rng = Rng(2026);
-    for (order, nx, ny) in [(1u8, 30, 30), (2, 16, 12), (1, 60, 20)] {
-        let mesh = grid_mesh(nx, ny, order, false, Some(&mut rng));
-        for m in METHODS {
-            let (_, r) = renumber(&mesh, m).unwrap();
-            println!(
-                "grid{nx}x{ny} o{order} {m}: B {}→{} E {}→{} maxwf {} rmswf {:.2} front {} {:.2}",
-                r.before.half_bandwidth,
-                r.after.half_bandwidth,
-                r.before.envelope,
-                r.after.envelope,
-                r.after.max_wavefront,
-                r.after.rms_wavefront,
-                r.max_front,
-                r.rms_front
-            );
-        }
     }
 }

@@ -21,7 +21,7 @@ pub fn element_order(elements: &[u32], nodes_per_element: usize, node_new_to_old
     let elements = &elements[..ne * nodes_per_element];
     let n = node_new_to_old.len();
     // Node → element incidence (nodes < n only), elements in increasing id.
-    let mut start = vec![0u32; n + 1];
+    let mut start = vec![0usize; n + 1];
     for &v in elements {
         if (v as usize) < n {
             start[v as usize + 1] += 1;
@@ -31,10 +31,10 @@ pub fn element_order(elements: &[u32], nodes_per_element: usize, node_new_to_old
         start[i + 1] += start[i];
     }
     let mut fill = start.clone();
-    let mut incidence = vec![0u32; start[n] as usize];
+    let mut incidence = vec![0u32; start[n]];
     for (p, &v) in elements.iter().enumerate() {
         if (v as usize) < n {
-            incidence[fill[v as usize] as usize] = (p / nodes_per_element) as u32;
+            incidence[fill[v as usize]] = (p / nodes_per_element) as u32;
             fill[v as usize] += 1;
         }
     }
@@ -46,7 +46,7 @@ pub fn element_order(elements: &[u32], nodes_per_element: usize, node_new_to_old
         if node >= n {
             continue;
         }
-        for &e in &incidence[start[node] as usize..start[node + 1] as usize] {
+        for &e in &incidence[start[node]..start[node + 1]] {
             if !numbered[e as usize] {
                 numbered[e as usize] = true;
                 out.push(e);
@@ -83,11 +83,11 @@ pub fn element_front(
         return Front::default();
     }
     let ne = elements.len() / nodes_per_element;
-    const UNSEEN: u32 = u32::MAX;
+    const UNSEEN: usize = usize::MAX;
     let mut first = vec![UNSEEN; n_nodes];
-    let mut last = vec![0u32; n_nodes];
+    let mut last = vec![0usize; n_nodes];
     let mut done = vec![false; ne];
-    let mut k = 0u32;
+    let mut k = 0usize;
     for &e in element_new_to_old {
         let e = e as usize;
         if e >= ne || done[e] {
@@ -104,7 +104,7 @@ pub fn element_front(
         }
         k += 1;
     }
-    let positions = k as usize;
+    let positions = k;
     if positions == 0 {
         return Front::default();
     }
@@ -112,8 +112,8 @@ pub fn element_front(
     let mut delta = vec![0i64; positions + 1];
     for (f, l) in first.iter().zip(&last) {
         if *f != UNSEEN && f < l {
-            delta[*f as usize] += 1;
-            delta[*l as usize] -= 1;
+            delta[*f] += 1;
+            delta[*l] -= 1;
         }
     }
     let (mut cur, mut max, mut sum_sq) = (0i64, 0i64, 0f64);

@@ -15,7 +15,9 @@
 //! is a permutation of `0..n` (also for disconnected graphs: components are numbered one after
 //! the other, in order of their smallest id; isolated nodes are components of one node); ties
 //! are broken by the smallest id, so results are deterministic. Every method runs in
-//! O(n + edges) or O(edges · log n) and allocates only O(n + edges) up front.
+//! O(n + edges) or O(edges · log n) and allocates only O(n + edges) up front. Large graphs whose
+//! neighbours sit far apart in memory are first copied in breadth-first order (`local`), which
+//! changes the speed, never the result.
 
 mod diameter;
 mod elements;
@@ -172,7 +174,8 @@ fn invalid(message: String) -> Error {
 /// the nodes with a nonzero marker). With [`Method::None`] nothing moves, but the metrics and the
 /// front of the current order are reported.
 ///
-/// Errors: arrays whose lengths disagree or ids out of range ([`Error::InvalidMesh`]).
+/// `neighbors` and `node_markers` may be empty (they stay empty). Errors: arrays whose lengths
+/// disagree or ids out of range ([`Error::InvalidMesh`], with `line` 0).
 pub fn renumber(mesh: &Mesh, method: Method) -> Result<(Mesh, Renumbering)> {
     let k = mesh.nodes_per_element();
     let n = mesh.node_count();
