@@ -6,7 +6,7 @@
 
 use std::time::Instant;
 
-use p2mesh::{element_order, metrics, node_order, Graph, Method};
+use p2mesh::{element_order, metrics, node_order, renumber, Graph, Mesh, Method};
 
 fn grid_elements(side: u32, label: &[u32]) -> Vec<u32> {
     let id = |i: u32, j: u32| label[(j * side + i) as usize];
@@ -82,6 +82,24 @@ fn main() {
                 after.envelope,
                 after.max_wavefront,
                 t_el
+            );
+        }
+        let mut coords = vec![0.0; 2 * n];
+        for (old, &l) in label.iter().enumerate() {
+            coords[2 * l as usize] = (old as u32 % side) as f64;
+            coords[2 * l as usize + 1] = (old as u32 / side) as f64;
+        }
+        let mesh = Mesh { coords, order: 1, elements, ..Default::default() };
+        for m in [Method::Rcm, Method::Best] {
+            let (r, t) = time(|| renumber(&mesh, m).expect("renumber"));
+            println!(
+                "  renumber(mesh, {}) {:.3} s → {}, total profile {} → {}, max front {}",
+                m.as_str(),
+                t,
+                r.1.method.as_str(),
+                r.1.before.total_profile,
+                r.1.after.total_profile,
+                r.1.max_front
             );
         }
     }

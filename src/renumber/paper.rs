@@ -164,3 +164,75 @@ fn number_levels(
         level_k = level_end;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ids(n: usize) -> Vec<u32> {
+        (0..n as u32).collect()
+    }
+
+    #[test]
+    fn path_is_numbered_from_its_first_end() {
+        // s = 0 (degree 1, smallest id), N_3(0) = {3}, p(3) = 3 is not deeper, t = 3; equal
+        // degrees: no exchange.
+        let g = Graph::from_edges(4, &[[0, 1], [1, 2], [2, 3]]).unwrap();
+        assert_eq!(paper_order(&g, &ids(4), None), vec![0, 1, 2, 3]);
+    }
+
+    #[test]
+    fn ends_exchange_when_the_far_end_has_larger_degree() {
+        // Path a-b-c-d-e (0..4) with f (5) joined to d and e. From s = a: levels a | b | c | d |
+        // {e, f}; p(e) = p(f) = 4, so t = e (degree 2, tie with f broken by id). dgr(a) = 1 <
+        // dgr(e) = 2: start from e. Levels of e: e | {d, f} | c | b | a; B for e is {f (2),
+        // d (3)} in increasing degree; then c from d, b, a.
+        let g = Graph::from_edges(6, &[[0, 1], [1, 2], [2, 3], [3, 4], [3, 5], [4, 5]]).unwrap();
+        let expected = vec![4, 5, 3, 2, 1, 0];
+        assert_eq!(paper_order(&g, &ids(6), None), expected);
+        // Starting on the boundary {c}: N_2(c) = {a, e, f}; a (degree 1) is tried first and is
+        // deeper (4 > 2), so s = a and the rest is as above.
+        let boundary = [false, false, true, false, false, false];
+        assert_eq!(paper_order(&g, &ids(6), Some(&boundary)), expected);
+    }
+
+    #[test]
+    fn numbering_is_level_by_level_in_parent_then_degree_order() {
+        // A 7 × 5 triangle grid with scattered ids: along the paper's order, the distance from
+        // the first node never decreases; inside a level the lowest-numbered parent (neighbour
+        // in the previous level) never decreases; for one parent, degrees never decrease.
+        let (nx, ny) = (7u32, 5u32);
+        let label = |v: u32| (v * 17) % (nx * ny); // 17 is prime to 35: a permutation
+        let mut elements = Vec::new();
+        for j in 0..ny - 1 {
+            for i in 0..nx - 1 {
+                let v = j * nx + i;
+                let (a, b, c, d) = (label(v), label(v + 1), label(v + nx + 1), label(v + nx));
+                elements.extend([a, b, c, a, c, d]);
+            }
+        }
+        let n = (nx * ny) as usize;
+        let g = Graph::from_elements(&elements, 3, n).unwrap();
+        let order = paper_order(&g, &ids(n), None);
+        let mut pos = vec![0usize; n];
+        for (i, &v) in order.iter().enumerate() {
+            pos[v as usize] = i;
+        }
+        let mut lv = Levels::new(n);
+        lv.build(&g, order[0], u32::MAX);
+        let dist = |v: u32| lv.level_of(v).unwrap();
+        let parent = |v: u32| {
+            g.neighbors(v).iter().filter(|&&u| dist(u) + 1 == dist(v)).map(|&u| pos[u as usize]).min()
+        };
+        for w in order.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            assert!(dist(a) <= dist(b));
+            if dist(a) == dist(b) {
+                assert!(parent(a) <= parent(b));
+                if parent(a) == parent(b) {
+                    assert!(g.degree(a) <= g.degree(b));
+                }
+            }
+        }
+    }
+}

@@ -201,3 +201,54 @@ impl Heap {
         self.node[it.node as usize].pos = i as u32;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn path_is_numbered_end_to_end() {
+        let edges: Vec<[u32; 2]> = (0..7).map(|i| [i, i + 1]).collect();
+        let g = Graph::from_edges(8, &edges).unwrap();
+        let key: Vec<u32> = (0..8).collect();
+        assert_eq!(sloan_order(&g, &key), key);
+    }
+
+    #[test]
+    fn heap_pops_by_priority_then_key_after_raises() {
+        let n = 200u32;
+        let mut state = 9u64;
+        let mut rnd = move |m: u64| {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (state >> 33) % m
+        };
+        let mut heap =
+            Heap { items: Vec::new(), node: vec![NodeState { prio: 0, pos: OUT, status: 0 }; n as usize] };
+        let mut truth: Vec<i64> = (0..n).map(|_| rnd(50) as i64).collect();
+        for v in 0..n {
+            heap.node[v as usize].prio = truth[v as usize];
+        }
+        // Raise some before insertion, insert in a scrambled order, raise some inside.
+        for _ in 0..300 {
+            let v = rnd(n as u64) as u32;
+            let by = rnd(4) as i64;
+            heap.raise(v, by);
+            truth[v as usize] += by;
+            if rnd(3) == 0 {
+                heap.push(v, n - 1 - v);
+            }
+        }
+        for v in 0..n {
+            heap.push(v, n - 1 - v); // a second push of a queued node is ignored
+        }
+        for _ in 0..300 {
+            let v = rnd(n as u64) as u32;
+            heap.raise(v, 3);
+            truth[v as usize] += 3;
+        }
+        let mut expected: Vec<u32> = (0..n).collect();
+        expected.sort_by_key(|&v| (std::cmp::Reverse(truth[v as usize]), n - 1 - v));
+        let popped: Vec<u32> = std::iter::from_fn(|| heap.pop()).collect();
+        assert_eq!(popped, expected);
+    }
+}
