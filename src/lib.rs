@@ -17,6 +17,8 @@
 //!   │ node / element renumbering, profile metrics            renumber
 //!   ▼
 //! MSH · VTK · VTU · Triangle · JSON · SVG · pixels           io, render
+//!
+//! FE check: skyline LDLᵀ, P1 / P2 Poisson, torsion J           solver
 //! ```
 //!
 //! Conventions: y up; elements counter-clockwise; zero-based `u32` ids with [`NONE`] as the
@@ -29,15 +31,22 @@ mod error;
 mod geometry;
 mod mesh;
 mod mesher;
-mod renumber;
+mod options;
+mod pipeline;
+mod quadratic;
+pub mod renumber;
+pub mod solver;
 mod triangulation;
 
 pub use domain::{Curve, Domain, Loop, Segment, SizePoint};
 pub use error::{Error, Result};
 pub use geometry::Point;
 pub use mesh::{CurveSpan, Mesh, Report, NONE};
-pub use mesher::{mesh, Options};
-pub use renumber::{
-    dof_metrics, element_front, element_order, metrics, node_order, renumber, Components, Front, Graph,
-    Method, Metrics, Renumbering,
+pub use mesher::generate;
+pub use options::Options;
+pub use pipeline::mesh;
+pub use quadratic::{
+    curved_element_ok, jacobian_bezier_coeffs, linearize, to_quadratic, to_quadratic_with_repairs,
+    MIN_JACOBIAN_RATIO,
 };
+pub use renumber::{renumber, Method, Metrics, Renumbering};

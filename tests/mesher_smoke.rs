@@ -1,0 +1,240 @@
+use p2mesh::{mesh, Curve, Domain, Loop, Options, Segment};
+
+fn polygon(pts: &[[f64; 2]], h: f64, marker: i32) -> Loop {
+    let n = pts.len();
+    Loop {
+        segments: (0..n)
+            .map(|i| Segment {
+                curve: Curve::Line { a: pts[i], b: pts[(i + 1) % n] },
+                marker,
+                h_start: h,
+                h_end: h,
+            })
+            .collect(),
+    }
+}
+
+fn circle(c: [f64; 2], r: f64, h: f64, marker: i32) -> Loop {
+    let half = |th0: f64| Segment {
+        curve: Curve::Arc { center: c, rx: r, ry: r, phi: 0.0, theta0: th0, dtheta: std::f64::consts::PI },
+        marker,
+        h_start: h,
+        h_end: h,
+    };
+    Loop { segments: vec![half(0.0), half(std::f64::consts::PI)] }
+}
+
+#[test]
+fn square_meshes_and_validates() {
+    let d = Domain {
+        loops: vec![polygon(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], 0.1, 1)],
+        ..Default::default()
+    };
+    let m = mesh(&d, &Options::default()).unwrap();
+    m.validate().unwrap();
+    eprintln!("square: {} nodes {} elements, report {:?}", m.node_count(), m.element_count(), m.report);
+    assert!((m.linear_area() - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn plate_with_hole() {
+    let d = Domain {
+        loops: vec![
+            polygon(&[[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]], 0.2, 1),
+            circle([2.0, 2.0], 1.0, 0.05, 7),
+        ],
+        ..Default::default()
+    };
+    let m = mesh(&d, &Options::default()).unwrap();
+    m.validate().unwrap();
+    eprintln!("plate: {} nodes {} elements, report {:?}", m.node_count(), m.element_count(), m.report);
+    let exact = 16.0 - std::f64::consts::PI;
+    assert!((m.linear_area() - exact).abs() < 0.01, "{}", m.linear_area());
+}
+
+#[test]
+fn quality_bound_met_on_plate() {
+    let d = Domain {
+        loops: vec![
+            polygon(&[[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]], 0.2, 1),
+            circle([2.0, 2.0], 1.0, 0.05, 7),
+        ],
+        ..Default::default()
+    };
+    let m = mesh(&d, &Options::default().with_smooth(0)).unwrap();
+    let mut worst = 180.0f64;
+    for e in 0..m.element_count() {
+        let v = m.element(e);
+        let p: Vec<[f64; 2]> = v.iter().map(|&i| m.point(i)).collect();
+        for k in 0..3 {
+            let (a, b, c) = (p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
+            let u = [b[0] - a[0], b[1] - a[1]];
+            let w = [c[0] - a[0], c[1] - a[1]];
+            let ang = ((u[0] * w[0] + u[1] * w[1])
+                / ((u[0] * u[0] + u[1] * u[1]).sqrt() * (w[0] * w[0] + w[1] * w[1]).sqrt()))
+            .acos()
+            .to_degrees();
+            if ang < 20.0 {
+                eprintln!("bad elem {e} angle {ang} at {:?}", p);
+            }
+            worst = worst.min(ang);
+        }
+    }
+    eprintln!("worst {worst} unresolved {}", m.report.unresolved.len());
+    assert!(worst >= 25.0 - 1e-9);
+}
+
+fn min_angle(m: &p2mesh::Mesh) -> f64 {
+    let mut worst = 180.0f64;
+    for e in 0..m.element_count() {
+        let v = m.element(e);
+        let p: Vec<[f64; 2]> = v.iter().map(|&i| m.point(i)).collect();
+        for k in 0..3 {
+            let (a, b, c) = (p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
+            let u = [b[0] - a[0], b[1] - a[1]];
+            let w = [c[0] - a[0], c[1] - a[1]];
+            let cs = (u[0] * w[0] + u[1] * w[1])
+                / ((u[0] * u[0] + u[1] * u[1]).sqrt() * (w[0] * w[0] + w[1] * w[1]).sqrt());
+            worst = worst.min(cs.clamp(-1.0, 1.0).acos().to_degrees());
+        }
+    }
+    worst
+}
+
+#[test]
+fn scaled_and_shifted() {
+    for &s in &[1e-9, 1e-3, 1.0, 1e3, 1e9] {
+        for &off in &[0.0, 1e6, -3e7] {
+            let pts: Vec<[f64; 2]> = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]]
+                .iter()
+                .map(|p| [p[0] * s + off * s, p[1] * s + off * s])
+                .collect();
+            let d = Domain { loops: vec![polygon(&pts, 0.1 * s, 1)], ..Default::default() };
+            let m = mesh(&d, &Options::default()).unwrap_or_else(|e| panic!("s={s} off={off}: {e}"));
+            m.validate().unwrap();
+            let exact: f64 = (0..pts.len())
+                .map(|i| {
+                    let (o, a, b) = (pts[0], pts[i], pts[(i + 1) % pts.len()]);
+                    0.5 * ((a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]))
+                })
+                .sum();
+            let rel = (m.linear_area() - exact).abs() / exact;
+            assert!(rel < 1e-9, "s={s} off={off} area rel err {rel}");
+            assert!(min_angle(&m) >= 25.0 - 1e-6, "s={s} off={off}: {}", min_angle(&m));
+            eprintln!("s={s} off={off}: {} elems", m.element_count());
+        }
+    }
+}
+
+#[test]
+fn comb_and_sharp_notches() {
+    // A comb with narrow slots plus a 5° notch.
+    let mut pts = vec![[0.0, 0.0], [10.0, 0.0], [10.0, 3.0]];
+    for k in (0..5).rev() {
+        let x = 1.0 + 2.0 * k as f64;
+        pts.push([x + 0.9, 3.0]);
+        pts.push([x + 0.9, 1.0]);
+        pts.push([x + 0.8, 1.0]);
+        pts.push([x + 0.8, 3.0]);
+    }
+    pts.push([0.5, 3.0]);
+    pts.push([0.3, 1.5]);
+    pts.push([0.3 - 1.3 * (5f64.to_radians()).tan(), 3.0]);
+    pts.push([0.0, 3.0]);
+    let d = Domain { loops: vec![polygon(&pts, 0.3, 1)], ..Default::default() };
+    let m = mesh(&d, &Options::default()).unwrap();
+    m.validate().unwrap();
+    eprintln!(
+        "comb: {} elems, min angle {}, report {:?}",
+        m.element_count(),
+        min_angle(&m),
+        m.report.refinement_complete
+    );
+}
+
+#[test]
+fn random_polygons() {
+    let mut seed = 12345u64;
+    let mut rnd = || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((seed >> 11) as f64) / ((1u64 << 53) as f64)
+    };
+    for case in 0..200 {
+        let n = 3 + (rnd() * 20.0) as usize;
+        // star-shaped polygon: sorted angles, random radii
+        // Angles jittered around an even spread: every gap below π, so the star is simple.
+        let angs: Vec<f64> =
+            (0..n).map(|k| (k as f64 + 0.9 * rnd()) * std::f64::consts::TAU / n as f64).collect();
+        let pts: Vec<[f64; 2]> = angs
+            .iter()
+            .map(|&a| {
+                let r = 0.2 + rnd();
+                [r * a.cos(), r * a.sin()]
+            })
+            .collect();
+        let h = 0.02 + rnd() * 0.3;
+        let d = Domain { loops: vec![polygon(&pts, h, 1)], ..Default::default() };
+        match mesh(&d, &Options::default()) {
+            Ok(m) => m.validate().unwrap_or_else(|e| panic!("case {case}: {e}")),
+            Err(e) => panic!("case {case}: error {e} {pts:?} h={h}"),
+        }
+    }
+}
+
+fn square(h: f64) -> Domain {
+    Domain {
+        loops: vec![polygon(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], h, 1)],
+        ..Default::default()
+    }
+}
+
+#[test]
+fn halving_h_about_quadruples_the_element_count() {
+    for h in [0.1, 0.05, 0.02] {
+        let a = mesh(&square(h), &Options::default()).unwrap().element_count() as f64;
+        let b = mesh(&square(h / 2.0), &Options::default()).unwrap().element_count() as f64;
+        let r = b / a;
+        assert!((3.0..=5.0).contains(&r), "h={h}: ratio {r}");
+    }
+}
+
+#[test]
+fn edges_near_a_density_point_follow_its_spacing() {
+    let mut d = square(0.1);
+    d.sizes.push(p2mesh::SizePoint { at: [0.5, 0.5], h: 0.01 });
+    let m = mesh(&d, &Options::default()).unwrap();
+    m.validate().unwrap();
+    // Edges with an end within h of the density point.
+    let mut lens = vec![];
+    for e in 0..m.element_count() {
+        let v = m.element(e);
+        for k in 0..3 {
+            let (a, b) = (m.point(v[k]), m.point(v[(k + 1) % 3]));
+            let near = |p: [f64; 2]| ((p[0] - 0.5).powi(2) + (p[1] - 0.5).powi(2)).sqrt() <= 0.01;
+            if near(a) || near(b) {
+                lens.push(((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt());
+            }
+        }
+    }
+    assert!(lens.len() >= 6, "only {} edges near the point", lens.len());
+    let mean = lens.iter().sum::<f64>() / lens.len() as f64;
+    eprintln!("{lens:?}");
+    assert!(mean > 0.01 / 1.5 && mean < 0.01 * 1.5, "mean edge near the density point {mean}");
+}
+
+#[test]
+fn identical_input_gives_identical_bytes() {
+    let d = Domain {
+        loops: vec![
+            polygon(&[[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]], 0.2, 1),
+            circle([2.0, 2.0], 1.0, 0.05, 7),
+        ],
+        ..Default::default()
+    };
+    let a = mesh(&d, &Options::default()).unwrap();
+    let b = mesh(&d, &Options::default()).unwrap();
+    let bits = |m: &p2mesh::Mesh| m.coords.iter().map(|c| c.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&a), bits(&b));
+    assert_eq!(a.elements, b.elements);
+    assert_eq!(a.neighbors, b.neighbors);
+}
