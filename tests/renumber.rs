@@ -687,3 +687,40 @@ fn brute_force_agrees_on_mesh_graphs() {
         assert_same(&metrics(&g, &o), &brute(&adj, &o));
     }
 }
+
+#[test]
+fn garbage_meshes_give_errors_not_panics() {
+    let mut rng = Rng(77);
+    let mut ok = 0;
+    for round in 0..400 {
+        let order = [0u8, 1, 2, 3][rng.below(4) as usize];
+        let n = rng.below(12) as usize;
+        let k = if order == 2 { 6 } else { 3 };
+        let ne = rng.below(6) as usize;
+        let id = |r: &mut Rng| if r.below(20) == 0 { NONE } else { r.below(n as u64 + 2) as u32 };
+        let mut mesh = Mesh {
+            coords: (0..2 * n + (rng.below(8) == 0) as usize).map(|i| i as f64).collect(),
+            order,
+            elements: (0..k * ne + (rng.below(8) == 0) as usize).map(|_| id(&mut rng)).collect(),
+            neighbors: (0..3 * ne)
+                .map(|_| if rng.below(2) == 0 { NONE } else { rng.below(ne as u64 + 1) as u32 })
+                .collect(),
+            node_markers: vec![0; n],
+            boundary_edges: (0..2 * rng.below(4) as usize).map(|_| id(&mut rng)).collect(),
+            ..Default::default()
+        };
+        if rng.below(4) == 0 {
+            mesh.neighbors.clear();
+            mesh.node_markers.clear();
+        }
+        for m in METHODS {
+            if let Ok((out, r)) = renumber(&mesh, m) {
+                ok += 1;
+                assert_eq!(out.node_count(), mesh.node_count(), "round {round}");
+                assert_eq!(out.elements.len(), mesh.elements.len(), "round {round}");
+                assert_ne!(r.method, Method::Best);
+            }
+        }
+    }
+    assert!(ok > 0);
+}
