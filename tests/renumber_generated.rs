@@ -39,14 +39,14 @@ fn generated(order: u8, h: f64, h_hole: f64) -> Mesh {
 
 #[test]
 fn paper_ratios_on_a_three_node_plate() {
-    // Paper, Table 1 (3-node meshes of 118–267 nodes): half bandwidth down to 1/8 … 1/11, total
-    // profile down 3.5–7.4×.
+    // Paper, Table 1 (3-node meshes of 118–267 nodes, against the generator's own order): half
+    // bandwidth down 7.2–11.9×, total profile down 3.6–7.4×. We ask for the weakest of those.
     let m = generated(1, 0.25, 0.1);
     assert!((200..1000).contains(&m.node_count()), "{} nodes", m.node_count());
     let (out, r) = renumber(&m, Method::Paper).unwrap();
     out.validate().unwrap();
-    assert!(r.after.half_bandwidth * 8 <= r.before.half_bandwidth, "{r:?}");
-    assert!(r.after.total_profile * 5 <= r.before.total_profile, "{r:?}");
+    assert!(r.after.half_bandwidth * 7 <= r.before.half_bandwidth, "{r:?}");
+    assert!(r.after.total_profile * 7 <= r.before.total_profile * 2, "{r:?}");
     // The element order follows: the front of the renumbered mesh is close to the wavefront.
     assert!(r.max_front <= r.after.max_wavefront + 2, "{r:?}");
 }
