@@ -72,7 +72,10 @@ pub struct Report {
     pub smoothing_moves: u32,
     /// Edge flips done to restore the Delaunay property after smoothing.
     pub smoothing_flips: u32,
-    /// 6-node elements whose curved boundary mid-node had to be repaired (see `quadratic`).
+    /// Boundary edges split because a curved 6-node element on them would have inverted or been
+    /// badly distorted (refinement near the curve).
+    pub curved_splits: u32,
+    /// 6-node elements that still had to keep a straight side after those splits (see `quadratic`).
     pub curved_repairs: u32,
 }
 

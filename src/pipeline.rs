@@ -25,19 +25,22 @@ pub fn mesh(domain: &Domain, options: &Options) -> Result<Mesh> {
     let mut generator = Generator::start(&boundary, &domain.sizes, domain.size_field.as_ref(), options)?;
     let mut m = generator.output()?;
     if options.order == 2 {
-        let mut round = 0;
-        loop {
+        let mut splits = 0;
+        for round in 0.. {
             let (q, failed) = to_quadratic_with_repairs(&m)?;
-            round += 1;
-            if failed.is_empty()
-                || round > CURVED_REPAIR_ROUNDS
-                || generator.split_output_edges(&failed)? == 0
-            {
+            let split = if failed.is_empty() || round >= CURVED_REPAIR_ROUNDS {
+                0
+            } else {
+                generator.split_output_edges(&failed)?
+            };
+            if split == 0 {
                 m = q;
                 break;
             }
+            splits += split;
             m = generator.output()?;
         }
+        m.report.curved_splits = splits;
     }
     if options.renumber != Method::None {
         m = renumber(&m, options.renumber)?.0;

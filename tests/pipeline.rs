@@ -144,3 +144,21 @@ fn sliding_boundary_nodes_stay_on_their_curves() {
     let fixed = mesh(&d, &Options::default()).unwrap();
     assert!((m.linear_area() - fixed.linear_area()).abs() < 0.02);
 }
+
+#[test]
+fn curved_elements_that_would_fold_are_refined_near_the_curve() {
+    // A thin ring with coarse spacing: curved sides on such thin elements distort them badly.
+    let d = Domain::from_json(
+        r#"{"boundary": ["M 1.03 0 A 1.03 1.03 0 1 1 -1.03 0 A 1.03 1.03 0 1 1 1.03 0 Z",
+                         "M 1 0 A 1 1 0 1 0 -1 0 A 1 1 0 1 0 1 0 Z"], "h": 0.35}"#,
+    )
+    .unwrap();
+    let m = mesh(&d, &Options::default().with_order(2).with_min_angle(0.0).with_smooth(0)).unwrap();
+    m.validate().unwrap();
+    assert!(m.report.curved_splits > 0, "the coarse thin ring should need splits: {:?}", m.report);
+    for e in 0..m.element_count() {
+        let v = m.element(e);
+        let p: [[f64; 2]; 6] = std::array::from_fn(|i| m.point(v[i]));
+        assert!(p2mesh::curved_element_ok(&p), "element {e} is not a valid curved element");
+    }
+}

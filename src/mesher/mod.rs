@@ -80,10 +80,14 @@ impl<'a> Generator<'a> {
             output_edges: Vec::new(),
         };
         g.build(boundary, sizes)?;
+        g.check_stage("boundary triangulation")?;
         g.check_budget_estimate()?;
         g.density()?;
+        g.check_stage("density insertion")?;
         g.refine()?;
+        g.check_stage("refinement")?;
         g.smooth();
+        g.check_stage("smoothing")?;
         Ok(g)
     }
 }
@@ -150,6 +154,16 @@ impl Generator<'_> {
             }
         }
         h
+    }
+
+    /// In debug builds (tests, fuzzing), checks the triangulation's invariants after a stage.
+    fn check_stage(&self, stage: &str) -> Result<()> {
+        if cfg!(debug_assertions) {
+            self.tri
+                .sanity_check()
+                .map_err(|m| Error::Internal { message: format!("after {stage}: {m}") })?;
+        }
+        Ok(())
     }
 
     /// Refuses requests whose estimated node count exceeds the cap, before doing the work:

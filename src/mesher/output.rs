@@ -99,12 +99,15 @@ impl Generator<'_> {
     /// Splits the given boundary edges of the last [`Generator::output`] at their curve midpoints
     /// (then restores the quality bounds around them). Returns how many were split.
     pub(crate) fn split_output_edges(&mut self, edges: &[u32]) -> Result<u32> {
-        let halfedges: Vec<u32> =
-            edges.iter().filter_map(|&i| self.output_edges.get(i as usize).copied()).collect();
+        // Output halfedges are only valid until the first split: take their ends first.
+        let ends: Vec<(u32, u32)> = edges
+            .iter()
+            .filter_map(|&i| self.output_edges.get(i as usize))
+            .filter(|&&e| self.tri.alive(e / 3))
+            .map(|&e| (self.tri.tri[e as usize], self.tri.tri[next(e) as usize]))
+            .collect();
         let mut split = 0;
-        for e in halfedges {
-            // Output edges are only valid until the first split; re-find the edge by its ends.
-            let Some(&(a, b)) = self.output_edge_ends(e).as_ref() else { continue };
+        for (a, b) in ends {
             let Some(h) = self.tri.find_edge(a, b) else { continue };
             if self.tri.seg[h as usize] != NONE && self.split_segment(h)? {
                 split += 1;
@@ -114,13 +117,6 @@ impl Generator<'_> {
             self.refine()?;
         }
         Ok(split)
-    }
-
-    fn output_edge_ends(&self, e: u32) -> Option<(u32, u32)> {
-        if !self.tri.alive(e / 3) {
-            return None;
-        }
-        Some((self.tri.tri[e as usize], self.tri.tri[next(e) as usize]))
     }
 }
 
