@@ -29,6 +29,7 @@ mod error;
 mod geometry;
 mod mesh;
 mod mesher;
+pub mod render;
 mod triangulation;
 
 pub use domain::{Curve, Domain, Loop, Segment, SizePoint};
@@ -36,3 +37,4 @@ pub use error::{Error, Result};
 pub use geometry::Point;
 pub use mesh::{CurveSpan, Mesh, Report, NONE};
 pub use mesher::{mesh, Options};
+pub use render::{render_rgba, render_sparsity, RenderStyle};

@@ -1,0 +1,887 @@
+//! Pixels of a mesh and of its stiffness-matrix pattern, drawn with tiny-skia.
+//!
+//! Conventions, stated once:
+//! - output is `width · height · 4` bytes of **unpremultiplied** RGBA, rows top to bottom, ready
+//!   for a canvas `ImageData`;
+//! - the mesh is fitted to the image (node bounding box, `padding` margin), then the view transform
+//!   applies: [`RenderStyle::center`] goes to the image centre and [`RenderStyle::zoom`] scales
+//!   about it. World y is up, so larger y is higher on screen. [`view_transform`] gives the
+//!   mapping so that overlays (numbers, markers, clicks) can use the same one;
+//! - every length in the style is in CSS pixels and is multiplied by [`RenderStyle::pixel_ratio`];
+//!   a HiDPI caller passes the device-pixel `width`/`height` and the ratio;
+//! - 6-node sides are drawn as the quadratic Bézier through their mid-node `m`: control point
+//!   `2 m − (a + b) / 2`, which is the curve of the element's isoparametric map along that side.
+
+use serde::{Deserialize, Deserializer};
+
+use crate::error::{Error, Result};
+use crate::geometry::{area2, dist2, Point};
+use crate::mesh::{Mesh, NONE};
+use tiny_skia::{
+    Color, FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, PremultipliedColorU8, Stroke, Transform,
+};
+
+/// Largest image side accepted by [`render_rgba`] and [`render_sparsity`] (so at most 8192² pixels).
+pub const MAX_SIDE: u32 = 8192;
+
+/// An sRGB colour with alpha. In JSON / JS it is a CSS hex string: `"#rgb"`, `"#rrggbb"` or
+/// `"#rrggbbaa"`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Rgba(pub [u8; 4]);
+
+impl Rgba {
+    /// Parses `#rgb`, `#rrggbb` or `#rrggbbaa`.
+    pub fn parse(s: &str) -> Option<Rgba> {
+        let hex = s.strip_prefix('#')?;
+        if !hex.bytes().all(|c| c.is_ascii_hexdigit()) {
+            return None;
+        }
+        let byte = |i: usize| u8::from_str_radix(hex.get(i..i + 2)?, 16).ok();
+        match hex.len() {
+            3 => {
+                let nib = |i: usize| u8::from_str_radix(hex.get(i..i + 1)?, 16).ok().map(|v| v * 17);
+                Some(Rgba([nib(0)?, nib(1)?, nib(2)?, 255]))
+            }
+            6 => Some(Rgba([byte(0)?, byte(2)?, byte(4)?, 255])),
+            8 => Some(Rgba([byte(0)?, byte(2)?, byte(4)?, byte(6)?])),
+            _ => None,
+        }
+    }
+
+    const fn rgb(r: u8, g: u8, b: u8) -> Rgba {
+        Rgba([r, g, b, 255])
+    }
+
+    fn paint(self, anti_alias: bool) -> Paint<'static> {
+        let mut p = Paint::default();
+        p.set_color_rgba8(self.0[0], self.0[1], self.0[2], self.0[3]);
+        p.anti_alias = anti_alias;
+        p
+    }
+}
+
+impl<'de> Deserialize<'de> for Rgba {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        let s = String::deserialize(d)?;
+        Rgba::parse(&s).ok_or_else(|| {
+            serde::de::Error::custom(format!("\"{s}\" is not a colour (use #rgb, #rrggbb or #rrggbbaa)"))
+        })
+    }
+}
+
+/// How elements are filled.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FillMode {
+    /// No fill: background shows through.
+    None,
+    /// Every element in [`RenderStyle::fill_color`].
+    Solid,
+    /// Colour map of the shape quality `Q = (4/√3)·A/L²` (`L` the longest side, corners only):
+    /// see [`quality_color`]. The default.
+    #[default]
+    Quality,
+    /// Elements with a boundary side take a pale tint of that side's marker colour; the others
+    /// [`RenderStyle::fill_color`].
+    Marker,
+}
+
+/// What to draw and how. Deserialised from JSON / JS objects with camelCase keys; every key is
+/// optional and defaults as documented on the field.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(rename_all = "camelCase", default, deny_unknown_fields)]
+pub struct RenderStyle {
+    /// Background colour. Default `"#ffffff"`.
+    pub background: Rgba,
+    /// Colour of the element sides. Default `"#334155"`.
+    pub edge_color: Rgba,
+    /// Width of the element sides; 0 hides them. Default 1.
+    pub edge_width: f32,
+    /// Element fill. Default `"quality"` (`"none" | "solid" | "quality" | "marker"`).
+    pub fill: FillMode,
+    /// Colour of `"solid"` fill and of interior elements in `"marker"` fill. Default `"#dbe7f5"`.
+    pub fill_color: Rgba,
+    /// Draw the boundary edges thicker, coloured by marker. Default true.
+    pub boundary: bool,
+    /// Width of the boundary edges. Default 2.5.
+    pub boundary_width: f32,
+    /// Marker palette: marker `m` takes entry `m mod len` (Euclidean, so negative markers work).
+    /// Empty means "use `edgeColor`". Default eight distinct colours starting with grey for 0.
+    pub marker_colors: Vec<Rgba>,
+    /// Draw a dot on every node. Default false.
+    pub nodes: bool,
+    /// Radius of the node dots. Default 2.
+    pub node_radius: f32,
+    /// Colour of the node dots. Default `"#0f172a"`.
+    pub node_color: Rgba,
+    /// Draw 6-node sides as the quadratic curve through the mid-node (true) or as chords. Default
+    /// true.
+    pub curved: bool,
+    /// World point shown at the image centre; `null` centres the mesh's bounding box. Default
+    /// `null`. (Also accepted as `centre`.)
+    #[serde(alias = "centre")]
+    pub center: Option<[f64; 2]>,
+    /// Magnification relative to the fitted view (1 = whole mesh visible), in (0, 1e6]. Default 1.
+    pub zoom: f64,
+    /// Margin between the fitted mesh and the image border. Default 8.
+    pub padding: f32,
+    /// Device pixel ratio: multiplies every width, radius and the padding, in (0, 16]. Default 1.
+    pub pixel_ratio: f32,
+}
+
+impl RenderStyle {
+    /// The accepted keys (for bindings that must reject misspelt keys themselves).
+    pub const KEYS: &'static [&'static str] = &[
+        "background",
+        "edgeColor",
+        "edgeWidth",
+        "fill",
+        "fillColor",
+        "boundary",
+        "boundaryWidth",
+        "markerColors",
+        "nodes",
+        "nodeRadius",
+        "nodeColor",
+        "curved",
+        "center",
+        "centre",
+        "zoom",
+        "padding",
+        "pixelRatio",
+    ];
+
+    /// Checks every numeric field's range.
+    pub fn check(&self) -> Result<()> {
+        let bad =
+            |name: &str, message: &str| Err(Error::BadOption { name: name.into(), message: message.into() });
+        let width_ok = |w: f32| w.is_finite() && (0.0..=1000.0).contains(&w);
+        if !width_ok(self.edge_width) {
+            return bad("edgeWidth", "must be between 0 and 1000");
+        }
+        if !width_ok(self.boundary_width) {
+            return bad("boundaryWidth", "must be between 0 and 1000");
+        }
+        if !width_ok(self.node_radius) {
+            return bad("nodeRadius", "must be between 0 and 1000");
+        }
+        if !width_ok(self.padding) {
+            return bad("padding", "must be between 0 and 1000");
+        }
+        if !(self.zoom > 0.0 && self.zoom <= 1e6) {
+            return bad("zoom", "must be a number in (0, 1e6]");
+        }
+        if !(self.pixel_ratio > 0.0 && self.pixel_ratio <= 16.0) {
+            return bad("pixelRatio", "must be a number in (0, 16]");
+        }
+        if let Some(c) = self.center {
+            if !(c[0].is_finite() && c[1].is_finite()) {
+                return bad("center", "must be two finite numbers");
+            }
+        }
+        Ok(())
+    }
+
+    fn marker_color(&self, marker: i32) -> Rgba {
+        if self.marker_colors.is_empty() {
+            return self.edge_color;
+        }
+        let n = self.marker_colors.len() as i64;
+        let i = (marker as i64).rem_euclid(n) as usize;
+        self.marker_colors.get(i).copied().unwrap_or(self.edge_color)
+    }
+}
+
+impl Default for RenderStyle {
+    fn default() -> Self {
+        RenderStyle {
+            background: Rgba::rgb(255, 255, 255),
+            edge_color: Rgba::rgb(0x33, 0x41, 0x55),
+            edge_width: 1.0,
+            fill: FillMode::Quality,
+            fill_color: Rgba::rgb(0xdb, 0xe7, 0xf5),
+            boundary: true,
+            boundary_width: 2.5,
+            marker_colors: vec![
+                Rgba::rgb(0x64, 0x74, 0x8b), // 0 grey
+                Rgba::rgb(0x25, 0x63, 0xeb), // 1 blue
+                Rgba::rgb(0xdc, 0x26, 0x26), // 2 red
+                Rgba::rgb(0x16, 0xa3, 0x4a), // 3 green
+                Rgba::rgb(0x93, 0x33, 0xea), // 4 purple
+                Rgba::rgb(0xea, 0x58, 0x0c), // 5 orange
+                Rgba::rgb(0x08, 0x91, 0xb2), // 6 cyan
+                Rgba::rgb(0xdb, 0x27, 0x77), // 7 pink
+            ],
+            nodes: false,
+            node_radius: 2.0,
+            node_color: Rgba::rgb(0x0f, 0x17, 0x2a),
+            curved: true,
+            center: None,
+            zoom: 1.0,
+            padding: 8.0,
+            pixel_ratio: 1.0,
+        }
+    }
+}
+
+/// The stops of the quality colour map, `(Q, colour)`, linear in between (ColorBrewer RdYlGn):
+/// red for slivers, yellow near 0.5, green for the equilateral triangle (Q = 1). The legend of
+/// the demo page uses the same stops.
+pub const QUALITY_STOPS: [(f64, [u8; 3]); 5] = [
+    (0.0, [165, 0, 38]),
+    (0.25, [244, 109, 67]),
+    (0.5, [254, 224, 139]),
+    (0.75, [166, 217, 106]),
+    (1.0, [26, 152, 80]),
+];
+
+/// The colour of quality `q` (clamped to [0, 1]; NaN counts as 0).
+pub fn quality_color(q: f64) -> Rgba {
+    let q = if q.is_nan() { 0.0 } else { q.clamp(0.0, 1.0) };
+    let mut lo = QUALITY_STOPS[0];
+    for &hi in &QUALITY_STOPS[1..] {
+        if q <= hi.0 {
+            let t = (q - lo.0) / (hi.0 - lo.0);
+            let mix = |i: usize| (lo.1[i] as f64 + t * (hi.1[i] as f64 - lo.1[i] as f64)).round() as u8;
+            return Rgba([mix(0), mix(1), mix(2), 255]);
+        }
+        lo = hi;
+    }
+    let c = QUALITY_STOPS[QUALITY_STOPS.len() - 1].1;
+    Rgba([c[0], c[1], c[2], 255])
+}
+
+/// Shape quality of the straight triangle abc: `Q = (4/√3)·A/L²`, `A` its signed area and `L` its
+/// longest side; 1 for the equilateral triangle, 0 (or less, for inverted) for degenerate ones.
+pub fn triangle_quality(a: Point, b: Point, c: Point) -> f64 {
+    let l2 = dist2(a, b).max(dist2(b, c)).max(dist2(c, a));
+    if !(l2 > 0.0) {
+        return 0.0;
+    }
+    4.0 / 3f64.sqrt() * 0.5 * area2(a, b, c) / l2
+}
+
+/// The map from world to image pixels that [`render_rgba`] uses: `px = sx + s·x`,
+/// `py = sy − s·y`, returned as `[s, sx, sy]`.
+pub fn view_transform(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) -> Result<[f64; 3]> {
+    check_size("width", width)?;
+    check_size("height", height)?;
+    style.check()?;
+    check_mesh(mesh)?;
+    Ok(fit(mesh, width, height, style))
+}
+
+fn fit(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) -> [f64; 3] {
+    let (mut x0, mut y0, mut x1, mut y1) =
+        (f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
+    for p in mesh.coords.chunks_exact(2) {
+        x0 = x0.min(p[0]);
+        x1 = x1.max(p[0]);
+        y0 = y0.min(p[1]);
+        y1 = y1.max(p[1]);
+    }
+    let (w, h) = (width as f64, height as f64);
+    let pad = (style.padding * style.pixel_ratio) as f64;
+    let avail_w = (w - 2.0 * pad).max(1.0);
+    let avail_h = (h - 2.0 * pad).max(1.0);
+    let (bw, bh) = (x1 - x0, y1 - y0);
+    let extent = bw.max(bh);
+    let fit_scale = if !(extent > 0.0) || !extent.is_finite() {
+        1.0
+    } else if !(bw > 0.0) {
+        avail_h / bh
+    } else if !(bh > 0.0) {
+        avail_w / bw
+    } else {
+        (avail_w / bw).min(avail_h / bh)
+    };
+    let s = fit_scale * style.zoom;
+    let [cx, cy] = style.center.unwrap_or([0.5 * (x0 + x1), 0.5 * (y0 + y1)]);
+    [s, 0.5 * w - s * cx, 0.5 * h + s * cy]
+}
+
+fn check_size(name: &str, v: u32) -> Result<()> {
+    if v == 0 {
+        return Err(Error::BadOption { name: name.into(), message: "must be at least 1 pixel".into() });
+    }
+    if v > MAX_SIDE {
+        return Err(Error::TooLarge {
+            requested: v as u64,
+            limit: MAX_SIDE as u64,
+            what: "image side in pixels",
+        });
+    }
+    Ok(())
+}
+
+/// Structure the renderer relies on: order 1|2, whole elements, ids in range, finite coordinates,
+/// at least one element.
+fn check_mesh(mesh: &Mesh) -> Result<()> {
+    let internal = |m: &str| Err(Error::Internal { message: format!("render: {m}") });
+    if mesh.order != 1 && mesh.order != 2 {
+        return internal("mesh order is not 1 or 2");
+    }
+    if mesh.coords.len() % 2 != 0 || mesh.coords.iter().any(|c| !c.is_finite()) {
+        return internal("coordinates are not finite x,y pairs");
+    }
+    if mesh.elements.len() % mesh.nodes_per_element() != 0 {
+        return internal("elements length is not a multiple of the nodes per element");
+    }
+    let n = mesh.node_count();
+    if mesh.elements.iter().chain(mesh.boundary_edges.iter()).any(|&v| v as usize >= n) {
+        return internal("a node id is out of range");
+    }
+    if mesh.element_count() == 0 {
+        return Err(Error::BadOption { name: "mesh".into(), message: "has no elements to draw".into() });
+    }
+    Ok(())
+}
+
+/// Draws `mesh` into a `width × height` image; returns `width · height · 4` bytes of
+/// unpremultiplied RGBA. Errors: a side of 0 or above [`MAX_SIDE`], a style value out of range, a
+/// mesh without elements or with ids out of range.
+pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) -> Result<Vec<u8>> {
+    let [s, sx, sy] = view_transform(mesh, width, height, style)?;
+    let mut pixmap = Pixmap::new(width, height).ok_or(Error::TooLarge {
+        requested: width as u64 * height as u64,
+        limit: MAX_SIDE as u64 * MAX_SIDE as u64,
+        what: "image pixels",
+    })?;
+    let bg = style.background.0;
+    pixmap.fill(Color::from_rgba8(bg[0], bg[1], bg[2], bg[3]));
+
+    let to_px = |i: u32| -> (f32, f32) {
+        let p = mesh.point(i);
+        ((sx + s * p[0]) as f32, (sy - s * p[1]) as f32)
+    };
+    let k = mesh.nodes_per_element();
+    let curved = mesh.order == 2 && style.curved;
+    // Side i of element `v` from corner i to corner i+1, as a path segment (the move_to is the
+    // caller's).
+    let push_side = |pb: &mut PathBuilder, v: &[u32], i: usize| {
+        let b = to_px(v[(i + 1) % 3]);
+        if curved {
+            let (a, m) = (to_px(v[i]), to_px(v[3 + i]));
+            pb.quad_to(2.0 * m.0 - 0.5 * (a.0 + b.0), 2.0 * m.1 - 0.5 * (a.1 + b.1), b.0, b.1);
+        } else {
+            pb.line_to(b.0, b.1);
+        }
+    };
+    let element_path = |pb: &mut PathBuilder, v: &[u32]| {
+        let a = to_px(v[0]);
+        pb.move_to(a.0, a.1);
+        for i in 0..3 {
+            push_side(pb, v, i);
+        }
+        pb.close();
+    };
+    let ne = mesh.element_count();
+    let elements = || mesh.elements.chunks_exact(k);
+
+    // Fills: one path per colour (fills without anti-aliasing, so that neighbours tile exactly
+    // and no background shows along shared sides).
+    let mut fills: Vec<(Rgba, Vec<usize>)> = Vec::new();
+    let mut add_fill = |c: Rgba, e: usize| match fills.iter_mut().find(|f| f.0 == c) {
+        Some(f) => f.1.push(e),
+        None => fills.push((c, vec![e])),
+    };
+    match style.fill {
+        FillMode::None => {}
+        FillMode::Solid => (0..ne).for_each(|e| add_fill(style.fill_color, e)),
+        FillMode::Quality => {
+            for (e, v) in elements().enumerate() {
+                let q = triangle_quality(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]));
+                add_fill(quality_color(q), e);
+            }
+        }
+        FillMode::Marker => {
+            let mut color = vec![style.fill_color; ne];
+            let mut tinted = vec![false; ne];
+            let be = mesh.order as usize + 1;
+            let sides = boundary_side_lookup(mesh);
+            for (j, edge) in mesh.boundary_edges.chunks_exact(be).enumerate() {
+                let marker = mesh.boundary_markers.get(j).copied().unwrap_or(0);
+                if let Ok(pos) = sides.binary_search_by(|probe| (probe.0, probe.1).cmp(&(edge[0], edge[1]))) {
+                    let e = sides[pos].2;
+                    if !tinted[e] {
+                        tinted[e] = true;
+                        color[e] = pale(style.marker_color(marker), style.background);
+                    }
+                }
+            }
+            for (e, &c) in color.iter().enumerate() {
+                add_fill(c, e);
+            }
+        }
+    }
+    for (c, list) in &fills {
+        let mut pb = PathBuilder::new();
+        for &e in list {
+            element_path(&mut pb, mesh.element(e));
+        }
+        if let Some(path) = pb.finish() {
+            pixmap.fill_path(&path, &c.paint(false), FillRule::Winding, Transform::identity(), None);
+        }
+    }
+
+    // Element sides, each shared side once (the element with the smaller id draws it).
+    if style.edge_width > 0.0 {
+        let mut pb = PathBuilder::new();
+        let consistent = mesh.neighbors.len() == 3 * ne;
+        for (e, v) in elements().enumerate() {
+            for i in 0..3 {
+                let nb = if consistent { mesh.neighbors[3 * e + i] } else { NONE };
+                if nb != NONE && (nb as usize) < e {
+                    continue;
+                }
+                let a = to_px(v[i]);
+                pb.move_to(a.0, a.1);
+                push_side(&mut pb, v, i);
+            }
+        }
+        stroke(&mut pixmap, pb, style.edge_color, style.edge_width * style.pixel_ratio);
+    }
+
+    // Boundary edges, one stroke per marker (in marker order, for determinism).
+    if style.boundary && style.boundary_width > 0.0 {
+        let be = mesh.order as usize + 1;
+        let mut by_marker: Vec<(i32, usize)> = mesh
+            .boundary_edges
+            .chunks_exact(be)
+            .enumerate()
+            .map(|(j, _)| (mesh.boundary_markers.get(j).copied().unwrap_or(0), j))
+            .collect();
+        by_marker.sort_unstable();
+        for group in by_marker.chunk_by(|a, b| a.0 == b.0) {
+            let mut pb = PathBuilder::new();
+            for &(_, j) in group {
+                let edge = &mesh.boundary_edges[be * j..be * j + be];
+                let (a, b) = (to_px(edge[0]), to_px(edge[1]));
+                pb.move_to(a.0, a.1);
+                if curved && be == 3 {
+                    let m = to_px(edge[2]);
+                    pb.quad_to(2.0 * m.0 - 0.5 * (a.0 + b.0), 2.0 * m.1 - 0.5 * (a.1 + b.1), b.0, b.1);
+                } else {
+                    pb.line_to(b.0, b.1);
+                }
+            }
+            let color = style.marker_color(group[0].0);
+            stroke(&mut pixmap, pb, color, style.boundary_width * style.pixel_ratio);
+        }
+    }
+
+    if style.nodes && style.node_radius > 0.0 {
+        let r = style.node_radius * style.pixel_ratio;
+        let mut pb = PathBuilder::new();
+        for i in 0..mesh.node_count() as u32 {
+            let (x, y) = to_px(i);
+            // Skip dots far outside the image (zoomed views).
+            if x > -r && y > -r && x < width as f32 + r && y < height as f32 + r {
+                pb.push_circle(x, y, r);
+            }
+        }
+        if let Some(path) = pb.finish() {
+            pixmap.fill_path(
+                &path,
+                &style.node_color.paint(true),
+                FillRule::Winding,
+                Transform::identity(),
+                None,
+            );
+        }
+    }
+
+    Ok(unpremultiply(pixmap.pixels()))
+}
+
+fn stroke(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgba, width: f32) {
+    if let Some(path) = pb.finish() {
+        let stroke =
+            Stroke { width, line_cap: LineCap::Round, line_join: LineJoin::Round, ..Stroke::default() };
+        pixmap.stroke_path(&path, &color.paint(true), &stroke, Transform::identity(), None);
+    }
+}
+
+/// Sorted `(a, b, element)` for every directed element side, to find the element of a boundary
+/// edge `[a, b]` (domain on the left, so the side runs the same way).
+fn boundary_side_lookup(mesh: &Mesh) -> Vec<(u32, u32, usize)> {
+    let k = mesh.nodes_per_element();
+    let mut sides: Vec<(u32, u32, usize)> = mesh
+        .elements
+        .chunks_exact(k)
+        .enumerate()
+        .flat_map(|(e, v)| (0..3).map(move |i| (v[i], v[(i + 1) % 3], e)))
+        .collect();
+    sides.sort_unstable();
+    sides
+}
+
+/// `c` mixed 30 % over `bg`, opaque.
+fn pale(c: Rgba, bg: Rgba) -> Rgba {
+    let mix = |i: usize| ((c.0[i] as u32 * 3 + bg.0[i] as u32 * 7 + 5) / 10) as u8;
+    Rgba([mix(0), mix(1), mix(2), 255])
+}
+
+fn unpremultiply(pixels: &[PremultipliedColorU8]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(pixels.len() * 4);
+    for p in pixels {
+        let c = p.demultiply();
+        out.extend_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
+    }
+    out
+}
+
+/// Colours of [`render_sparsity`]: background and non-zero entries.
+const SPARSITY_BG: [u8; 4] = [255, 255, 255, 255];
+const SPARSITY_ON: [u8; 4] = [0x1e, 0x3a, 0x8a, 255];
+
+/// The non-zero pattern of the stiffness matrix (entry `(i, j)` is non-zero when nodes `i` and `j`
+/// share an element) as a `size × size` RGBA image: row `i` at the top for `i = 0`, column `j` at
+/// the left for `j = 0`. With fewer nodes than pixels each entry is a block; with more, a pixel
+/// is set when any entry of the rows and columns it covers is. Errors as [`render_rgba`].
+pub fn render_sparsity(mesh: &Mesh, size: u32) -> Result<Vec<u8>> {
+    check_size("size", size)?;
+    check_mesh(mesh)?;
+    let n = mesh.node_count() as u64;
+    let sz = size as u64;
+    let k = mesh.nodes_per_element();
+    let cells = (sz * sz) as usize;
+    let mut on = vec![false; cells];
+    // The pixel range [lo, hi) that node i covers.
+    let span = |i: u32| -> (usize, usize) {
+        let lo = i as u64 * sz / n;
+        let hi = ((i as u64 + 1) * sz / n).max(lo + 1).min(sz);
+        (lo as usize, hi as usize)
+    };
+    let side = size as usize;
+    for v in mesh.elements.chunks_exact(k) {
+        for &a in v {
+            let (r0, r1) = span(a);
+            for &b in v {
+                let (c0, c1) = span(b);
+                for r in r0..r1 {
+                    on[r * side + c0..r * side + c1].iter_mut().for_each(|x| *x = true);
+                }
+            }
+        }
+    }
+    let mut out = Vec::new();
+    out.try_reserve_exact(cells * 4).map_err(|_| Error::TooLarge {
+        requested: cells as u64 * 4,
+        limit: MAX_SIDE as u64 * MAX_SIDE as u64 * 4,
+        what: "image bytes",
+    })?;
+    for &x in &on {
+        out.extend_from_slice(if x { &SPARSITY_ON } else { &SPARSITY_BG });
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two triangles forming the unit square [0,1]², split along (0,0)–(1,1). Boundary markers:
+    /// bottom 1, right 2, top 3, left 4.
+    fn square() -> Mesh {
+        Mesh {
+            coords: vec![0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0],
+            order: 1,
+            elements: vec![0, 1, 2, 0, 2, 3],
+            neighbors: vec![NONE, NONE, 1, 0, NONE, NONE],
+            node_markers: vec![1, 2, 3, 4],
+            boundary_edges: vec![0, 1, 1, 2, 2, 3, 3, 0],
+            boundary_markers: vec![1, 2, 3, 4],
+            ..Mesh::default()
+        }
+    }
+
+    /// One equilateral triangle of side 1 with its base on the x axis.
+    fn equilateral() -> Mesh {
+        let h = 3f64.sqrt() / 2.0;
+        Mesh {
+            coords: vec![0.0, 0.0, 1.0, 0.0, 0.5, h],
+            order: 1,
+            elements: vec![0, 1, 2],
+            neighbors: vec![NONE; 3],
+            node_markers: vec![1; 3],
+            boundary_edges: vec![0, 1, 1, 2, 2, 0],
+            boundary_markers: vec![1; 3],
+            ..Mesh::default()
+        }
+    }
+
+    /// The unit square's left triangle (0,0),(1,0),(0,1) as one 6-node element whose hypotenuse
+    /// mid-node is pushed out to (0.75, 0.75), so that side bulges.
+    fn curved_triangle() -> Mesh {
+        Mesh {
+            coords: vec![0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.75, 0.75, 0.0, 0.5],
+            order: 2,
+            elements: vec![0, 1, 2, 3, 4, 5],
+            neighbors: vec![NONE; 3],
+            node_markers: vec![1; 6],
+            boundary_edges: vec![0, 1, 3, 1, 2, 4, 2, 0, 5],
+            boundary_markers: vec![1; 3],
+            ..Mesh::default()
+        }
+    }
+
+    fn px(img: &[u8], w: u32, x: u32, y: u32) -> [u8; 4] {
+        let i = 4 * (y * w + x) as usize;
+        [img[i], img[i + 1], img[i + 2], img[i + 3]]
+    }
+
+    fn close(a: [u8; 4], b: [u8; 4], tol: u8) -> bool {
+        a.iter().zip(b.iter()).all(|(x, y)| x.abs_diff(*y) <= tol)
+    }
+
+    fn plain() -> RenderStyle {
+        RenderStyle { fill: FillMode::None, boundary: false, padding: 10.0, ..RenderStyle::default() }
+    }
+
+    #[test]
+    fn exact_length_and_opaque() {
+        for (w, h) in [(1, 1), (7, 3), (100, 60)] {
+            let img = render_rgba(&square(), w, h, &RenderStyle::default()).unwrap();
+            assert_eq!(img.len(), (w * h * 4) as usize);
+            assert!(img.chunks_exact(4).all(|p| p[3] == 255));
+        }
+    }
+
+    #[test]
+    fn background_outside_the_mesh() {
+        // 200×100 image, square fitted into 80×80 (padding 10) centred: x in [60, 140].
+        let style = RenderStyle { background: Rgba([10, 20, 30, 255]), ..RenderStyle::default() };
+        let img = render_rgba(&square(), 200, 100, &style).unwrap();
+        for (x, y) in [(0, 0), (30, 50), (170, 50), (199, 99)] {
+            assert_eq!(px(&img, 200, x, y), [10, 20, 30, 255], "pixel ({x}, {y})");
+        }
+    }
+
+    #[test]
+    fn edge_colour_along_the_diagonal() {
+        // The shared side (0,0)–(1,1) maps to (10,90)–(90,10) in a 100×100 image: y up means the
+        // image diagonal runs from bottom left to top right.
+        let style = RenderStyle { edge_color: Rgba([200, 0, 0, 255]), edge_width: 3.0, ..plain() };
+        let img = render_rgba(&square(), 100, 100, &style).unwrap();
+        for t in [30, 50, 70] {
+            assert!(close(px(&img, 100, t, 100 - t), [200, 0, 0, 255], 2), "at {t}");
+        }
+        // The other diagonal of the image is not a side: background at its interior points.
+        assert_eq!(px(&img, 100, 30, 30), [255, 255, 255, 255]);
+    }
+
+    #[test]
+    fn y_axis_points_up() {
+        // Only the top boundary (marker 3) drawn, in a distinct colour: it must appear near the
+        // top of the image, not the bottom.
+        let mut style = plain();
+        style.boundary = true;
+        style.edge_width = 0.0;
+        style.boundary_width = 3.0;
+        style.marker_colors = vec![Rgba([0, 0, 0, 0]); 5];
+        style.marker_colors[3] = Rgba([0, 0, 255, 255]);
+        let img = render_rgba(&square(), 100, 100, &style).unwrap();
+        assert!(close(px(&img, 100, 50, 10), [0, 0, 255, 255], 2));
+        assert_eq!(px(&img, 100, 50, 90), [255, 255, 255, 255]);
+    }
+
+    #[test]
+    fn equilateral_element_has_the_q1_colour() {
+        let m = equilateral();
+        let v = m.element(0);
+        let q = triangle_quality(m.point(v[0]), m.point(v[1]), m.point(v[2]));
+        assert!((q - 1.0).abs() < 1e-12, "Q = {q}");
+        let style = RenderStyle { fill: FillMode::Quality, ..plain() };
+        let img = render_rgba(&m, 120, 120, &style).unwrap();
+        // Centroid (0.5, √3/6) in pixels: scale 100, x = 60, y = 60 + 100·(√3/4 − √3/6).
+        let cy = (60.0 + 100.0 * (3f64.sqrt() / 4.0 - 3f64.sqrt() / 6.0)).round() as u32;
+        let [r, g, b] = QUALITY_STOPS[4].1;
+        assert!(close(px(&img, 120, 60, cy), [r, g, b, 255], 1));
+    }
+
+    #[test]
+    fn quality_colour_map_ends_and_sliver() {
+        let [r, g, b] = QUALITY_STOPS[0].1;
+        assert_eq!(quality_color(0.0), Rgba([r, g, b, 255]));
+        assert_eq!(quality_color(f64::NAN), Rgba([r, g, b, 255]));
+        assert_eq!(quality_color(-3.0), quality_color(0.0));
+        assert_eq!(quality_color(7.0), quality_color(1.0));
+        // A right isosceles triangle: A = 1/2, L² = 2, Q = (4/√3)/4 = 1/√3.
+        let q = triangle_quality([0.0, 0.0], [1.0, 0.0], [0.0, 1.0]);
+        assert!((q - 1.0 / 3f64.sqrt()).abs() < 1e-12);
+        assert!(triangle_quality([0.0, 0.0], [1.0, 0.0], [0.5, 1e-6]) < 1e-5);
+    }
+
+    #[test]
+    fn six_node_sides_are_curves() {
+        // The hypotenuse bulges through (0.75, 0.75); the chord passes through (0.5, 0.5). In a
+        // 120×120 image (padding 10, scale 100 on the node box [0,1]²) the curve's apex is at
+        // (85, 35) and the chord's middle at (60, 60).
+        let style = RenderStyle { edge_color: Rgba([0, 0, 0, 255]), edge_width: 3.0, ..plain() };
+        let img = render_rgba(&curved_triangle(), 120, 120, &style).unwrap();
+        assert!(close(px(&img, 120, 85, 35), [0, 0, 0, 255], 2));
+        assert_eq!(px(&img, 120, 60, 60), [255, 255, 255, 255]);
+        // With curves off, the chord is drawn instead.
+        let img = render_rgba(&curved_triangle(), 120, 120, &RenderStyle { curved: false, ..style }).unwrap();
+        assert!(close(px(&img, 120, 60, 60), [0, 0, 0, 255], 2));
+        assert_eq!(px(&img, 120, 85, 35), [255, 255, 255, 255]);
+    }
+
+    #[test]
+    fn curved_fill_covers_the_bulge() {
+        let style = RenderStyle {
+            fill: FillMode::Solid,
+            fill_color: Rgba([0, 128, 0, 255]),
+            edge_width: 0.0,
+            ..plain()
+        };
+        let img = render_rgba(&curved_triangle(), 120, 120, &style).unwrap();
+        // (0.7, 0.6) lies outside the straight triangle but inside the curved one.
+        assert_eq!(px(&img, 120, 80, 50), [0, 128, 0, 255]);
+    }
+
+    #[test]
+    fn view_transform_centre_and_zoom() {
+        // Zoom 2 about node 2 (1,1): that node goes to the image centre.
+        let style =
+            RenderStyle { center: Some([1.0, 1.0]), zoom: 2.0, nodes: true, node_radius: 3.0, ..plain() };
+        let [s, sx, sy] = view_transform(&square(), 100, 100, &style).unwrap();
+        assert_eq!(s, 160.0);
+        assert_eq!((sx + s * 1.0, sy - s * 1.0), (50.0, 50.0));
+        let style = RenderStyle { node_color: Rgba([255, 0, 255, 255]), edge_width: 0.0, ..style };
+        let img = render_rgba(&square(), 100, 100, &style).unwrap();
+        assert_eq!(px(&img, 100, 50, 50), [255, 0, 255, 255]);
+    }
+
+    #[test]
+    fn pixel_ratio_scales_widths() {
+        let style = RenderStyle { edge_color: Rgba([0, 0, 0, 255]), edge_width: 1.0, ..plain() };
+        let count_dark = |img: &[u8]| img.chunks_exact(4).filter(|p| p[0] < 128).count();
+        let one = count_dark(&render_rgba(&square(), 200, 200, &style).unwrap());
+        let hidpi = RenderStyle { pixel_ratio: 3.0, ..style };
+        let three = count_dark(&render_rgba(&square(), 200, 200, &hidpi).unwrap());
+        assert!(three > 2 * one, "{three} vs {one}");
+    }
+
+    #[test]
+    fn marker_fill_tints_boundary_elements() {
+        let style = RenderStyle { fill: FillMode::Marker, edge_width: 0.0, ..plain() };
+        let img = render_rgba(&square(), 120, 120, &style).unwrap();
+        // Lower right triangle has marker 1 (bottom) first in boundary order → pale blue.
+        let expect = pale(style.marker_colors[1], style.background);
+        assert_eq!(px(&img, 120, 90, 90), expect.0);
+    }
+
+    #[test]
+    fn deterministic() {
+        let style = RenderStyle { nodes: true, fill: FillMode::Quality, ..RenderStyle::default() };
+        let a = render_rgba(&curved_triangle(), 257, 131, &style).unwrap();
+        let b = render_rgba(&curved_triangle(), 257, 131, &style).unwrap();
+        assert_eq!(a, b);
+        assert_eq!(render_sparsity(&square(), 33).unwrap(), render_sparsity(&square(), 33).unwrap());
+    }
+
+    #[test]
+    fn errors_instead_of_panics() {
+        let s = RenderStyle::default();
+        assert_eq!(render_rgba(&square(), 0, 10, &s).unwrap_err().code(), "BAD_OPTION");
+        assert_eq!(render_rgba(&square(), 10, 8193, &s).unwrap_err().code(), "TOO_LARGE");
+        assert_eq!(
+            render_rgba(&Mesh { order: 1, ..Mesh::default() }, 10, 10, &s).unwrap_err().code(),
+            "BAD_OPTION"
+        );
+        assert_eq!(render_rgba(&Mesh::default(), 10, 10, &s).unwrap_err().code(), "INTERNAL");
+        let mut bad = square();
+        bad.elements[4] = 99;
+        assert_eq!(render_rgba(&bad, 10, 10, &s).unwrap_err().code(), "INTERNAL");
+        assert_eq!(render_sparsity(&bad, 10).unwrap_err().code(), "INTERNAL");
+        let mut bad = square();
+        bad.coords[0] = f64::NAN;
+        assert!(render_rgba(&bad, 10, 10, &s).is_err());
+        for style in [
+            RenderStyle { zoom: 0.0, ..RenderStyle::default() },
+            RenderStyle { zoom: f64::INFINITY, ..RenderStyle::default() },
+            RenderStyle { edge_width: -1.0, ..RenderStyle::default() },
+            RenderStyle { pixel_ratio: f32::NAN, ..RenderStyle::default() },
+            RenderStyle { center: Some([f64::NAN, 0.0]), ..RenderStyle::default() },
+        ] {
+            assert_eq!(render_rgba(&square(), 10, 10, &style).unwrap_err().code(), "BAD_OPTION");
+        }
+        assert_eq!(render_sparsity(&square(), 0).unwrap_err().code(), "BAD_OPTION");
+        assert_eq!(render_sparsity(&square(), 9000).unwrap_err().code(), "TOO_LARGE");
+        // Inconsistent neighbour arrays and degenerate (all-coincident) nodes still draw.
+        let mut odd = square();
+        odd.neighbors.clear();
+        odd.coords = vec![0.5; 8];
+        assert_eq!(render_rgba(&odd, 9, 9, &s).unwrap().len(), 9 * 9 * 4);
+    }
+
+    #[test]
+    fn sparsity_pattern_of_the_square() {
+        // Nodes 1 and 3 never share an element: entries (1,3) and (3,1) are zero, all others set.
+        let img = render_sparsity(&square(), 4).unwrap();
+        assert_eq!(img.len(), 4 * 4 * 4);
+        for r in 0..4 {
+            for c in 0..4 {
+                let expect = if (r, c) == (1, 3) || (r, c) == (3, 1) { SPARSITY_BG } else { SPARSITY_ON };
+                assert_eq!(px(&img, 4, c, r), expect, "entry ({r}, {c})");
+            }
+        }
+        // Blocks when the image is larger than the matrix: 8 px per entry.
+        let img = render_sparsity(&square(), 32).unwrap();
+        assert_eq!(px(&img, 32, 8 * 3 + 4, 8 + 4), SPARSITY_BG);
+        assert_eq!(px(&img, 32, 8 * 2 + 7, 8 * 3), SPARSITY_ON);
+    }
+
+    #[test]
+    fn sparsity_diagonal_set_and_symmetric() {
+        // A strip of 6-node elements: 2·m triangles along x with every node used.
+        let m = 5u32;
+        let mut coords = Vec::new();
+        for i in 0..=2 * m {
+            for j in 0..=2 {
+                coords.extend_from_slice(&[i as f64 * 0.5, j as f64 * 0.5]);
+            }
+        }
+        let id = |i: u32, j: u32| 3 * i + j;
+        let mut elements = Vec::new();
+        for c in 0..m {
+            let (i, j) = (2 * c, 0);
+            elements.extend_from_slice(&[id(i, j), id(i + 2, j), id(i + 2, j + 2)]);
+            elements.extend_from_slice(&[id(i + 1, j), id(i + 2, j + 1), id(i + 1, j + 1)]);
+            elements.extend_from_slice(&[id(i, j), id(i + 2, j + 2), id(i, j + 2)]);
+            elements.extend_from_slice(&[id(i + 1, j + 1), id(i + 1, j + 2), id(i, j + 1)]);
+        }
+        let mesh = Mesh { coords, order: 2, elements, ..Mesh::default() };
+        let n = mesh.node_count() as u32;
+        for size in [n, 50, 7] {
+            let img = render_sparsity(&mesh, size).unwrap();
+            for r in 0..size {
+                assert_eq!(px(&img, size, r, r), SPARSITY_ON, "diagonal {r} of {size}");
+                for c in 0..size {
+                    assert_eq!(px(&img, size, c, r), px(&img, size, r, c));
+                }
+            }
+        }
+        // Nodes of far-apart columns share no element: entry (0, n-1) is zero at full size.
+        assert_eq!(px(&render_sparsity(&mesh, n).unwrap(), n, n - 1, 0), SPARSITY_BG);
+    }
+
+    #[test]
+    fn style_from_json() {
+        let s: RenderStyle = serde_json::from_str(
+            r##"{"background":"#000","edgeColor":"#ff000080","fill":"marker","centre":[1,2],"zoom":3,"pixelRatio":2}"##,
+        )
+        .unwrap();
+        assert_eq!(s.background, Rgba([0, 0, 0, 255]));
+        assert_eq!(s.edge_color, Rgba([255, 0, 0, 128]));
+        assert_eq!(s.fill, FillMode::Marker);
+        assert_eq!(s.center, Some([1.0, 2.0]));
+        assert_eq!((s.zoom, s.pixel_ratio, s.edge_width), (3.0, 2.0, 1.0));
+        assert!(serde_json::from_str::<RenderStyle>(r##"{"edgeColour":"#000"}"##).is_err());
+        assert!(serde_json::from_str::<RenderStyle>(r#"{"background":"red"}"#).is_err());
+        assert!(serde_json::from_str::<RenderStyle>(r#"{"fill":"rainbow"}"#).is_err());
+        assert_eq!(serde_json::from_str::<RenderStyle>("{}").unwrap(), RenderStyle::default());
+    }
+}
