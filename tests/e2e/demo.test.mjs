@@ -1,0 +1,284 @@
+// Page tests of the demo (www/) in real headless Chromium, against the real wasm build.
+//
+//   node --test tests/e2e/            (needs www/pkg/ or pkg/ from `wasm-pack build --target web`)
+//
+// P2MESH_E2E_MOCK=1 runs the same tests against tests/e2e/mock/ (page development only).
+// Screenshots and downloaded files go to tests/out/ (gitignored).
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { existsSync, mkdirSync, readFileSync } from "node:fs";
+import { fileURLToPath } from "node:url";
+import { join, resolve } from "node:path";
+import { chromium } from "playwright-core";
+import { serve } from "../../scripts/serve.mjs";
+
+const repo = resolve(fileURLToPath(new URL("../..", import.meta.url)));
+const out = join(repo, "tests", "out");
+mkdirSync(out, { recursive: true });
+const MOCK = process.env.P2MESH_E2E_MOCK === "1";
+const PRESETS = ["cylinder", "graded", "plate", "annulus", "airfoil", "gear", "lshape", "disk"];
+const METHODS = ["paper", "rcm", "sloan", "none"];
+const MESH_TIMEOUT = 60_000;
+
+let server, browser, context, page;
+const problems = []; // console errors and page errors, checked at the end
+
+before(async () => {
+  if (!MOCK) {
+    const built = ["www/pkg/p2mesh.js", "pkg/p2mesh.js"].some((p) => existsSync(join(repo, p)));
+    assert.ok(built, "no wasm build: run `wasm-pack build --target web` (pkg/) first, or scripts/demo.sh");
+  }
+  server = await serve({ mock: MOCK });
+  browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
+    headless: true,
+    args: [
+      "--headless",
+      "--no-sandbox",
+      "--disable-gpu",
+      "--disable-dev-shm-usage",
+      "--disable-background-networking",
+      "--disable-component-update",
+      "--disable-sync",
+      "--no-first-run",
+      "--disable-quic",
+    ],
+  });
+  context = await browser.newContext({ acceptDownloads: true, viewport: { width: 1280, height: 900 } });
+  page = await context.newPage();
+  watch(page);
+  await page.goto(server.url + (MOCK ? "?pkg=/mock/p2mesh.js" : ""));
+  await waitMeshed(page, 0);
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+function watch(p) {
+  p.on("console", (m) => {
+    if (m.type() === "error") problems.push(`console: ${m.text()}`);
+  });
+  p.on("pageerror", (e) => problems.push(`page error: ${e.message}`));
+  p.on("crash", () => problems.push("page crashed"));
+}
+
+const meshes = (p) => p.evaluate(() => Number(document.body.dataset.meshes || 0));
+
+/** Waits until more than `count` meshes were drawn, or fails with the page's error text. */
+async function waitMeshed(p, count) {
+  const handle = await p.waitForFunction(
+    (n) => Number(document.body.dataset.meshes || 0) > n || (document.body.dataset.status === "error" && document.getElementById("error").textContent),
+    count,
+    { timeout: MESH_TIMEOUT },
+  );
+  const v = await handle.jsonValue();
+  if (typeof v === "string") assert.fail(`the page shows an error instead of a mesh: ${v}`);
+}
+
+async function act(p, action) {
+  const n = await meshes(p);
+  await action();
+  await waitMeshed(p, n);
+}
+
+/** Fraction of canvas pixels that differ from the top-left (background) pixel, and colour count. */
+function canvasFacts(p, id = "mesh-canvas") {
+  return p.evaluate((id) => {
+    const c = document.getElementById(id);
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    let differ = 0;
+    const colours = new Set();
+    for (let i = 0; i < d.length; i += 4) {
+      if (d[i] !== d[0] || d[i + 1] !== d[1] || d[i + 2] !== d[2]) differ++;
+      if (colours.size < 64) colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+    }
+    return { width: c.width, height: c.height, fraction: differ / (d.length / 4), colours: colours.size };
+  }, id);
+}
+
+const stat = (p, name) => p.locator(`#stats dd[data-stat="${name}"]`).textContent();
+
+async function selectPreset(p, key) {
+  await act(p, () => p.selectOption("#preset", key));
+}
+
+test("every preset meshes, draws and shows its stats", async () => {
+  for (const key of PRESETS) {
+    await selectPreset(page, key);
+    const f = await canvasFacts(page);
+    assert.ok(f.width > 100 && f.height > 100, `${key}: canvas ${f.width}×${f.height}`);
+    assert.ok(f.fraction > 0.05, `${key}: only ${(f.fraction * 100).toFixed(2)} % of the canvas is drawn`);
+    assert.ok(f.colours >= 3, `${key}: ${f.colours} colours`);
+    const nodes = Number(await stat(page, "nodes"));
+    const elements = Number(await stat(page, "elements"));
+    assert.ok(nodes >= 3 && elements >= 1, `${key}: ${nodes} nodes, ${elements} elements`);
+    await page.locator("#stage").screenshot({ path: join(out, `preset-${key}.png`) });
+  }
+});
+
+test("6-node elements and every renumbering method", async () => {
+  await selectPreset(page, "plate");
+  await act(page, () => page.check('input[name="order"][value="2"]'));
+  assert.equal(await stat(page, "element"), "6-node");
+  const n3 = Number(await stat(page, "nodes"));
+  await page.locator("#stage").screenshot({ path: join(out, "plate-6node.png") });
+  for (const method of METHODS) {
+    const current = await page.inputValue("#renumber");
+    if (current !== method) await act(page, () => page.selectOption("#renumber", method));
+    assert.equal(Number(await stat(page, "nodes")), n3, `${method}: renumbering keeps the node count`);
+    const figure = async (col, key) => Number(await page.locator(`#figures td[data-figure="${key}"]`).textContent());
+    const bw = await figure(2, "bandwidth");
+    assert.ok(bw > 0, `${method}: bandwidth ${bw}`);
+    const sp = await canvasFacts(page, "sp-after");
+    assert.ok(sp.fraction > 0.001 && sp.fraction < 0.9, `${method}: sparsity image fill ${sp.fraction}`);
+  }
+  await page.click("#tab-sparsity");
+  await page.screenshot({ path: join(out, "view-sparsity.png"), fullPage: true });
+  await page.click("#tab-charts");
+  await page.screenshot({ path: join(out, "view-quality.png"), fullPage: true });
+  await page.click("#tab-mesh");
+  await act(page, () => page.check('input[name="order"][value="1"]'));
+});
+
+test("overlays, zoom and pan redraw the view", async () => {
+  await selectPreset(page, "lshape");
+  await page.check("#show-node-numbers");
+  await page.check("#show-element-numbers");
+  await page.check("#show-nodes");
+  const overlay = await page.evaluate(() => {
+    const c = document.getElementById("overlay-canvas");
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 3; i < d.length; i += 4) if (d[i]) n++;
+    return n;
+  });
+  assert.ok(overlay > 100, `numbers overlay draws ${overlay} pixels`);
+  const before = await page.evaluate(() => Number(document.body.dataset.rendered));
+  await page.focus("#stage");
+  await page.keyboard.press("+");
+  await page.keyboard.press("ArrowLeft");
+  await page.waitForFunction((n) => Number(document.body.dataset.rendered) > n, before);
+  const zoom = await page.evaluate(() => window.p2demo.state.view.zoom);
+  assert.ok(zoom > 1, `zoom ${zoom}`);
+  await page.locator("#stage").screenshot({ path: join(out, "lshape-numbers.png") });
+  await page.click("#zoom-fit");
+  for (const id of ["#show-node-numbers", "#show-element-numbers", "#show-nodes"]) await page.uncheck(id);
+});
+
+test("a self-intersecting path shows a clear error, and the page recovers", async () => {
+  await page.click("#custom-shape summary");
+  await page.fill("#shape-text", "M 0 0 L 1 1 L 1 0 L 0 1 Z");
+  await page.click("#shape-apply");
+  await page.waitForFunction(() => document.body.dataset.status === "error", null, { timeout: MESH_TIMEOUT });
+  const text = await page.locator("#error").textContent();
+  assert.match(text, /SELF_INTERSECTION/);
+  assert.match(text, /cross/i);
+  await page.locator("#stage").screenshot({ path: join(out, "error-self-intersection.png") });
+  await selectPreset(page, "cylinder");
+  assert.equal(await page.locator("#error").isHidden(), true);
+});
+
+test("exports download files that parse", async () => {
+  await selectPreset(page, "annulus");
+  const nodes = Number(await stat(page, "nodes"));
+  const elements = Number(await stat(page, "elements"));
+  for (const format of ["msh", "vtu", "svg", "json", "png"]) {
+    const [download] = await Promise.all([page.waitForEvent("download"), page.click(`[data-export="${format}"]`)]);
+    const file = join(out, `export.${format}`);
+    await download.saveAs(file);
+    const bytes = readFileSync(file);
+    assert.ok(bytes.length > 0, `${format}: empty file`);
+    const text = bytes.toString("utf8");
+    if (format === "msh") {
+      assert.match(text, /^\$MeshFormat/m);
+      const m = text.match(/\$Nodes\s*\n([^\n]*)\n/);
+      assert.ok(m, "msh: no $Nodes section");
+      const header = m[1].trim().split(/\s+/).map(Number);
+      // MSH 2.2: "<count>"; MSH 4.1: "<blocks> <count> <min> <max>".
+      const count = header.length === 1 ? header[0] : header[1];
+      assert.equal(count, nodes, "msh node count");
+      assert.match(text, /\$Elements[\s\S]*\$EndElements/);
+    } else if (format === "vtu" || format === "svg") {
+      const facts = await page.evaluate(
+        ([t, type]) => {
+          const doc = new DOMParser().parseFromString(t, type);
+          const bad = doc.querySelector("parsererror");
+          const piece = doc.querySelector("Piece");
+          return {
+            error: bad ? bad.textContent : null,
+            root: doc.documentElement.nodeName,
+            points: piece ? Number(piece.getAttribute("NumberOfPoints")) : null,
+            cells: piece ? Number(piece.getAttribute("NumberOfCells")) : null,
+            paths: doc.querySelectorAll("path, polygon, line, polyline").length,
+          };
+        },
+        [text, format === "svg" ? "image/svg+xml" : "application/xml"],
+      );
+      assert.equal(facts.error, null, `${format} does not parse`);
+      if (format === "vtu") {
+        assert.equal(facts.root, "VTKFile");
+        assert.equal(facts.points, nodes);
+        assert.equal(facts.cells, elements);
+      } else {
+        assert.equal(facts.root, "svg");
+        assert.ok(facts.paths > 0, "svg draws nothing");
+      }
+    } else if (format === "json") {
+      const j = JSON.parse(text);
+      assert.ok(j && typeof j === "object", "json is not an object");
+      const coords = j.coords || j.nodes || (j.mesh && j.mesh.coords);
+      if (Array.isArray(coords)) assert.ok(coords.length === 2 * nodes || coords.length === nodes, "json coords length");
+    } else if (format === "png") {
+      assert.deepEqual([...bytes.subarray(0, 8)], [137, 80, 78, 71, 13, 10, 26, 10], "png signature");
+      assert.ok(bytes.readUInt32BE(16) > 100 && bytes.readUInt32BE(20) > 100, "png size");
+    }
+  }
+});
+
+test("torsion on the unit disk gives J = π/2 (or says it is not available)", async () => {
+  await selectPreset(page, "disk");
+  await page.click("#tab-torsion");
+  const available = await page.evaluate(() => window.p2demo.state.features.torsion);
+  if (!available) {
+    assert.ok(await page.locator("#torsion-unavailable").isVisible());
+    assert.match(await page.locator("#torsion-unavailable").textContent(), /not available in this build/);
+    test.diagnostic?.("torsion: not available in this build");
+    await page.click("#tab-mesh");
+    return;
+  }
+  await act(page, () => page.check('input[name="order"][value="2"]'));
+  await page.click("#torsion-run");
+  await page.waitForFunction(() => document.querySelectorAll('#torsion-table td[data-torsion="j"]').length === 3, null, { timeout: 120_000 });
+  const js = await page.locator('#torsion-table td[data-torsion="j"]').allTextContents();
+  const j = Number(js[js.length - 1]);
+  assert.ok(Math.abs(j - Math.PI / 2) < 1e-4, `J = ${j}`);
+  await page.screenshot({ path: join(out, "view-torsion.png"), fullPage: true });
+  await page.click("#tab-mesh");
+});
+
+test("phone width, HiDPI and keyboard access", async () => {
+  const phone = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+  const p = await phone.newPage();
+  watch(p);
+  await p.goto(server.url + (MOCK ? "?pkg=/mock/p2mesh.js" : ""));
+  await waitMeshed(p, 0);
+  const f = await canvasFacts(p);
+  const css = await p.evaluate(() => document.getElementById("mesh-canvas").getBoundingClientRect().width);
+  assert.ok(Math.abs(f.width - 2 * css) <= 2, `HiDPI canvas ${f.width} px for ${css} CSS px`);
+  assert.ok(f.fraction > 0.05, "phone canvas drawn");
+  const overflow = await p.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+  assert.ok(overflow <= 1, `page is ${overflow} px wider than the phone`);
+  await p.screenshot({ path: join(out, "phone.png"), fullPage: false });
+  // Keyboard: Tab reaches the preset select and changing it with the keyboard meshes again.
+  const n = await meshes(p);
+  await p.focus("#preset");
+  await p.keyboard.press("ArrowDown");
+  await waitMeshed(p, n);
+  await phone.close();
+});
+
+test("no console errors", () => {
+  assert.deepEqual(problems, []);
+});

@@ -1,0 +1,297 @@
+// The meshing worker: owns the wasm instance and the current mesh, so that the page never
+// freezes. The page cancels a long run by terminating this worker and starting a new one.
+//
+// Messages in:  { id, type: "mesh", domain, options, view }   → mesh + analysis
+//               { id, type: "render", width, height, style }   → RGBA pixels of the mesh view
+//               { id, type: "export", format }                  → file text
+//               { id, type: "torsion", domain, options, hs }    → J for each h (if available)
+//               { id, type: "learn", domain, options }          → generator steps (if available)
+// Messages out: { id, type: "progress", stage } … then { id, type: "result", … } or
+//               { id, type: "error", error: { code, message, at } }.
+
+const params = new URL(self.location.href).searchParams;
+const pkgUrl = params.get("pkg") || "./pkg/p2mesh.js";
+
+let lib = null; // the wasm module's exports
+let current = null; // { m, before } : the current mesh and, when renumbered, the generator order
+const ready = import(pkgUrl)
+  .then(async (mod) => {
+    await mod.default();
+    lib = mod;
+    postMessage({ type: "ready", features: features(), version: typeof mod.version === "function" ? mod.version() : "" });
+  })
+  .catch((e) => {
+    postMessage({ type: "fatal", error: { code: "LOAD", message: `the p2mesh WebAssembly module did not load: ${e && e.message ? e.message : e}` } });
+  });
+
+// What this build of the binding offers; the page hides or labels what is missing.
+function features() {
+  const proto = lib.Mesh && lib.Mesh.prototype ? lib.Mesh.prototype : {};
+  const has = (name) => typeof proto[name] === "function";
+  return {
+    render: has("render"),
+    sparsity: has("sparsity") || typeof lib.sparsity === "function",
+    exports: { msh: has("toMsh"), vtu: has("toVtu"), svg: has("toSvg"), json: has("toJSON") || has("toJson") },
+    torsion: typeof lib.torsion === "function" || has("torsion"),
+    learn: typeof lib.steps === "function" || typeof lib.learn === "function",
+    methods: Array.isArray(lib.RENUMBER_METHODS) ? lib.RENUMBER_METHODS : ["paper", "rcm", "sloan", "none"],
+  };
+}
+
+function errorObject(e) {
+  if (e && typeof e === "object") {
+    return { code: e.code || "ERROR", message: e.message || String(e), at: e.at ? Array.from(e.at) : null, loopIndex: e.loopIndex };
+  }
+  return { code: "ERROR", message: String(e), at: null };
+}
+
+function freeCurrent() {
+  if (!current) return;
+  for (const m of [current.m, current.before]) {
+    if (m && m !== current.m) m.free?.();
+  }
+  current.m?.free?.();
+  current = null;
+}
+
+function callMesh(domain, options, progress) {
+  return lib.mesh(domain, options, progress);
+}
+
+// Node graph through elements, as sorted neighbour lists (for profile figures and sparsity).
+function adjacency(elements, k, n) {
+  const nb = Array.from({ length: n }, () => new Set());
+  for (let e = 0; e + k <= elements.length; e += k) {
+    for (let a = 0; a < k; a++) {
+      for (let b = 0; b < k; b++) {
+        if (a !== b) nb[elements[e + a]].add(elements[e + b]);
+      }
+    }
+  }
+  return nb;
+}
+
+// Bandwidth B = max(i − f_i), envelope E = Σ(i − f_i), profile = E + n, wavefront wf_i =
+// 1 + |neighbours of {0..i} outside it| (max and RMS), for the symmetric pattern with diagonal.
+function profileFigures(elements, k, n) {
+  const nb = adjacency(elements, k, n);
+  const first = new Int32Array(n);
+  let bandwidth = 0;
+  let envelope = 0;
+  for (let i = 0; i < n; i++) {
+    let f = i;
+    for (const j of nb[i]) if (j < f) f = j;
+    first[i] = f;
+    bandwidth = Math.max(bandwidth, i - f);
+    envelope += i - f;
+  }
+  // Node j > i is in the front at step i when f_j ≤ i: it contributes to steps f_j … j − 1.
+  const diff = new Int32Array(n + 1);
+  for (let j = 0; j < n; j++) {
+    if (first[j] < j) {
+      diff[first[j]] += 1;
+      diff[j] -= 1;
+    }
+  }
+  let run = 0;
+  let maxWf = 0;
+  let sumSq = 0;
+  for (let i = 0; i < n; i++) {
+    run += diff[i];
+    const wf = 1 + run;
+    maxWf = Math.max(maxWf, wf);
+    sumSq += wf * wf;
+  }
+  return { bandwidth, envelope, profile: envelope + n, maxWavefront: maxWf, rmsWavefront: n ? Math.sqrt(sumSq / n) : 0 };
+}
+
+// Sparsity image: tiny-skia's when the binding has it, else drawn here with the same rule.
+function sparsityImage(m, elements, k, n, size) {
+  try {
+    if (typeof m.sparsity === "function") return new Uint8ClampedArray(m.sparsity(size));
+    if (typeof lib.sparsity === "function") return new Uint8ClampedArray(lib.sparsity(m, size));
+  } catch (e) {
+    // fall through to the JS drawing
+  }
+  const img = new Uint8ClampedArray(size * size * 4).fill(255);
+  const span = (i) => {
+    const lo = Math.floor((i * size) / n);
+    return [lo, Math.min(size, Math.max(lo + 1, Math.floor(((i + 1) * size) / n)))];
+  };
+  for (let e = 0; e + k <= elements.length; e += k) {
+    for (let a = 0; a < k; a++) {
+      const [r0, r1] = span(elements[e + a]);
+      for (let b = 0; b < k; b++) {
+        const [c0, c1] = span(elements[e + b]);
+        for (let r = r0; r < r1; r++) {
+          for (let c = c0; c < c1; c++) {
+            const p = 4 * (r * size + c);
+            img[p] = 0x1e;
+            img[p + 1] = 0x3a;
+            img[p + 2] = 0x8a;
+          }
+        }
+      }
+    }
+  }
+  return img;
+}
+
+// Quality Q = (4/√3)·A/L² (longest side) and the three angles of every element (corners).
+function qualityAndAngles(coords, elements, k) {
+  const ne = Math.floor(elements.length / k);
+  const q = new Float64Array(ne);
+  const angles = new Float64Array(3 * ne);
+  const f = 4 / Math.sqrt(3);
+  for (let e = 0; e < ne; e++) {
+    const i = elements[k * e], j = elements[k * e + 1], l = elements[k * e + 2];
+    const ax = coords[2 * i], ay = coords[2 * i + 1];
+    const bx = coords[2 * j], by = coords[2 * j + 1];
+    const cx = coords[2 * l], cy = coords[2 * l + 1];
+    const area = 0.5 * ((bx - ax) * (cy - ay) - (by - ay) * (cx - ax));
+    const ab = (bx - ax) ** 2 + (by - ay) ** 2;
+    const bc = (cx - bx) ** 2 + (cy - by) ** 2;
+    const ca = (ax - cx) ** 2 + (ay - cy) ** 2;
+    const l2 = Math.max(ab, bc, ca);
+    q[e] = l2 > 0 ? (f * area) / l2 : 0;
+    const ang = (u, v, w) => Math.acos(Math.max(-1, Math.min(1, (u + v - w) / (2 * Math.sqrt(u * v))))) * (180 / Math.PI);
+    angles[3 * e] = ang(ab, ca, bc);
+    angles[3 * e + 1] = ang(ab, bc, ca);
+    angles[3 * e + 2] = ang(bc, ca, ab);
+  }
+  return { q, angles };
+}
+
+function boundaryOf(m, elements, k) {
+  if (m.boundaryEdges) {
+    return { edges: Uint32Array.from(m.boundaryEdges), markers: Int32Array.from(m.boundaryMarkers || []) };
+  }
+  // Sides used once, in element order.
+  const count = new Map();
+  for (let e = 0; e + k <= elements.length; e += k) {
+    for (let s = 0; s < 3; s++) {
+      const a = elements[e + s], b = elements[e + ((s + 1) % 3)];
+      const key = Math.min(a, b) * 4294967296 + Math.max(a, b);
+      count.set(key, (count.get(key) || 0) + 1);
+    }
+  }
+  const edges = [];
+  for (let e = 0; e + k <= elements.length; e += k) {
+    for (let s = 0; s < 3; s++) {
+      const a = elements[e + s], b = elements[e + ((s + 1) % 3)];
+      if (count.get(Math.min(a, b) * 4294967296 + Math.max(a, b)) === 1) edges.push(a, b);
+    }
+  }
+  return { edges: Uint32Array.from(edges), markers: new Int32Array(edges.length / 2) };
+}
+
+function analyse(m, sparsitySize) {
+  const coords = Float64Array.from(m.coords);
+  const elements = Uint32Array.from(m.elements);
+  const order = m.order;
+  const k = order === 2 ? 6 : 3;
+  const n = coords.length / 2;
+  const { q, angles } = qualityAndAngles(coords, elements, k);
+  const report = m.report ?? m.stats ?? null;
+  return {
+    order,
+    coords,
+    elements,
+    nodeCount: n,
+    elementCount: elements.length / k,
+    boundary: boundaryOf(m, elements, k),
+    nodeMarkers: m.nodeMarkers ? Int32Array.from(m.nodeMarkers) : null,
+    report: report && typeof report === "object" ? JSON.parse(JSON.stringify(report)) : report,
+    stats: m.stats && m.stats !== report ? JSON.parse(JSON.stringify(m.stats)) : null,
+    quality: q,
+    angles,
+    figures: profileFigures(elements, k, n),
+    sparsity: sparsitySize > 0 ? sparsityImage(m, elements, k, n, Math.min(sparsitySize, 1024)) : null,
+  };
+}
+
+async function handle(msg) {
+  const { id, type } = msg;
+  const progress = (p) => postMessage({ id, type: "progress", stage: p && p.stage ? p.stage : String(p) });
+  await ready;
+  if (!lib) throw { code: "LOAD", message: "the p2mesh WebAssembly module is not available" };
+  if (type === "mesh") {
+    freeCurrent();
+    const method = msg.options.renumber || "none";
+    const t0 = performance.now();
+    const m = callMesh(msg.domain, msg.options, progress);
+    const seconds = (performance.now() - t0) / 1000;
+    let before = null;
+    if (method !== "none") {
+      // The same mesh in the generator's own numbering, for the "before" sparsity pattern.
+      progress({ stage: "before renumbering" });
+      before = callMesh(msg.domain, { ...msg.options, renumber: "none" }, null);
+    }
+    current = { m, before };
+    progress({ stage: "analysis" });
+    const after = analyse(m, msg.sparsitySize || 0);
+    const beforeData = before ? analyse(before, msg.sparsitySize || 0) : null;
+    const transfer = [after.coords.buffer, after.elements.buffer];
+    if (after.sparsity) transfer.push(after.sparsity.buffer);
+    if (beforeData && beforeData.sparsity) transfer.push(beforeData.sparsity.buffer);
+    postMessage(
+      {
+        id,
+        type: "result",
+        mesh: after,
+        before: beforeData ? { figures: beforeData.figures, sparsity: beforeData.sparsity } : null,
+        seconds,
+      },
+      transfer,
+    );
+    return;
+  }
+  if (type === "render") {
+    if (!current) throw { code: "NO_MESH", message: "there is no mesh to draw yet" };
+    const bytes = current.m.render(msg.width, msg.height, msg.style);
+    // A JS-owned copy: a view of wasm memory could be detached when memory grows.
+    const pixels = new Uint8ClampedArray(bytes);
+    postMessage({ id, type: "result", pixels, width: msg.width, height: msg.height }, [pixels.buffer]);
+    return;
+  }
+  if (type === "export") {
+    if (!current) throw { code: "NO_MESH", message: "there is no mesh to export yet" };
+    const m = current.m;
+    const call = { msh: "toMsh", vtu: "toVtu", svg: "toSvg", json: typeof m.toJSON === "function" ? "toJSON" : "toJson" }[msg.format];
+    if (!call || typeof m[call] !== "function") throw { code: "UNSUPPORTED", message: `export to ${msg.format} is not available in this build` };
+    let text = m[call](...(msg.args || []));
+    if (typeof text !== "string") text = text instanceof Uint8Array ? new TextDecoder().decode(text) : JSON.stringify(text);
+    postMessage({ id, type: "result", text });
+    return;
+  }
+  if (type === "torsion") {
+    const results = [];
+    for (const h of msg.hs) {
+      progress({ stage: `torsion, h = ${h}` });
+      const domain = { ...msg.domain, h };
+      const m = callMesh(domain, msg.options, null);
+      let r;
+      const nodes = m.nodeCount;
+      try {
+        r = typeof lib.torsion === "function" ? lib.torsion(m) : m.torsion();
+      } finally {
+        m.free?.();
+      }
+      const j = typeof r === "number" ? r : r && (r.j ?? r.J ?? r.torsionConstant);
+      results.push({ h, j, nodes, phi: r && r.phi ? Float64Array.from(r.phi) : null });
+    }
+    postMessage({ id, type: "result", results });
+    return;
+  }
+  if (type === "learn") {
+    const fn = lib.steps || lib.learn;
+    const steps = fn(msg.domain, msg.options);
+    postMessage({ id, type: "result", steps: JSON.parse(JSON.stringify(steps)) });
+    return;
+  }
+  throw { code: "INTERNAL", message: `unknown request ${type}` };
+}
+
+onmessage = (ev) => {
+  handle(ev.data).catch((e) => postMessage({ id: ev.data.id, type: "error", error: errorObject(e) }));
+};
