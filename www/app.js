@@ -915,11 +915,66 @@ async function runTorsion() {
       }
       tbody.append(tr);
     }
+    const last = r.results[r.results.length - 1];
+    if (last && last.field) drawTorsionField($("torsion-canvas"), last.field);
   } catch (e) {
     showError(e, null);
   } finally {
     setBusy(false);
   }
+}
+
+// φ as flat-shaded sub-triangles plus contour lines (marching triangles, linear per sub-triangle).
+function drawTorsionField(canvas, { coords, elements, order, phi }) {
+  const ctx = canvas.getContext("2d");
+  const W = canvas.width, H = canvas.height;
+  ctx.fillStyle = "#fff";
+  ctx.fillRect(0, 0, W, H);
+  const t = fitTransform(meshBBox({ coords }), W, H, 1, { center: null, zoom: 1 });
+  const px = (v) => [t.sx + t.s * coords[2 * v], t.sy - t.s * coords[2 * v + 1]];
+  let max = 0;
+  for (const v of phi) max = Math.max(max, v);
+  if (!(max > 0)) return;
+  const k = order === 2 ? 6 : 3;
+  const subs = [];
+  for (let e = 0; e + k <= elements.length; e += k) {
+    const v = elements.subarray(e, e + k);
+    if (k === 3) subs.push([v[0], v[1], v[2]]);
+    else subs.push([v[0], v[3], v[5]], [v[3], v[1], v[4]], [v[5], v[4], v[2]], [v[3], v[4], v[5]]);
+  }
+  for (const s of subs) {
+    const q = (phi[s[0]] + phi[s[1]] + phi[s[2]]) / (3 * max);
+    ctx.fillStyle = `hsl(${220 - 200 * q}, 80%, ${92 - 40 * q}%)`;
+    ctx.strokeStyle = ctx.fillStyle;
+    ctx.beginPath();
+    for (const v of s) ctx.lineTo(...px(v));
+    ctx.closePath();
+    ctx.fill();
+    ctx.stroke();
+  }
+  ctx.strokeStyle = "#1e293b";
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  for (let c = 1; c <= 12; c++) {
+    const level = (c / 13) * max;
+    for (const s of subs) {
+      const pts = [];
+      for (let i = 0; i < 3; i++) {
+        const a = s[i], b = s[(i + 1) % 3];
+        const fa = phi[a] - level, fb = phi[b] - level;
+        if ((fa < 0) !== (fb < 0)) {
+          const u = fa / (fa - fb);
+          const [ax, ay] = px(a), [bx, by] = px(b);
+          pts.push([ax + u * (bx - ax), ay + u * (by - ay)]);
+        }
+      }
+      if (pts.length === 2) {
+        ctx.moveTo(...pts[0]);
+        ctx.lineTo(...pts[1]);
+      }
+    }
+  }
+  ctx.stroke();
 }
 
 let learnSteps = null;

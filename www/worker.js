@@ -272,13 +272,18 @@ async function handle(msg) {
       const m = callMesh(domain, msg.options, null);
       let r;
       const nodes = m.nodeCount;
+      const coords = Float64Array.from(m.coords);
+      const elements = Uint32Array.from(m.elements);
+      const order = m.order;
       try {
         r = typeof lib.torsion === "function" ? lib.torsion(m) : m.torsion();
       } finally {
         m.free?.();
       }
       const j = typeof r === "number" ? r : r && (r.j ?? r.J ?? r.torsionConstant);
-      results.push({ h, j, nodes, phi: r && r.phi ? Float64Array.from(r.phi) : null });
+      const phi = r && r.phi ? Float64Array.from(r.phi) : null;
+      const maxStress = r && typeof r.maxStress === "number" ? r.maxStress : null;
+      results.push({ h, j, nodes, maxStress, field: phi ? { coords, elements, order, phi } : null });
     }
     postMessage({ id, type: "result", results });
     return;

@@ -10,7 +10,7 @@ import { existsSync, mkdirSync, readFileSync } from "node:fs";
 import { fileURLToPath } from "node:url";
 import { join, resolve } from "node:path";
 import { chromium } from "playwright-core";
-import { serve } from "../../scripts/serve.mjs";
+import { serve } from "./server.mjs";
 
 const repo = resolve(fileURLToPath(new URL("../..", import.meta.url)));
 const out = join(repo, "tests", "out");
@@ -101,7 +101,14 @@ function canvasFacts(p, id = "mesh-canvas") {
 const stat = (p, name) => p.locator(`#stats dd[data-stat="${name}"]`).textContent();
 
 async function selectPreset(p, key) {
+  if ((await p.inputValue("#preset")) === key) return;
   await act(p, () => p.selectOption("#preset", key));
+}
+
+async function setOrder(p, order) {
+  const radio = p.locator(`input[name="order"][value="${order}"]`);
+  if (await radio.isChecked()) return;
+  await act(p, () => radio.check());
 }
 
 test("every preset meshes, draws and shows its stats", async () => {
@@ -120,7 +127,7 @@ test("every preset meshes, draws and shows its stats", async () => {
 
 test("6-node elements and every renumbering method", async () => {
   await selectPreset(page, "plate");
-  await act(page, () => page.check('input[name="order"][value="2"]'));
+  await setOrder(page, 2);
   assert.equal(await stat(page, "element"), "6-node");
   const n3 = Number(await stat(page, "nodes"));
   await page.locator("#stage").screenshot({ path: join(out, "plate-6node.png") });
@@ -139,7 +146,7 @@ test("6-node elements and every renumbering method", async () => {
   await page.click("#tab-charts");
   await page.screenshot({ path: join(out, "view-quality.png"), fullPage: true });
   await page.click("#tab-mesh");
-  await act(page, () => page.check('input[name="order"][value="1"]'));
+  await setOrder(page, 1);
 });
 
 test("overlays, zoom and pan redraw the view", async () => {
@@ -248,7 +255,7 @@ test("torsion on the unit disk gives J = π/2 (or says it is not available)", as
     await page.click("#tab-mesh");
     return;
   }
-  await act(page, () => page.check('input[name="order"][value="2"]'));
+  await setOrder(page, 2);
   await page.click("#torsion-run");
   await page.waitForFunction(() => document.querySelectorAll('#torsion-table td[data-torsion="j"]').length === 3, null, { timeout: 120_000 });
   const js = await page.locator('#torsion-table td[data-torsion="j"]').allTextContents();

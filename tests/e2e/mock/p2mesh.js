@@ -144,3 +144,10 @@ export function mesh(domain, options = {}, progress) {
   // The mock ignores order 2 mid-nodes and renumbering: it only keeps the API's shape.
   return new Mesh(Float64Array.from(coords), Uint32Array.from(tris), 1);
 }
+
+/** Mock torsion: the unit disk's exact Prandtl function φ = (1 − r²)/2 and J = π/2. */
+export function torsion(m) {
+  const phi = new Float64Array(m.nodeCount);
+  for (let i = 0; i < m.nodeCount; i++) phi[i] = Math.max(0, (1 - m.coords[2 * i] ** 2 - m.coords[2 * i + 1] ** 2) / 2);
+  return { j: Math.PI / 2, phi, maxStress: 1 };
+}

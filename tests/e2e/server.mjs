@@ -1,16 +1,12 @@
-#!/usr/bin/env node
-// A tiny static server for the demo page: serves www/ and, when www/pkg/ is absent, the
-// wasm-pack output in pkg/ at /pkg/. Only GET/HEAD, only files under those roots.
-//
-//   node scripts/serve.mjs [port]        (default 8080; 0 picks a free port)
-//
-// The page tests import `serve` and start it on 127.0.0.1 with a random port.
+// The page tests' static server: serves www/ and, when www/pkg/ is absent, the wasm-pack output
+// in pkg/ at /pkg/ (and tests/e2e/mock/ at /mock/ when asked). Only GET/HEAD, only files under
+// those roots. The tests start it on 127.0.0.1 with a random port.
 import { createServer } from "node:http";
 import { readFile, stat } from "node:fs/promises";
 import { extname, join, normalize, resolve, sep } from "node:path";
 import { fileURLToPath } from "node:url";
 
-const repo = resolve(fileURLToPath(new URL("..", import.meta.url)));
+const repo = resolve(fileURLToPath(new URL("../..", import.meta.url)));
 
 const TYPES = {
   ".html": "text/html; charset=utf-8",
@@ -79,10 +75,4 @@ export async function serve({ port = 0, host = "127.0.0.1", mock = false } = {})
     url: `http://${host}:${actual}/`,
     close: () => new Promise((ok) => server.close(ok)),
   };
-}
-
-if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
-  const port = Number(process.argv[2] ?? 8080);
-  const s = await serve({ port, mock: process.env.P2MESH_MOCK === "1" });
-  console.log(`p2mesh demo at ${s.url}`);
 }
