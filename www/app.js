@@ -394,7 +394,8 @@ async function renderView() {
     document.body.dataset.rendered = String((Number(document.body.dataset.rendered) || 0) + 1);
     return true;
   } catch (e) {
-    if (!(e && e.code === "CANCELLED")) showError(e, null);
+    // A render racing a failed or cancelled mesh has nothing to say that the mesh error did not.
+    if (!(e && (e.code === "CANCELLED" || e.code === "NO_MESH")) && state.mesh) showError(e, null);
     return false;
   } finally {
     renderInFlight = false;

@@ -47,9 +47,7 @@ function errorObject(e) {
 
 function freeCurrent() {
   if (!current) return;
-  for (const m of [current.m, current.before]) {
-    if (m && m !== current.m) m.free?.();
-  }
+  current.before?.free?.();
   current.m?.free?.();
   current = null;
 }
@@ -216,7 +214,7 @@ async function handle(msg) {
   await ready;
   if (!lib) throw { code: "LOAD", message: "the p2mesh WebAssembly module is not available" };
   if (type === "mesh") {
-    freeCurrent();
+    // The previous mesh stays current (renderable) until the new one exists.
     const method = msg.options.renumber || "none";
     const t0 = performance.now();
     const m = callMesh(msg.domain, msg.options, progress);
@@ -225,8 +223,14 @@ async function handle(msg) {
     if (method !== "none") {
       // The same mesh in the generator's own numbering, for the "before" sparsity pattern.
       progress({ stage: "before renumbering" });
-      before = callMesh(msg.domain, { ...msg.options, renumber: "none" }, null);
+      try {
+        before = callMesh(msg.domain, { ...msg.options, renumber: "none" }, null);
+      } catch (e) {
+        m.free?.();
+        throw e;
+      }
     }
+    freeCurrent();
     current = { m, before };
     progress({ stage: "analysis" });
     const after = analyse(m, msg.sparsitySize || 0);

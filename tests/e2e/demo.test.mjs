@@ -83,19 +83,21 @@ async function act(p, action) {
   await waitMeshed(p, n);
 }
 
-/** Fraction of canvas pixels that differ from the top-left (background) pixel, and colour count. */
-function canvasFacts(p, id = "mesh-canvas") {
-  return p.evaluate((id) => {
+/** Fraction of canvas pixels that differ from the background (`bg`, default the top-left pixel),
+ * and the number of colours (up to 64). */
+function canvasFacts(p, id = "mesh-canvas", bg = null) {
+  return p.evaluate(([id, bg]) => {
     const c = document.getElementById(id);
     const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    const [r, g, b] = bg || [d[0], d[1], d[2]];
     let differ = 0;
     const colours = new Set();
     for (let i = 0; i < d.length; i += 4) {
-      if (d[i] !== d[0] || d[i + 1] !== d[1] || d[i + 2] !== d[2]) differ++;
+      if (d[i] !== r || d[i + 1] !== g || d[i + 2] !== b) differ++;
       if (colours.size < 64) colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
     }
     return { width: c.width, height: c.height, fraction: differ / (d.length / 4), colours: colours.size };
-  }, id);
+  }, [id, bg]);
 }
 
 const stat = (p, name) => p.locator(`#stats dd[data-stat="${name}"]`).textContent();
@@ -125,20 +127,32 @@ test("every preset meshes, draws and shows its stats", async () => {
   }
 });
 
-test("6-node elements and every renumbering method", async () => {
+test("6-node elements: curved sides, more nodes", async () => {
   await selectPreset(page, "plate");
-  await setOrder(page, 2);
-  assert.equal(await stat(page, "element"), "6-node");
   const n3 = Number(await stat(page, "nodes"));
-  await page.locator("#stage").screenshot({ path: join(out, "plate-6node.png") });
+  try {
+    await setOrder(page, 2);
+    assert.equal(await stat(page, "element"), "6-node", "the page asked for order 2 but got 3-node elements");
+    const n6 = Number(await stat(page, "nodes"));
+    assert.ok(n6 > 2 * n3, `6-node mesh has ${n6} nodes, the 3-node one ${n3}`);
+    await page.locator("#stage").screenshot({ path: join(out, "plate-6node.png") });
+  } finally {
+    await setOrder(page, 1);
+  }
+});
+
+test("every renumbering method: sparsity images and figures", async () => {
+  await selectPreset(page, "plate");
+  const n = Number(await stat(page, "nodes"));
+  const figure = async (key) => Number(await page.locator(`#figures td[data-figure="${key}"]`).textContent());
   for (const method of METHODS) {
-    const current = await page.inputValue("#renumber");
-    if (current !== method) await act(page, () => page.selectOption("#renumber", method));
-    assert.equal(Number(await stat(page, "nodes")), n3, `${method}: renumbering keeps the node count`);
-    const figure = async (col, key) => Number(await page.locator(`#figures td[data-figure="${key}"]`).textContent());
-    const bw = await figure(2, "bandwidth");
-    assert.ok(bw > 0, `${method}: bandwidth ${bw}`);
-    const sp = await canvasFacts(page, "sp-after");
+    if ((await page.inputValue("#renumber")) !== method) await act(page, () => page.selectOption("#renumber", method));
+    assert.equal(Number(await stat(page, "nodes")), n, `${method}: renumbering keeps the node count`);
+    const bw = await figure("bandwidth");
+    const profile = await figure("profile");
+    assert.ok(bw > 0 && bw < n, `${method}: bandwidth ${bw}`);
+    assert.ok(profile >= n, `${method}: profile ${profile}`);
+    const sp = await canvasFacts(page, "sp-after", [255, 255, 255]);
     assert.ok(sp.fraction > 0.001 && sp.fraction < 0.9, `${method}: sparsity image fill ${sp.fraction}`);
   }
   await page.click("#tab-sparsity");
@@ -146,7 +160,7 @@ test("6-node elements and every renumbering method", async () => {
   await page.click("#tab-charts");
   await page.screenshot({ path: join(out, "view-quality.png"), fullPage: true });
   await page.click("#tab-mesh");
-  await setOrder(page, 1);
+  await act(page, () => page.selectOption("#renumber", "paper"));
 });
 
 test("overlays, zoom and pan redraw the view", async () => {
@@ -191,7 +205,12 @@ test("exports download files that parse", async () => {
   await selectPreset(page, "annulus");
   const nodes = Number(await stat(page, "nodes"));
   const elements = Number(await stat(page, "elements"));
+  const missing = [];
   for (const format of ["msh", "vtu", "svg", "json", "png"]) {
+    if (await page.locator(`[data-export="${format}"]`).isDisabled()) {
+      missing.push(format);
+      continue;
+    }
     const [download] = await Promise.all([page.waitForEvent("download"), page.click(`[data-export="${format}"]`)]);
     const file = join(out, `export.${format}`);
     await download.saveAs(file);
@@ -242,6 +261,7 @@ test("exports download files that parse", async () => {
       assert.ok(bytes.readUInt32BE(16) > 100 && bytes.readUInt32BE(20) > 100, "png size");
     }
   }
+  assert.deepEqual(missing, [], `exports not available in this build: ${missing.join(", ")}`);
 });
 
 test("torsion on the unit disk gives J = π/2 (or says it is not available)", async () => {
