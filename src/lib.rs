@@ -46,5 +46,5 @@ pub use quadratic::{
     curved_element_ok, jacobian_bezier_coeffs, linearize, to_quadratic, to_quadratic_with_repairs,
     MIN_JACOBIAN_RATIO,
 };
-pub use renumber::{renumber, Method, Metrics, Renumbering};
 pub use render::{render_rgba, render_sparsity, RenderStyle};
+pub use renumber::{renumber, Method, Metrics, Renumbering};
