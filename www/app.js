@@ -904,11 +904,18 @@ async function runTorsion() {
   setBusy(true, "torsion…");
   try {
     const hs = [state.h, state.h / 2, state.h / 4];
-    const r = await request({ type: "torsion", domain: scaledDomain(), options: { ...meshOptions(), renumber: "none" }, hs }, (s) => setBusy(true, s));
+    // The skyline solver's cost follows the profile: never solve in the generator's numbering.
+    const renumber = state.renumber === "none" ? "sloan" : state.renumber;
+    const r = await request({ type: "torsion", domain: scaledDomain(), options: { ...meshOptions(), renumber }, hs }, (s) => setBusy(true, s));
+    let prev = null;
     for (const row of r.results) {
       const tr = document.createElement("tr");
-      const err = exact ? Math.abs(row.j - exact).toExponential(2) : "—";
-      for (const [v, key] of [[row.h.toPrecision(3)], [row.nodes], [Number(row.j).toFixed(10), "j"], [err]]) {
+      const e = exact ? Math.abs(row.j - exact) : null;
+      const err = e === null ? "—" : e.toExponential(2);
+      // Observed order of convergence between successive h: log(e₁/e₂) / log(h₁/h₂).
+      const rate = prev && e > 0 && prev.e > 0 ? (Math.log(prev.e / e) / Math.log(prev.h / row.h)).toFixed(2) : "—";
+      prev = { e, h: row.h };
+      for (const [v, key] of [[row.h.toPrecision(3)], [row.nodes], [Number(row.j).toFixed(10), "j"], [err], [rate]]) {
         const td = document.createElement("td");
         td.textContent = String(v);
         if (key) td.dataset.torsion = key;

@@ -17,7 +17,7 @@ const out = join(repo, "tests", "out");
 mkdirSync(out, { recursive: true });
 const MOCK = process.env.P2MESH_E2E_MOCK === "1";
 const PRESETS = ["cylinder", "graded", "plate", "annulus", "airfoil", "gear", "lshape", "disk"];
-const METHODS = ["paper", "rcm", "sloan", "none"];
+const METHODS = ["none", "rcm", "sloan", "paper"]; // paper last: its view is the screenshot
 const MESH_TIMEOUT = 60_000;
 
 let server, browser, context, page;
@@ -136,6 +136,14 @@ test("6-node elements: curved sides, more nodes", async () => {
     const n6 = Number(await stat(page, "nodes"));
     assert.ok(n6 > 2 * n3, `6-node mesh has ${n6} nodes, the 3-node one ${n3}`);
     await page.locator("#stage").screenshot({ path: join(out, "plate-6node.png") });
+    // A coarse annulus shows the curved sides: mid-nodes on the circles, sides drawn through them.
+    await selectPreset(page, "annulus");
+    await act(page, () => page.fill("#h", String(Math.log10(0.35))));
+    await page.check("#show-nodes");
+    await page.waitForTimeout(300);
+    assert.equal(await stat(page, "element"), "6-node");
+    await page.locator("#stage").screenshot({ path: join(out, "annulus-6node-coarse.png") });
+    await page.uncheck("#show-nodes");
   } finally {
     await setOrder(page, 1);
   }
@@ -152,6 +160,11 @@ test("every renumbering method: sparsity images and figures", async () => {
     const profile = await figure("profile");
     assert.ok(bw > 0 && bw < n, `${method}: bandwidth ${bw}`);
     assert.ok(profile >= n, `${method}: profile ${profile}`);
+    // "before" is the generator's order: renumbering must shrink the envelope, "none" keeps it.
+    const before = Number(await page.locator("#figures tbody tr:nth-child(2) td:nth-child(2)").textContent());
+    const after = await figure("envelope");
+    if (method === "none") assert.equal(after, before, "none: envelope unchanged");
+    else assert.ok(after < before, `${method}: envelope ${after} not below the generator's ${before}`);
     const sp = await canvasFacts(page, "sp-after", [255, 255, 255]);
     assert.ok(sp.fraction > 0.001 && sp.fraction < 0.9, `${method}: sparsity image fill ${sp.fraction}`);
   }
@@ -160,7 +173,6 @@ test("every renumbering method: sparsity images and figures", async () => {
   await page.click("#tab-charts");
   await page.screenshot({ path: join(out, "view-quality.png"), fullPage: true });
   await page.click("#tab-mesh");
-  await act(page, () => page.selectOption("#renumber", "paper"));
 });
 
 test("overlays, zoom and pan redraw the view", async () => {
