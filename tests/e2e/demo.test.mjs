@@ -124,6 +124,7 @@ test("every preset meshes, draws and shows its stats", async () => {
     const elements = Number(await stat(page, "elements"));
     assert.ok(nodes >= 3 && elements >= 1, `${key}: ${nodes} nodes, ${elements} elements`);
     await page.locator("#stage").screenshot({ path: join(out, `preset-${key}.png`) });
+    if (key === "airfoil") await page.screenshot({ path: join(out, "view-mesh.png") });
   }
 });
 
@@ -213,6 +214,21 @@ test("a self-intersecting path shows a clear error, and the page recovers", asyn
   assert.equal(await page.locator("#error").isHidden(), true);
 });
 
+test("a long run shows progress and can be cancelled; the page keeps working", async () => {
+  await selectPreset(page, "plate");
+  await page.fill("#h", String(Math.log10(0.003))); // about a million elements: seconds of work
+  await page.waitForFunction(() => !document.getElementById("cancel").disabled, null, { timeout: 10_000 });
+  assert.match(await page.locator("#busy-text").textContent(), /…/);
+  await page.click("#cancel");
+  await page.waitForFunction(() => document.getElementById("progress").textContent.includes("Cancelled"), null, { timeout: 10_000 });
+  assert.equal(await page.locator("#cancel").isDisabled(), true);
+  assert.equal(await page.locator("#error").isHidden(), true);
+  const f = await canvasFacts(page);
+  assert.ok(f.fraction > 0.05, "the previous mesh stays on screen");
+  await selectPreset(page, "cylinder");
+  assert.ok(Number(await stat(page, "nodes")) > 3);
+});
+
 test("exports download files that parse", async () => {
   await selectPreset(page, "annulus");
   const nodes = Number(await stat(page, "nodes"));
@@ -295,6 +311,29 @@ test("torsion on the unit disk gives J = π/2 (or says it is not available)", as
   assert.ok(Math.abs(j - Math.PI / 2) < 1e-4, `J = ${j}`);
   await page.screenshot({ path: join(out, "view-torsion.png"), fullPage: true });
   await page.click("#tab-mesh");
+});
+
+test("the embeddable torsion widget", async () => {
+  const p = await context.newPage();
+  watch(p);
+  await p.goto(server.url + "embed.html" + (MOCK ? "?pkg=/mock/p2mesh.js" : ""));
+  const frame = p.frameLocator("iframe");
+  await frame.locator("#shape").selectOption("square");
+  await frame.locator("#h").fill("0.05");
+  // Wait for the worker to report its features, then solve (or see that it cannot).
+  await p.waitForTimeout(500);
+  await frame.locator("#solve").click();
+  const result = frame.locator("#result");
+  await result.filter({ hasText: /J =|not available|ERROR|[A-Z_]{4,}:/ }).waitFor({ timeout: 60_000 });
+  const text = await result.textContent();
+  if (/not available/.test(text)) {
+    test.diagnostic?.("torsion widget: not available in this build");
+  } else {
+    const j = Number(await result.getAttribute("data-j"));
+    assert.ok(Math.abs(j - 0.14057701496) < 1e-4, `square J = ${j} (${text})`);
+  }
+  await p.screenshot({ path: join(out, "widget.png") });
+  await p.close();
 });
 
 test("phone width, HiDPI and keyboard access", async () => {
