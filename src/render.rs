@@ -12,6 +12,8 @@
 //! - 6-node sides are drawn as the quadratic Bézier through their mid-node `m`: control point
 //!   `2 m − (a + b) / 2`, which is the curve of the element's isoparametric map along that side.
 
+use std::collections::BTreeMap;
+
 use serde::{Deserialize, Deserializer};
 
 use crate::error::{Error, Result};
@@ -20,6 +22,10 @@ use crate::mesh::{Mesh, NONE};
 use tiny_skia::{
     Color, FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, PremultipliedColorU8, Stroke, Transform,
 };
+
+/// Sides or elements per tiny-skia path: bounds the rasteriser's edge lists (one list of millions
+/// of edges can pass 2 GiB in wasm32) at no cost in speed.
+const BATCH: usize = 20_000;
 
 /// Largest image side accepted by [`render_rgba`] and [`render_sparsity`] (so at most 8192² pixels).
 pub const MAX_SIDE: u32 = 8192;
@@ -127,6 +133,10 @@ pub struct RenderStyle {
     pub padding: f32,
     /// Device pixel ratio: multiplies every width, radius and the padding, in (0, 16]. Default 1.
     pub pixel_ratio: f32,
+    /// Level of detail: interior sides shorter than this many image pixels are not stroked (where
+    /// elements are that small, sides would only grey the fill out). 0 strokes every side.
+    /// Default 0.
+    pub min_side_pixels: f32,
 }
 
 impl RenderStyle {
@@ -149,6 +159,7 @@ impl RenderStyle {
         "zoom",
         "padding",
         "pixelRatio",
+        "minSidePixels",
     ];
 
     /// Checks every numeric field's range.
@@ -167,6 +178,9 @@ impl RenderStyle {
         }
         if !width_ok(self.padding) {
             return bad("padding", "must be between 0 and 1000");
+        }
+        if !width_ok(self.min_side_pixels) {
+            return bad("minSidePixels", "must be between 0 and 1000");
         }
         if !(self.zoom > 0.0 && self.zoom <= 1e6) {
             return bad("zoom", "must be a number in (0, 1e6]");
@@ -220,6 +234,7 @@ impl Default for RenderStyle {
             zoom: 1.0,
             padding: 8.0,
             pixel_ratio: 1.0,
+            min_side_pixels: 0.0,
         }
     }
 }
@@ -350,22 +365,56 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
     let bg = style.background.0;
     pixmap.fill(Color::from_rgba8(bg[0], bg[1], bg[2], bg[3]));
 
-    let to_px = |i: u32| -> (f32, f32) {
-        let p = mesh.point(i);
-        ((sx + s * p[0]) as f32, (sy - s * p[1]) as f32)
-    };
+    // Every node in image pixels, once (ids were checked against the node count).
+    let pixels: Vec<(f32, f32)> =
+        mesh.coords.chunks_exact(2).map(|p| ((sx + s * p[0]) as f32, (sy - s * p[1]) as f32)).collect();
+    let to_px = |i: u32| -> (f32, f32) { pixels.get(i as usize).copied().unwrap_or((0.0, 0.0)) };
     let k = mesh.nodes_per_element();
     let curved = mesh.order == 2 && style.curved;
+    // The quadratic Bézier control point of the side a–b through mid-node m.
+    let control = |a: (f32, f32), m: (f32, f32), b: (f32, f32)| {
+        (2.0 * m.0 - 0.5 * (a.0 + b.0), 2.0 * m.1 - 0.5 * (a.1 + b.1))
+    };
     // Side i of element `v` from corner i to corner i+1, as a path segment (the move_to is the
     // caller's).
     let push_side = |pb: &mut PathBuilder, v: &[u32], i: usize| {
         let b = to_px(v[(i + 1) % 3]);
         if curved {
-            let (a, m) = (to_px(v[i]), to_px(v[3 + i]));
-            pb.quad_to(2.0 * m.0 - 0.5 * (a.0 + b.0), 2.0 * m.1 - 0.5 * (a.1 + b.1), b.0, b.1);
+            let c = control(to_px(v[i]), to_px(v[3 + i]), b);
+            pb.quad_to(c.0, c.1, b.0, b.1);
         } else {
             pb.line_to(b.0, b.1);
         }
+    };
+    // Culling: a side's curve lies in the hull of its ends and control point; skip what cannot
+    // touch the image grown by the widest stroke.
+    let margin = style.edge_width.max(style.boundary_width).max(style.node_radius) * style.pixel_ratio + 2.0;
+    let (wf, hf) = (width as f32, height as f32);
+    let seen = |pts: &[(f32, f32)]| {
+        let (mut x0, mut y0, mut x1, mut y1) =
+            (f32::INFINITY, f32::INFINITY, f32::NEG_INFINITY, f32::NEG_INFINITY);
+        for p in pts {
+            x0 = x0.min(p.0);
+            y0 = y0.min(p.1);
+            x1 = x1.max(p.0);
+            y1 = y1.max(p.1);
+        }
+        x1 >= -margin && y1 >= -margin && x0 <= wf + margin && y0 <= hf + margin
+    };
+    // Start, control (the start again for straight sides) and end of side i.
+    let side_points = |v: &[u32], i: usize| -> [(f32, f32); 3] {
+        let (a, b) = (to_px(v[i]), to_px(v[(i + 1) % 3]));
+        let c = if curved { control(a, to_px(v[3 + i]), b) } else { a };
+        [a, c, b]
+    };
+    let element_seen = |v: &[u32]| {
+        let mut pts = [(0.0f32, 0.0f32); 6];
+        for i in 0..3 {
+            let sp = side_points(v, i);
+            pts[2 * i] = sp[0];
+            pts[2 * i + 1] = sp[1];
+        }
+        seen(&pts)
     };
     let element_path = |pb: &mut PathBuilder, v: &[u32]| {
         let a = to_px(v[0]);
@@ -378,12 +427,13 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
     let ne = mesh.element_count();
     let elements = || mesh.elements.chunks_exact(k);
 
-    // Fills: one path per colour (fills without anti-aliasing, so that neighbours tile exactly
-    // and no background shows along shared sides).
-    let mut fills: Vec<(Rgba, Vec<usize>)> = Vec::new();
-    let mut add_fill = |c: Rgba, e: usize| match fills.iter_mut().find(|f| f.0 == c) {
-        Some(f) => f.1.push(e),
-        None => fills.push((c, vec![e])),
+    // Fills: one path per colour, in colour order (fills without anti-aliasing, so that
+    // neighbours tile exactly and no background shows along shared sides).
+    let mut fills: BTreeMap<[u8; 4], Vec<usize>> = BTreeMap::new();
+    let mut add_fill = |c: Rgba, e: usize| {
+        if element_seen(mesh.element(e)) {
+            fills.entry(c.0).or_default().push(e);
+        }
     };
     match style.fill {
         FillMode::None => {}
@@ -415,18 +465,28 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
         }
     }
     for (c, list) in &fills {
-        let mut pb = PathBuilder::new();
-        for &e in list {
-            element_path(&mut pb, mesh.element(e));
-        }
-        if let Some(path) = pb.finish() {
-            pixmap.fill_path(&path, &c.paint(false), FillRule::Winding, Transform::identity(), None);
+        for chunk in list.chunks(BATCH) {
+            let mut pb = PathBuilder::new();
+            for &e in chunk {
+                element_path(&mut pb, mesh.element(e));
+            }
+            if let Some(path) = pb.finish() {
+                pixmap.fill_path(
+                    &path,
+                    &Rgba(*c).paint(false),
+                    FillRule::Winding,
+                    Transform::identity(),
+                    None,
+                );
+            }
         }
     }
 
     // Element sides, each shared side once (the element with the smaller id draws it).
     if style.edge_width > 0.0 {
+        let min_side2 = style.min_side_pixels * style.min_side_pixels;
         let mut pb = PathBuilder::new();
+        let mut batched = 0;
         let consistent = mesh.neighbors.len() == 3 * ne;
         for (e, v) in elements().enumerate() {
             for i in 0..3 {
@@ -434,12 +494,22 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
                 if nb != NONE && (nb as usize) < e {
                     continue;
                 }
-                let a = to_px(v[i]);
+                let pts = side_points(v, i);
+                let (a, b) = (pts[0], pts[2]);
+                if (min_side2 > 0.0 && (a.0 - b.0).powi(2) + (a.1 - b.1).powi(2) < min_side2) || !seen(&pts) {
+                    continue;
+                }
                 pb.move_to(a.0, a.1);
                 push_side(&mut pb, v, i);
+                batched += 1;
+                if batched == BATCH {
+                    let full = std::mem::replace(&mut pb, PathBuilder::new());
+                    stroke(&mut pixmap, full, style.edge_color, style.edge_width * style.pixel_ratio, false);
+                    batched = 0;
+                }
             }
         }
-        stroke(&mut pixmap, pb, style.edge_color, style.edge_width * style.pixel_ratio);
+        stroke(&mut pixmap, pb, style.edge_color, style.edge_width * style.pixel_ratio, false);
     }
 
     // Boundary edges, one stroke per marker (in marker order, for determinism).
@@ -452,52 +522,53 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
             .map(|(j, _)| (mesh.boundary_markers.get(j).copied().unwrap_or(0), j))
             .collect();
         by_marker.sort_unstable();
-        for group in by_marker.chunk_by(|a, b| a.0 == b.0) {
+        for group in by_marker.chunk_by(|a, b| a.0 == b.0).flat_map(|g| g.chunks(BATCH)) {
             let mut pb = PathBuilder::new();
             for &(_, j) in group {
                 let edge = &mesh.boundary_edges[be * j..be * j + be];
                 let (a, b) = (to_px(edge[0]), to_px(edge[1]));
+                let c = if curved && be == 3 { Some(control(a, to_px(edge[2]), b)) } else { None };
+                if !seen(&[a, c.unwrap_or(a), b]) {
+                    continue;
+                }
                 pb.move_to(a.0, a.1);
-                if curved && be == 3 {
-                    let m = to_px(edge[2]);
-                    pb.quad_to(2.0 * m.0 - 0.5 * (a.0 + b.0), 2.0 * m.1 - 0.5 * (a.1 + b.1), b.0, b.1);
-                } else {
-                    pb.line_to(b.0, b.1);
+                match c {
+                    Some(c) => pb.quad_to(c.0, c.1, b.0, b.1),
+                    None => pb.line_to(b.0, b.1),
                 }
             }
             let color = style.marker_color(group[0].0);
-            stroke(&mut pixmap, pb, color, style.boundary_width * style.pixel_ratio);
+            stroke(&mut pixmap, pb, color, style.boundary_width * style.pixel_ratio, true);
         }
     }
 
     if style.nodes && style.node_radius > 0.0 {
         let r = style.node_radius * style.pixel_ratio;
-        let mut pb = PathBuilder::new();
-        for i in 0..mesh.node_count() as u32 {
-            let (x, y) = to_px(i);
-            // Skip dots far outside the image (zoomed views).
-            if x > -r && y > -r && x < width as f32 + r && y < height as f32 + r {
+        let paint = style.node_color.paint(true);
+        // Dots inside the image (zoomed views skip the rest), BATCH per path.
+        let inside: Vec<(f32, f32)> =
+            pixels.iter().copied().filter(|&(x, y)| x > -r && y > -r && x < wf + r && y < hf + r).collect();
+        for chunk in inside.chunks(BATCH) {
+            let mut pb = PathBuilder::new();
+            for &(x, y) in chunk {
                 pb.push_circle(x, y, r);
             }
-        }
-        if let Some(path) = pb.finish() {
-            pixmap.fill_path(
-                &path,
-                &style.node_color.paint(true),
-                FillRule::Winding,
-                Transform::identity(),
-                None,
-            );
+            if let Some(path) = pb.finish() {
+                pixmap.fill_path(&path, &paint, FillRule::Winding, Transform::identity(), None);
+            }
         }
     }
 
     Ok(unpremultiply(pixmap.pixels()))
 }
 
-fn stroke(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgba, width: f32) {
+/// Strokes `pb`. Round caps join the separate boundary edges smoothly; the many thin interior
+/// sides take butt caps, which stroke about twice as fast.
+fn stroke(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgba, width: f32, round: bool) {
     if let Some(path) = pb.finish() {
-        let stroke =
-            Stroke { width, line_cap: LineCap::Round, line_join: LineJoin::Round, ..Stroke::default() };
+        let (line_cap, line_join) =
+            if round { (LineCap::Round, LineJoin::Round) } else { (LineCap::Butt, LineJoin::Bevel) };
+        let stroke = Stroke { width, line_cap, line_join, ..Stroke::default() };
         pixmap.stroke_path(&path, &color.paint(true), &stroke, Transform::identity(), None);
     }
 }
@@ -669,6 +740,84 @@ mod tests {
         }
         // The other diagonal of the image is not a side: background at its interior points.
         assert_eq!(px(&img, 100, 30, 30), [255, 255, 255, 255]);
+    }
+
+    /// The unit square as an n × n grid of squares split into 2 n² triangles (no neighbours).
+    fn grid(n: u32) -> Mesh {
+        let mut coords = Vec::new();
+        for j in 0..=n {
+            for i in 0..=n {
+                coords.extend_from_slice(&[i as f64 / n as f64, j as f64 / n as f64]);
+            }
+        }
+        let id = |i: u32, j: u32| j * (n + 1) + i;
+        let mut elements = Vec::new();
+        for j in 0..n {
+            for i in 0..n {
+                elements.extend_from_slice(&[id(i, j), id(i + 1, j), id(i + 1, j + 1)]);
+                elements.extend_from_slice(&[id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+            }
+        }
+        let nodes = coords.len() / 2;
+        Mesh { coords, order: 1, elements, node_markers: vec![0; nodes], ..Mesh::default() }
+    }
+
+    #[test]
+    fn batches_cover_every_element() {
+        // 24 200 elements: more than one BATCH per fill, stroke and dot path.
+        let m = grid(110);
+        assert!(m.element_count() > BATCH);
+        let fill = Rgba([0, 128, 0, 255]);
+        let style = RenderStyle { fill: FillMode::Solid, fill_color: fill, edge_width: 0.0, ..plain() };
+        let img = render_rgba(&m, 120, 120, &style).unwrap();
+        for y in 11..109 {
+            for x in 11..109 {
+                assert_eq!(px(&img, 120, x, y), fill.0, "pixel ({x}, {y})");
+            }
+        }
+        // Every side and every dot drawn in a dark colour darkens the whole square.
+        let style =
+            RenderStyle { edge_color: Rgba([0, 0, 0, 255]), nodes: true, node_radius: 0.5, ..plain() };
+        let img = render_rgba(&m, 120, 120, &style).unwrap();
+        let dark = (11..109)
+            .flat_map(|y| (11..109).map(move |x| (x, y)))
+            .filter(|&(x, y)| px(&img, 120, x, y)[0] < 128);
+        assert!(dark.count() > 98 * 98 * 9 / 10);
+    }
+
+    #[test]
+    fn level_of_detail_hides_short_sides_only() {
+        // The diagonal is 80·√2 ≈ 113 px long: hidden at 120 px, drawn at 100 px.
+        let style = RenderStyle { edge_color: Rgba([200, 0, 0, 255]), edge_width: 3.0, ..plain() };
+        let hidden =
+            render_rgba(&square(), 100, 100, &RenderStyle { min_side_pixels: 120.0, ..style.clone() });
+        assert_eq!(px(&hidden.unwrap(), 100, 50, 50), [255, 255, 255, 255]);
+        let shown =
+            render_rgba(&square(), 100, 100, &RenderStyle { min_side_pixels: 100.0, ..style }).unwrap();
+        assert!(close(px(&shown, 100, 50, 50), [200, 0, 0, 255], 2));
+    }
+
+    #[test]
+    fn culling_keeps_what_crosses_the_view() {
+        // Zoomed 8× on the square's centre: no node is in the image, yet the diagonal through the
+        // centre and both fills must be drawn.
+        let style = RenderStyle {
+            center: Some([0.5, 0.5]),
+            zoom: 8.0,
+            fill: FillMode::Solid,
+            fill_color: Rgba([0, 0, 200, 255]),
+            edge_color: Rgba([200, 0, 0, 255]),
+            edge_width: 3.0,
+            ..plain()
+        };
+        let img = render_rgba(&square(), 100, 100, &style).unwrap();
+        assert!(close(px(&img, 100, 50, 49), [200, 0, 0, 255], 2));
+        assert_eq!(px(&img, 100, 10, 10), [0, 0, 200, 255]);
+        assert_eq!(px(&img, 100, 90, 90), [0, 0, 200, 255]);
+        // Panned far away: only background.
+        let away = RenderStyle { center: Some([50.0, 50.0]), ..style };
+        let img = render_rgba(&square(), 100, 100, &away).unwrap();
+        assert!(img.chunks_exact(4).all(|p| p == [255, 255, 255, 255]));
     }
 
     #[test]

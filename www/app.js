@@ -156,7 +156,8 @@ async function runMesh() {
   const t0 = performance.now();
   try {
     await workerReady;
-    const r = await request({ type: "mesh", domain, options, sparsitySize: 320 }, (stage) => {
+    const withBefore = !$("panel-sparsity").hidden;
+    const r = await request({ type: "mesh", domain, options, sparsitySize: 320, withBefore }, (stage) => {
       if (seq === meshSeq) setBusy(true, `${stage}… ${((performance.now() - t0) / 1000).toFixed(1)} s`);
     });
     if (seq !== meshSeq) return;
@@ -382,6 +383,8 @@ async function renderView() {
       zoom: state.view.zoom,
       center: state.view.center,
       padding: PADDING,
+      // Where elements are only a few pixels wide their sides would just grey the colours out.
+      minSidePixels: 3 * dpr,
     };
     const r = await request({ type: "render", width: w, height: h, style });
     if (canvas.width !== r.width || canvas.height !== r.height) {
@@ -391,6 +394,8 @@ async function renderView() {
     // r.pixels is a JS-owned Uint8ClampedArray copy made in the worker.
     canvas.getContext("2d").putImageData(new ImageData(r.pixels, r.width, r.height), 0, 0);
     drawOverlay();
+    const drawStat = document.querySelector('#stats dd[data-stat="draw"]');
+    if (drawStat) drawStat.textContent = `${Math.round(r.ms)} ms`;
     document.body.dataset.rendered = String((Number(document.body.dataset.rendered) || 0) + 1);
     return true;
   } catch (e) {
@@ -713,6 +718,7 @@ function showStats() {
     ["bandwidth", m.figures.bandwidth],
     ["profile", m.figures.profile],
     ["time", `${(m.seconds * 1000).toFixed(0)} ms`],
+    ["draw", "…"],
   ];
   const r = m.report;
   if (r && typeof r === "object") {
@@ -797,8 +803,29 @@ function drawCharts() {
   histogram($("angle-hist"), m.angles, 0, 180, 36, { color: () => "#2563eb", ticks: [0, 30, 60, 90, 120, 150, 180], mark: state.minAngle });
 }
 
+// The generator-order pattern is a second meshing run: done when the Sparsity tab is shown.
+let beforeRequest = null;
+async function ensureBefore() {
+  if (!state.mesh || state.before || state.renumber === "none" || beforeRequest) return;
+  const mesh = state.mesh;
+  beforeRequest = request({ type: "before", sparsitySize: 320 }, (stage) => setProgress(`${stage}…`));
+  try {
+    const r = await beforeRequest;
+    if (state.mesh === mesh) {
+      state.before = r.before;
+      drawSparsity();
+    }
+  } catch (e) {
+    if (!(e && (e.code === "CANCELLED" || e.code === "NO_MESH"))) showError(e, null);
+  } finally {
+    beforeRequest = null;
+    setProgress("");
+  }
+}
+
 function drawSparsity() {
   const m = state.mesh;
+  const pendingBefore = !state.before && state.renumber !== "none";
   const before = state.before || { figures: m.figures, sparsity: m.sparsity };
   const put = (canvas, pixels) => {
     const size = Math.round(Math.sqrt(pixels.length / 4));
@@ -806,7 +833,12 @@ function drawSparsity() {
     canvas.height = size;
     canvas.getContext("2d").putImageData(new ImageData(new Uint8ClampedArray(pixels), size, size), 0, 0);
   };
-  if (before.sparsity) put($("sp-before"), before.sparsity);
+  if (pendingBefore) {
+    const c = $("sp-before");
+    const ctx = c.getContext("2d");
+    ctx.fillStyle = "#f1f5f9";
+    ctx.fillRect(0, 0, c.width, c.height);
+  } else if (before.sparsity) put($("sp-before"), before.sparsity);
   if (m.sparsity) put($("sp-after"), m.sparsity);
   $("sp-after-caption").textContent = state.renumber === "none" ? "No renumbering" : `Renumbered (${state.renumber})`;
   const rows = [
@@ -824,7 +856,7 @@ function drawSparsity() {
     th.scope = "row";
     th.textContent = label;
     const a = document.createElement("td");
-    a.textContent = f(before.figures[key]);
+    a.textContent = pendingBefore ? "…" : f(before.figures[key]);
     const b = document.createElement("td");
     b.textContent = f(m.figures[key]);
     b.dataset.figure = key;
@@ -1157,6 +1189,7 @@ function setupTabs() {
       $(t.getAttribute("aria-controls")).hidden = !on;
     }
     if (tab.id === "tab-mesh") renderView();
+    if (tab.id === "tab-sparsity") ensureBefore();
     if (tab.id === "tab-learn" && state.features && state.features.learn && !learnSteps) loadLearn();
   };
   tabs.forEach((tab, i) => {

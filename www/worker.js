@@ -56,32 +56,26 @@ function callMesh(domain, options, progress) {
   return lib.mesh(domain, options, progress);
 }
 
-// Node graph through elements, as sorted neighbour lists (for profile figures and sparsity).
-function adjacency(elements, k, n) {
-  const nb = Array.from({ length: n }, () => new Set());
-  for (let e = 0; e + k <= elements.length; e += k) {
-    for (let a = 0; a < k; a++) {
-      for (let b = 0; b < k; b++) {
-        if (a !== b) nb[elements[e + a]].add(elements[e + b]);
-      }
-    }
-  }
-  return nb;
-}
-
 // Bandwidth B = max(i − f_i), envelope E = Σ(i − f_i), profile = E + n, wavefront wf_i =
 // 1 + |neighbours of {0..i} outside it| (max and RMS), for the symmetric pattern with diagonal.
+// Nodes are adjacent when they share an element, so f_i (the first column of row i) is the
+// smallest id among the elements that hold i: O(elements), no adjacency lists.
 function profileFigures(elements, k, n) {
-  const nb = adjacency(elements, k, n);
   const first = new Int32Array(n);
+  for (let i = 0; i < n; i++) first[i] = i;
+  for (let e = 0; e + k <= elements.length; e += k) {
+    let lo = elements[e];
+    for (let a = 1; a < k; a++) lo = Math.min(lo, elements[e + a]);
+    for (let a = 0; a < k; a++) {
+      const v = elements[e + a];
+      if (lo < first[v]) first[v] = lo;
+    }
+  }
   let bandwidth = 0;
   let envelope = 0;
   for (let i = 0; i < n; i++) {
-    let f = i;
-    for (const j of nb[i]) if (j < f) f = j;
-    first[i] = f;
-    bandwidth = Math.max(bandwidth, i - f);
-    envelope += i - f;
+    bandwidth = Math.max(bandwidth, i - first[i]);
+    envelope += i - first[i];
   }
   // Node j > i is in the front at step i when f_j ≤ i: it contributes to steps f_j … j − 1.
   const diff = new Int32Array(n + 1);
@@ -220,7 +214,7 @@ async function handle(msg) {
     const m = callMesh(msg.domain, msg.options, progress);
     const seconds = (performance.now() - t0) / 1000;
     let before = null;
-    if (method !== "none") {
+    if (method !== "none" && msg.withBefore) {
       // The same mesh in the generator's own numbering, for the "before" sparsity pattern.
       progress({ stage: "before renumbering" });
       try {
@@ -231,7 +225,7 @@ async function handle(msg) {
       }
     }
     freeCurrent();
-    current = { m, before };
+    current = { m, before, domain: msg.domain, options: msg.options };
     progress({ stage: "analysis" });
     const after = analyse(m, msg.sparsitySize || 0);
     const beforeData = before ? analyse(before, msg.sparsitySize || 0) : null;
@@ -250,12 +244,25 @@ async function handle(msg) {
     );
     return;
   }
+  if (type === "before") {
+    // The current mesh in the generator's own numbering, for the "before" sparsity pattern.
+    if (!current) throw { code: "NO_MESH", message: "there is no mesh yet" };
+    if (!current.before) {
+      progress({ stage: "generator order" });
+      current.before = callMesh(current.domain, { ...current.options, renumber: "none" }, null);
+    }
+    const b = analyse(current.before, msg.sparsitySize || 0);
+    postMessage({ id, type: "result", before: { figures: b.figures, sparsity: b.sparsity } }, b.sparsity ? [b.sparsity.buffer] : []);
+    return;
+  }
   if (type === "render") {
     if (!current) throw { code: "NO_MESH", message: "there is no mesh to draw yet" };
+    const t0 = performance.now();
     const bytes = current.m.render(msg.width, msg.height, msg.style);
     // A JS-owned copy: a view of wasm memory could be detached when memory grows.
     const pixels = new Uint8ClampedArray(bytes);
-    postMessage({ id, type: "result", pixels, width: msg.width, height: msg.height }, [pixels.buffer]);
+    const ms = performance.now() - t0;
+    postMessage({ id, type: "result", pixels, width: msg.width, height: msg.height, ms }, [pixels.buffer]);
     return;
   }
   if (type === "export") {

@@ -154,6 +154,7 @@ test("every renumbering method: sparsity images and figures", async () => {
   await selectPreset(page, "plate");
   const n = Number(await stat(page, "nodes"));
   const figure = async (key) => Number(await page.locator(`#figures td[data-figure="${key}"]`).textContent());
+  await page.click("#tab-sparsity"); // the generator-order pattern is computed while this tab shows
   for (const method of METHODS) {
     if ((await page.inputValue("#renumber")) !== method) await act(page, () => page.selectOption("#renumber", method));
     assert.equal(Number(await stat(page, "nodes")), n, `${method}: renumbering keeps the node count`);
@@ -169,7 +170,6 @@ test("every renumbering method: sparsity images and figures", async () => {
     const sp = await canvasFacts(page, "sp-after", [255, 255, 255]);
     assert.ok(sp.fraction > 0.001 && sp.fraction < 0.9, `${method}: sparsity image fill ${sp.fraction}`);
   }
-  await page.click("#tab-sparsity");
   await page.screenshot({ path: join(out, "view-sparsity.png"), fullPage: true });
   await page.click("#tab-charts");
   await page.screenshot({ path: join(out, "view-quality.png"), fullPage: true });
