@@ -741,8 +741,14 @@ function showStats() {
 }
 
 function histogram(canvas, values, lo, hi, bins, opts) {
+  // Drawn in CSS pixels on a backing store of devicePixelRatio × that size (sharp on HiDPI).
+  const dpr = window.devicePixelRatio || 1;
+  const W = 480, H = 220;
+  canvas.width = W * dpr;
+  canvas.height = H * dpr;
+  canvas.style.width = `${W}px`;
   const ctx = canvas.getContext("2d");
-  const W = canvas.width, H = canvas.height;
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.clearRect(0, 0, W, H);
   ctx.fillStyle = "#ffffff";
   ctx.fillRect(0, 0, W, H);
@@ -1160,6 +1166,14 @@ function setupControls() {
     zoomAbout(0.8, t.w / 2, t.h / 2);
   });
   $("zoom-fit").addEventListener("click", fitView);
+  $("density-centre").addEventListener("click", () => {
+    // Keyboard route to a density point: at the view centre (then drag, or edit the shape's JSON).
+    const t = currentTransform();
+    state.sizes.push({ at: [(0.5 * t.w - t.sx) / t.s, (t.sy - 0.5 * t.h) / t.s], ratio: state.grading });
+    renderDensityList();
+    drawOverlay();
+    scheduleMesh();
+  });
   $("draw-finish").addEventListener("click", finishPolygon);
   $("shape-apply").addEventListener("click", () => loadShapeText($("shape-text").value));
   $("shape-file").addEventListener("change", async () => {

@@ -155,25 +155,28 @@ test("every renumbering method: sparsity images and figures", async () => {
   const n = Number(await stat(page, "nodes"));
   const figure = async (key) => Number(await page.locator(`#figures td[data-figure="${key}"]`).textContent());
   await page.click("#tab-sparsity"); // the generator-order pattern is computed while this tab shows
-  for (const method of METHODS) {
-    if ((await page.inputValue("#renumber")) !== method) await act(page, () => page.selectOption("#renumber", method));
-    assert.equal(Number(await stat(page, "nodes")), n, `${method}: renumbering keeps the node count`);
-    const bw = await figure("bandwidth");
-    const profile = await figure("profile");
-    assert.ok(bw > 0 && bw < n, `${method}: bandwidth ${bw}`);
-    assert.ok(profile >= n, `${method}: profile ${profile}`);
-    // "before" is the generator's order: renumbering must shrink the envelope, "none" keeps it.
-    const before = Number(await page.locator("#figures tbody tr:nth-child(2) td:nth-child(2)").textContent());
-    const after = await figure("envelope");
-    if (method === "none") assert.equal(after, before, "none: envelope unchanged");
-    else assert.ok(after < before, `${method}: envelope ${after} not below the generator's ${before}`);
-    const sp = await canvasFacts(page, "sp-after", [255, 255, 255]);
-    assert.ok(sp.fraction > 0.001 && sp.fraction < 0.9, `${method}: sparsity image fill ${sp.fraction}`);
+  try {
+    for (const method of METHODS) {
+      if ((await page.inputValue("#renumber")) !== method) await act(page, () => page.selectOption("#renumber", method));
+      assert.equal(Number(await stat(page, "nodes")), n, `${method}: renumbering keeps the node count`);
+      const bw = await figure("bandwidth");
+      const profile = await figure("profile");
+      assert.ok(bw > 0 && bw < n, `${method}: bandwidth ${bw}`);
+      assert.ok(profile >= n, `${method}: profile ${profile}`);
+      // "before" is the generator's order: renumbering must shrink the envelope, "none" keeps it.
+      const before = Number(await page.locator("#figures tbody tr:nth-child(2) td:nth-child(2)").textContent());
+      const after = await figure("envelope");
+      if (method === "none") assert.equal(after, before, "none: envelope unchanged");
+      else assert.ok(after < before, `${method}: envelope ${after} not below the generator's ${before}`);
+      const sp = await canvasFacts(page, "sp-after", [255, 255, 255]);
+      assert.ok(sp.fraction > 0.001 && sp.fraction < 0.9, `${method}: sparsity image fill ${sp.fraction}`);
+    }
+    await page.screenshot({ path: join(out, "view-sparsity.png"), fullPage: true });
+    await page.click("#tab-charts");
+    await page.screenshot({ path: join(out, "view-quality.png"), fullPage: true });
+  } finally {
+    await page.click("#tab-mesh");
   }
-  await page.screenshot({ path: join(out, "view-sparsity.png"), fullPage: true });
-  await page.click("#tab-charts");
-  await page.screenshot({ path: join(out, "view-quality.png"), fullPage: true });
-  await page.click("#tab-mesh");
 });
 
 test("overlays, zoom and pan redraw the view", async () => {
