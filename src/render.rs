@@ -17,8 +17,8 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Deserializer};
 
 use crate::error::{Error, Result};
-use crate::geometry::{area2, dist2, Point};
 use crate::mesh::{Mesh, NONE};
+use crate::quality::triangle_quality;
 use tiny_skia::{
     Color, FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, PremultipliedColorU8, Stroke, Transform,
 };
@@ -83,8 +83,8 @@ pub enum FillMode {
     None,
     /// Every element in [`RenderStyle::fill_color`].
     Solid,
-    /// Colour map of the shape quality `Q = (4/√3)·A/L²` (`L` the longest side, corners only):
-    /// see [`quality_color`]. The default.
+    /// Colour map of the shape quality `Q = (4/√3)·A/L²` (`L` the longest side, corners only; see
+    /// [`crate::triangle_quality`]) through [`quality_color`]. The default.
     #[default]
     Quality,
     /// Elements with a boundary side take a pale tint of that side's marker colour; the others
@@ -264,16 +264,6 @@ pub fn quality_color(q: f64) -> Rgba {
     }
     let c = QUALITY_STOPS[QUALITY_STOPS.len() - 1].1;
     Rgba([c[0], c[1], c[2], 255])
-}
-
-/// Shape quality of the straight triangle abc: `Q = (4/√3)·A/L²`, `A` its signed area and `L` its
-/// longest side; 1 for the equilateral triangle, 0 (or less, for inverted) for degenerate ones.
-pub fn triangle_quality(a: Point, b: Point, c: Point) -> f64 {
-    let l2 = dist2(a, b).max(dist2(b, c)).max(dist2(c, a));
-    if !(l2 > 0.0) {
-        return 0.0;
-    }
-    4.0 / 3f64.sqrt() * 0.5 * area2(a, b, c) / l2
 }
 
 /// The map from world to image pixels that [`render_rgba`] uses: `px = sx + s·x`,
