@@ -362,6 +362,7 @@ let renderInFlight = false;
 let renderAgain = false;
 async function renderView() {
   if (!state.mesh) return false;
+  if ($("panel-mesh").hidden) return true; // drawn when the Mesh tab is shown again
   if (renderInFlight) {
     renderAgain = true;
     return true;
