@@ -217,6 +217,24 @@ test("a self-intersecting path shows a clear error, and the page recovers", asyn
   assert.equal(await page.locator("#error").isHidden(), true);
 });
 
+test("drawing a polygon and adding a density point mesh the new shape", async () => {
+  await selectPreset(page, "cylinder");
+  await page.check('input[name="mode"][value="draw"]');
+  const box = await page.locator("#stage").boundingBox();
+  const at = (fx, fy) => [box.x + fx * box.width, box.y + fy * box.height];
+  for (const [fx, fy] of [[0.3, 0.7], [0.7, 0.7], [0.7, 0.3], [0.45, 0.45], [0.3, 0.3]]) await page.mouse.click(...at(fx, fy));
+  await act(page, () => page.keyboard.press("Enter"));
+  assert.equal(await page.inputValue("#preset"), "custom");
+  assert.match(await page.inputValue("#shape-text"), /^M [-\d.e]+ [-\d.e]+( L [-\d.e]+ [-\d.e]+){4} Z$/);
+  const before = Number(await stat(page, "nodes"));
+  await page.check('input[name="mode"][value="density"]');
+  await act(page, () => page.mouse.click(...at(0.5, 0.62)));
+  assert.equal(await page.locator("#density-list li").count(), 1);
+  assert.ok(Number(await stat(page, "nodes")) > before, "a density point refines the mesh");
+  await page.locator("#stage").screenshot({ path: join(out, "drawn-polygon.png") });
+  await page.check('input[name="mode"][value="pan"]');
+});
+
 test("a long run shows progress and can be cancelled; the page keeps working", async () => {
   await selectPreset(page, "plate");
   await page.fill("#h", String(Math.log10(0.003))); // about a million elements: seconds of work
