@@ -291,11 +291,12 @@ fn fit(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) -> [f64; 3] {
     let avail_h = (h - 2.0 * pad).max(1.0);
     let (bw, bh) = (x1 - x0, y1 - y0);
     let extent = bw.max(bh);
-    let fit_scale = if !(extent > 0.0) || !extent.is_finite() {
+    // A collapsed box (one point, or nodes on a line) keeps scale 1 or fits its one extent.
+    let fit_scale = if !extent.is_finite() || extent <= 0.0 {
         1.0
-    } else if !(bw > 0.0) {
+    } else if bw <= 0.0 {
         avail_h / bh
-    } else if !(bh > 0.0) {
+    } else if bh <= 0.0 {
         avail_w / bw
     } else {
         (avail_w / bw).min(avail_h / bh)
@@ -1005,6 +1006,27 @@ mod tests {
         }
         // Nodes of far-apart columns share no element: entry (0, n-1) is zero at full size.
         assert_eq!(px(&render_sparsity(&mesh, n).unwrap(), n, n - 1, 0), SPARSITY_BG);
+    }
+
+    #[test]
+    fn keys_list_every_field() {
+        // Each listed key is accepted on its own (the list a binding checks keys against).
+        let value = |k: &str| match k {
+            "background" | "edgeColor" | "fillColor" | "nodeColor" => "\"#123456\"",
+            "fill" => "\"solid\"",
+            "boundary" | "curved" => "false",
+            "nodes" => "true",
+            "markerColors" => "[\"#fff\"]",
+            "center" | "centre" => "[1, 2]",
+            _ => "2",
+        };
+        for k in RenderStyle::KEYS {
+            let json = format!("{{\"{k}\": {}}}", value(k));
+            let s: RenderStyle = serde_json::from_str(&json).unwrap_or_else(|e| panic!("{json}: {e}"));
+            assert_ne!(s, RenderStyle::default(), "{json} changed nothing");
+        }
+        // 17 fields, plus the `centre` alias.
+        assert_eq!(RenderStyle::KEYS.len(), 18);
     }
 
     #[test]
