@@ -1018,7 +1018,7 @@ mod tests {
             "nodes" => "true",
             "markerColors" => "[\"#fff\"]",
             "center" | "centre" => "[1, 2]",
-            _ => "2",
+            _ => "3",
         };
         for k in RenderStyle::KEYS {
             let json = format!("{{\"{k}\": {}}}", value(k));
