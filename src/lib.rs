@@ -36,6 +36,7 @@ mod options;
 mod pipeline;
 mod quadratic;
 mod quality;
+pub mod render;
 pub mod renumber;
 pub mod solver;
 mod triangulation;
@@ -55,4 +56,5 @@ pub use quadratic::{
 pub use quality::{
     element_angle_range, element_quality, quality_stats, triangle_angles, triangle_quality, QualityStats,
 };
+pub use render::{render_rgba, render_sparsity, RenderStyle};
 pub use renumber::{renumber, Method, Metrics, Renumbering};
