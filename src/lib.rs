@@ -4,25 +4,41 @@
 //! arcs and Bézier curves, following "Higher Order Elements by Delaunay Triangulation".
 //!
 //! ```text
-//! Domain (SVG paths / JSON)                                  domain
-//!   │ boundary nodes on the exact curves, graded by h        mesher::boundary
+//! Domain (SVG paths / JSON)                                   domain
+//!   │ boundary nodes on the exact curves, graded by h         domain::discretize
 //!   ▼
-//! constrained Delaunay triangulation of the boundary nodes   triangulation
-//!   │ interior nodes: location, space (α = √2), shape tests  mesher::density
-//!   │ Bowyer–Watson cavities over the adjacency array
-//!   │ Delaunay refinement to the angle bound                 mesher::refine
-//!   │ area-weighted barycentric smoothing + flips            mesher::smooth
+//! constrained Delaunay triangulation of the boundary nodes    mesher::build, triangulation
+//!   │ interior nodes: location, space (α = √2), shape tests   mesher::density
+//!   │ Bowyer–Watson cavities over the adjacency array         triangulation::insert
+//!   │ Delaunay refinement to the angle bound                  mesher::refine
+//!   │ area-weighted barycentric smoothing + flips             mesher::smooth
 //!   ▼
-//! Mesh (3-node)  ──► 6-node, mid-nodes on the curves         quadratic
-//!   │ node / element renumbering, profile metrics            renumber
+//! Mesh (3-node) ──► 6-node, mid-nodes on the curves           quadratic (pipeline repairs)
+//!   │ node / element renumbering, profile metrics             renumber
 //!   ▼
-//! MSH · VTK · VTU · Triangle · JSON · SVG · pixels           io, render
+//! MSH · VTK · VTU · Triangle · JSON · SVG · pixels            io, render
 //!
-//! FE check: skyline LDLᵀ, P1 / P2 Poisson, torsion J           solver
+//! FE check: skyline LDLᵀ, P1 / P2 Poisson, torsion J          solver
 //! ```
 //!
-//! Conventions: y up; elements counter-clockwise; zero-based `u32` ids with [`NONE`] as the
-//! "none" sentinel; side `i` of an element joins corners `i` and `i + 1`.
+//! One entry point does it all:
+//!
+//! ```no_run
+//! let domain = p2mesh::Domain::from_json(r#"{ "boundary": ["M 0 0 H 4 V 4 H 0 Z",
+//!     "M 3 2 A 1 1 0 1 0 1 2 A 1 1 0 1 0 3 2 Z"], "h": 0.2 }"#)?;
+//! let mesh = p2mesh::mesh(&domain, &p2mesh::Options::default().with_order(2))?;
+//! mesh.validate()?;
+//! # Ok::<(), p2mesh::Error>(())
+//! ```
+//!
+//! Conventions, stated once: y up; every element counter-clockwise; zero-based `u32` ids with
+//! [`NONE`] as the "none" sentinel; side `i` of an element joins corners `i` and `i + 1`, and
+//! `neighbors[3e + i]` is the element across it; 6-node elements are
+//! `[v0, v1, v2, m01, m12, m20]`; boundary edges have the domain on their left. Decisions are made
+//! by exact predicates; the same input gives the same bytes on every platform.
+//!
+//! Design goals, in order: correctness (a valid mesh or a typed error, never a panic), then
+//! determinism, then speed, then size.
 
 #![forbid(unsafe_code)]
 
