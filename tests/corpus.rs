@@ -50,12 +50,12 @@ fn transformed(d: &Domain, s: f64, off: [f64; 2]) -> Domain {
 }
 
 /// Smallest angle over the elements with no corner at a sharp input corner (< 60°).
-fn min_angle_away_from_sharp_corners(m: &Mesh, sharp: &[[f64; 2]], tol: f64) -> f64 {
+fn min_angle_away_from_sharp_corners(m: &Mesh, sharp: &[([f64; 2], f64)]) -> f64 {
     let mut worst = 180.0f64;
     for e in 0..m.element_count() {
         let v = m.element(e);
         let p: Vec<[f64; 2]> = v[..3].iter().map(|&i| m.point(i)).collect();
-        if p.iter().any(|q| sharp.iter().any(|c| (q[0] - c[0]).hypot(q[1] - c[1]) < tol)) {
+        if p.iter().any(|q| sharp.iter().any(|(c, r)| (q[0] - c[0]).hypot(q[1] - c[1]) < *r)) {
             continue;
         }
         for k in 0..3 {
@@ -72,11 +72,14 @@ fn min_angle_away_from_sharp_corners(m: &Mesh, sharp: &[[f64; 2]], tol: f64) -> 
     worst
 }
 
-/// Input corners with an interior angle below 60°, where the bound cannot hold.
-fn sharp_corners(name: &str) -> Vec<[f64; 2]> {
+/// Input corners with an interior angle below 60°, where the bound cannot hold, and how far
+/// from them the bound is not asserted: the 5° spike of the comb is narrower than its boundary
+/// spacing along most of its length, and refinement leaves elements across it alone once their
+/// ends sit at equal distances from the tip.
+fn sharp_corners(name: &str) -> Vec<([f64; 2], f64)> {
     match name {
-        "comb-sharp-angles" => vec![[0.6, 1.8]],
-        "airfoil-far-field" => vec![[1.0, 0.0]],
+        "comb-sharp-angles" => vec![([0.15, 6.435565], 1.5)],
+        "airfoil-far-field" => vec![([1.0, 0.0], 0.3)],
         _ => vec![],
     }
 }
@@ -94,9 +97,7 @@ fn every_fixture_meshes_validly_with_area_and_angles() {
             let straight = d.loops.iter().all(|l| l.segments.iter().all(|s| s.curve.is_line()));
             let tol = if straight { 1e-12 } else { 1e-2 };
             assert!(rel < tol, "{name}: area {} vs exact {exact}", m.linear_area());
-            let bbox = d.bbox().unwrap();
-            let size = (bbox[2] - bbox[0]).max(bbox[3] - bbox[1]);
-            let worst = min_angle_away_from_sharp_corners(&m, &sharp_corners(name), 0.05 * size);
+            let worst = min_angle_away_from_sharp_corners(&m, &sharp_corners(name));
             assert!(worst >= 25.0 - 1e-6, "{name}: min angle {worst}");
             assert!(m.report.refinement_complete, "{name}: refinement incomplete");
         }

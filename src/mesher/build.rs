@@ -61,6 +61,7 @@ impl Generator<'_> {
             }
         }
         self.tri.flood_regions();
+        self.mark_sharp_corners(&loop_vertices);
         // Interior density nodes (paper §3 i): inserted where they fall inside the domain.
         for sp in sizes {
             let p = [sp.at[0] - self.shift[0], sp.at[1] - self.shift[1]];
@@ -76,6 +77,27 @@ impl Generator<'_> {
             }
         }
         Ok(())
+    }
+
+    /// Flags the boundary vertices whose interior angle (the sum of the domain triangles' angles
+    /// there) is below 60°.
+    fn mark_sharp_corners(&mut self, loops: &[Vec<u32>]) {
+        let mut ring = Vec::new();
+        for &v in loops.iter().flatten() {
+            if !self.tri.ring(v, &mut ring) {
+                continue;
+            }
+            let p = self.tri.p(v);
+            let mut total = 0.0;
+            for &e in &ring {
+                if self.tri.inside[(e / 3) as usize] {
+                    let b = self.tri.p(self.tri.tri[crate::triangulation::next(e) as usize]);
+                    let c = self.tri.p(self.tri.tri[crate::triangulation::prev(e) as usize]);
+                    total += super::refine::angle_at(p, b, c);
+                }
+            }
+            self.sharp[v as usize] = total < 60.0;
+        }
     }
 
     /// Which loop a vertex named by a constraint error belongs to.
@@ -107,6 +129,7 @@ impl Generator<'_> {
         self.vcurve.resize(n, NONE);
         self.vt.resize(n, 0.0);
         self.vmark.resize(n, 0);
+        self.sharp.resize(n, false);
     }
 }
 

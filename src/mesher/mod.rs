@@ -70,6 +70,8 @@ impl<'a> Generator<'a> {
             vcurve: vec![NONE; 3],
             vt: vec![0.0; 3],
             vmark: vec![0; 3],
+            sharp: vec![false; 3],
+            unit: 2f64.powi(radius.log2().floor() as i32),
             shift,
             curves: &boundary.curves,
             markers: &boundary.markers,
@@ -102,6 +104,11 @@ pub(crate) struct Generator<'a> {
     pub vt: Vec<f64>,
     /// Per vertex: boundary marker (0 inside).
     pub vmark: Vec<i32>,
+    /// Per vertex: an input corner whose interior angle is below 60°.
+    pub sharp: Vec<bool>,
+    /// A power of two near the domain's size: the radii of the concentric shells on which
+    /// segments at sharp corners are split are this unit times powers of two.
+    pub unit: f64,
     /// Subtracted from user coordinates while meshing.
     pub shift: Point,
     pub curves: &'a [crate::domain::Curve],

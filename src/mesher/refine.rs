@@ -216,20 +216,40 @@ impl Generator<'_> {
         if self.tri.seg[e_out as usize] != NONE && self.tri.seg[e_in as usize] != NONE {
             return true;
         }
-        // Shortest side joining two different boundary curves, seen from a boundary vertex at
-        // an angle below 60°: a sharp input corner lies here and splitting only shrinks
-        // elements towards it.
+        // Shortest side joining two boundary curves that meet at a sharp corner c, its ends at
+        // the same distance from c: no split can do better than the wedge (Shewchuk's rule for
+        // small input angles, with concentric-shell splitting).
         let _ = short;
         let v = self.tri.corners(t);
         let (apex, x, y) = (v[k], v[(k + 1) % 3], v[(k + 2) % 3]);
         let (cx, cy) = (self.vcurve[x as usize], self.vcurve[y as usize]);
-        if cx == NONE || cy == NONE || cx == cy || self.vcurve[apex as usize] == NONE {
+        if cx == NONE || cy == NONE || cx == cy {
             return false;
         }
-        let (pa, px, py) = (self.tri.p(apex), self.tri.p(x), self.tri.p(y));
-        let (o1, o2) = (dist2(pa, px), dist2(pa, py));
-        let num = o1 + o2 - dist2(px, py);
-        num > 0.0 && num * num > o1 * o2 // cos > 1/2: angle below 60°
+        let Some(c) = self.shared_corner(cx, cy) else { return false };
+        let (px, py) = (self.tri.p(x), self.tri.p(y));
+        let _ = apex;
+        let (rx, ry) = (dist2(c, px).sqrt(), dist2(c, py).sqrt());
+        // Shell splitting puts the nodes of both sides at the same radii; a shortest side
+        // between two such nodes spans the wedge itself.
+        angle_at(c, px, py) < 60.0 && (rx - ry).abs() <= 0.05 * rx.max(ry)
+    }
+
+    /// The corner where curves `a` and `b` meet (in meshing coordinates), if they are neighbours.
+    fn shared_corner(&self, a: u32, b: u32) -> Option<Point> {
+        let (ca, cb) = (self.curves.get(a as usize)?, self.curves.get(b as usize)?);
+        let close = |p: Point, q: Point| {
+            let scale = p[0].abs().max(p[1].abs()).max(q[0].abs()).max(q[1].abs()).max(f64::MIN_POSITIVE);
+            dist2(p, q).sqrt() <= 1e-9 * scale
+        };
+        let corner = if close(ca.end(), cb.start()) {
+            cb.start()
+        } else if close(cb.end(), ca.start()) {
+            ca.start()
+        } else {
+            return None;
+        };
+        Some([corner[0] - self.shift[0], corner[1] - self.shift[1]])
     }
 
     /// True when fixed halfedge `e` (on an inside triangle) has its apex in its diametral circle.
@@ -247,12 +267,41 @@ impl Generator<'_> {
         dist2(m, p) < 0.25 * dist2(a, b)
     }
 
+    /// Where to split subsegment a–b (parameters ta–tb): the parameter midpoint, except next to a
+    /// sharp corner, where the split lies on a concentric shell around the corner (radius a power
+    /// of two times [`Generator::unit`], between a third and two thirds of the way) so that the
+    /// nodes on both sides of a small angle end up at matching distances.
+    fn split_parameter(&self, a: u32, b: u32, ta: f64, tb: f64) -> f64 {
+        let mid = 0.5 * (ta + tb);
+        let (sa, sb) = (self.sharp[a as usize], self.sharp[b as usize]);
+        if sa == sb {
+            return mid;
+        }
+        let len = dist2(self.tri.p(a), self.tri.p(b)).sqrt();
+        if !(len > 0.0) {
+            return mid;
+        }
+        let mut r = self.unit;
+        while r > len * (2.0 / 3.0) {
+            r *= 0.5;
+        }
+        while r < len / 3.0 {
+            r *= 2.0;
+        }
+        let f = (r / len).clamp(0.25, 0.75);
+        if sa {
+            ta + f * (tb - ta)
+        } else {
+            tb - f * (tb - ta)
+        }
+    }
+
     /// Splits the subsegment of fixed halfedge `e` at its curve's parameter midpoint. Returns
     /// false when the split point cannot be inserted validly (the subsegment is then kept).
     pub(super) fn split_segment(&mut self, e: u32) -> Result<bool> {
         let s = self.tri.seg[e as usize];
         let Subsegment { a, b, curve, ta, tb } = self.tri.subsegs[s as usize];
-        let tm = 0.5 * (ta + tb);
+        let tm = self.split_parameter(a, b, ta, tb);
         if !(tm > ta && tm < tb) {
             return Ok(false);
         }
@@ -285,4 +334,14 @@ impl Generator<'_> {
         }
         Ok(true)
     }
+}
+
+/// The angle x–c–y at `c`, in degrees.
+pub(super) fn angle_at(c: Point, x: Point, y: Point) -> f64 {
+    let (u, w) = ([x[0] - c[0], x[1] - c[1]], [y[0] - c[0], y[1] - c[1]]);
+    let d = (u[0] * u[0] + u[1] * u[1]).sqrt() * (w[0] * w[0] + w[1] * w[1]).sqrt();
+    if !(d > 0.0) {
+        return 180.0;
+    }
+    ((u[0] * w[0] + u[1] * w[1]) / d).clamp(-1.0, 1.0).acos().to_degrees()
 }
