@@ -12,6 +12,12 @@ WASM_BINDGEN_VERSION=${WASM_BINDGEN_VERSION:-0.2.130}
 
 say() { printf '[setup] %s\n' "$*"; }
 
+node_major=$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)
+if [ "$node_major" -lt 20 ]; then
+  echo "[setup] Node 20 or newer is needed (found: $(node --version 2>/dev/null || echo none))" >&2
+  exit 1
+fi
+
 if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   say "adding the wasm32-unknown-unknown target"
   rustup target add wasm32-unknown-unknown
@@ -42,5 +48,14 @@ if [ -f package-lock.json ]; then
   fi
 else
   npm install --no-audit --no-fund
+fi
+# Python readers used by the export tests to check the files p2mesh writes (PyPI).
+if command -v python3 >/dev/null; then
+  if ! python3 -c 'import meshio' 2>/dev/null; then
+    say "installing meshio (PyPI)"
+    python3 -m pip install --quiet meshio
+  fi
+else
+  say "python3 not found: the export tests that read files back with meshio will fail"
 fi
 say "done"

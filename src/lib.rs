@@ -36,3 +36,7 @@ pub use error::{Error, Result};
 pub use geometry::Point;
 pub use mesh::{CurveSpan, Mesh, Report, NONE};
 pub use mesher::{mesh, Options};
+
+/// The JavaScript binding (wasm-bindgen); public so that browser tests can call it from Rust.
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;

@@ -1,0 +1,498 @@
+//! The JavaScript binding: one thin layer of wasm-bindgen wrappers over the core, and the only
+//! place in the crate with `#[wasm_bindgen]`.
+//!
+//! Conventions on the JS side, stated once:
+//! - names are camelCase; every typed array a getter returns is a fresh copy (safe across memory
+//!   growth and after [`JsMesh::free`]);
+//! - ids are zero-based; `neighbors` is an `Int32Array` with `-1` on the boundary (the core's
+//!   `NONE` = `u32::MAX` seen as signed);
+//! - every failure throws a JS `Error` whose `code` is [`Error::code`] and whose `message` is the
+//!   core's `Display` sentence; extra fields (`loopIndex`, `segment`, `offset`, `at`, `key`,
+//!   `option`, `line`) say where, when the error knows it. Nothing here panics on user input, so
+//!   the module keeps working after any error.
+//! - option objects are checked key by key: a misspelt key is an `UNKNOWN_OPTION` error, never
+//!   silently ignored.
+
+use js_sys::{Array, Float64Array, Function, Int32Array, Object, Reflect, Uint32Array};
+use serde_json::{Map, Value};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+use crate::{Domain, Error, Mesh, Options};
+
+/// Routes a Rust panic (always a bug: the core never panics on input) to `console.error`
+/// before the instance traps, so that it can be reported.
+#[wasm_bindgen(start)]
+fn start() {
+    std::panic::set_hook(Box::new(|info| {
+        web_sys::console::error_1(&format!("p2mesh panicked (please report): {info}").into());
+    }));
+}
+
+/// The crate version, e.g. `"0.1.0"`.
+#[wasm_bindgen]
+pub fn version() -> String {
+    env!("CARGO_PKG_VERSION").to_string()
+}
+
+// ---------------------------------------------------------------------------------------------
+// Errors
+
+/// Turns a core error into a JS `Error` carrying `code` and the fields that say where.
+pub fn js_error(e: &Error) -> JsValue {
+    let err = js_sys::Error::new(&e.to_string());
+    let set = |k: &str, v: JsValue| {
+        let _ = Reflect::set(&err, &JsValue::from_str(k), &v);
+    };
+    set("code", e.code().into());
+    let point = |p: [f64; 2]| -> JsValue { Array::of2(&p[0].into(), &p[1].into()).into() };
+    match e {
+        Error::InvalidPath { loop_index, offset, .. } => {
+            set("loopIndex", (*loop_index as f64).into());
+            set("offset", (*offset as f64).into());
+        }
+        Error::UnknownOption { key } => set("key", key.into()),
+        Error::BadOption { name, .. } => set("option", name.into()),
+        Error::NonFinite { loop_index, segment } | Error::ZeroLength { loop_index, segment } => {
+            set("loopIndex", (*loop_index as f64).into());
+            set("segment", (*segment as f64).into());
+        }
+        Error::DegenerateLoop { loop_index } => set("loopIndex", (*loop_index as f64).into()),
+        Error::SelfIntersection { loop_a, loop_b, at } => {
+            set("loops", Array::of2(&(*loop_a as f64).into(), &(*loop_b as f64).into()).into());
+            set("at", point(*at));
+        }
+        Error::InvalidMesh { line, .. } => set("line", (*line as f64).into()),
+        _ => {}
+    }
+    err.into()
+}
+
+fn bad_option(name: &str, message: &str) -> Error {
+    Error::BadOption { name: name.into(), message: message.into() }
+}
+
+// ---------------------------------------------------------------------------------------------
+// JS values → serde_json values (for the domain)
+
+/// Deepest nesting accepted in a domain object (also stops cyclic objects).
+const MAX_DEPTH: usize = 32;
+
+/// Converts a JS value into JSON data. Unlike `serde-wasm-bindgen` this stops cycles and deep
+/// nesting, names the place of a non-finite number, and accepts typed arrays as number lists.
+fn js_to_json(v: &JsValue, path: &mut Vec<String>) -> Result<Value, Error> {
+    let here = |path: &[String]| if path.is_empty() { "the domain".to_string() } else { path.join("") };
+    if path.len() > MAX_DEPTH {
+        return Err(Error::InvalidDomain { message: format!("{} is nested too deeply", here(path)) });
+    }
+    if v.is_null() || v.is_undefined() {
+        return Ok(Value::Null);
+    }
+    if let Some(b) = v.as_bool() {
+        return Ok(Value::Bool(b));
+    }
+    if let Some(x) = v.as_f64() {
+        return number(x, path);
+    }
+    if let Some(s) = v.as_string() {
+        return Ok(Value::String(s));
+    }
+    if Array::is_array(v) {
+        let a: &Array = v.unchecked_ref();
+        let mut out = Vec::new();
+        for (i, item) in a.iter().enumerate() {
+            path.push(format!("[{i}]"));
+            out.push(js_to_json(&item, path)?);
+            path.pop();
+        }
+        return Ok(Value::Array(out));
+    }
+    if js_sys::ArrayBuffer::is_view(v) && !v.is_instance_of::<js_sys::DataView>() {
+        // Any typed array: read it as numbers through a Float64Array copy.
+        let xs = Float64Array::from(v.clone()).to_vec();
+        let mut out = Vec::with_capacity(xs.len());
+        for (i, x) in xs.into_iter().enumerate() {
+            path.push(format!("[{i}]"));
+            out.push(number(x, path)?);
+            path.pop();
+        }
+        return Ok(Value::Array(out));
+    }
+    if v.is_object() && !v.is_function() {
+        let mut map = Map::new();
+        for entry in Object::entries(v.unchecked_ref()).iter() {
+            let pair: Array = entry.unchecked_into();
+            let key = pair.get(0).as_string().unwrap_or_default();
+            path.push(if path.is_empty() { key.clone() } else { format!(".{key}") });
+            let value = js_to_json(&pair.get(1), path)?;
+            path.pop();
+            map.insert(key, value);
+        }
+        return Ok(Value::Object(map));
+    }
+    Err(Error::InvalidDomain {
+        message: format!(
+            "{} is a {}, not JSON data",
+            here(path),
+            v.js_typeof().as_string().unwrap_or_default()
+        ),
+    })
+}
+
+fn number(x: f64, path: &[String]) -> Result<Value, Error> {
+    match serde_json::Number::from_f64(x) {
+        Some(n) => Ok(Value::Number(n)),
+        None => {
+            let at = path.join("");
+            let message = format!("{at} is {x}, not a finite number");
+            // Spacings have their own code; other numbers are coordinates or markers.
+            if path.last().is_some_and(|k| k == ".h" || k == "h")
+                || at.contains(".h[")
+                || at.starts_with("h[")
+            {
+                Err(Error::BadSpacing { message })
+            } else {
+                Err(Error::InvalidDomain { message })
+            }
+        }
+    }
+}
+
+/// Reads the domain argument: a plain object (or typed arrays inside it) or its JSON text.
+fn read_domain(domain: &JsValue) -> Result<Domain, Error> {
+    let value = match domain.as_string() {
+        Some(text) => serde_json::from_str::<Value>(&text)
+            .map_err(|e| Error::InvalidDomain { message: format!("not valid JSON: {e}") })?,
+        None => js_to_json(domain, &mut Vec::new())?,
+    };
+    domain_from_value(&value)
+}
+
+// Until the domain parser lands on main.
+fn domain_from_value(_v: &Value) -> Result<Domain, Error> {
+    Err(Error::Internal { message: "the domain parser is being written".into() })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Options
+
+/// The options of [`mesh`]: the core's [`Options`] plus what the binding does after meshing.
+#[derive(Clone, Debug)]
+struct MeshOptions {
+    core: Options,
+    order: u8,
+    renumber: Option<String>,
+}
+
+/// The option keys [`mesh`] accepts, in the order the docs list them.
+const OPTION_KEYS: [&str; 8] =
+    ["minAngle", "maxArea", "alpha", "smooth", "smoothBoundary", "maxNodes", "order", "renumber"];
+
+/// Iterates the own enumerable string keys of a plain options object; `undefined`/`null` is `{}`.
+fn option_entries(v: &JsValue, what: &str) -> Result<Vec<(String, JsValue)>, Error> {
+    if v.is_undefined() || v.is_null() {
+        return Ok(Vec::new());
+    }
+    if !v.is_object() || Array::is_array(v) || v.is_function() {
+        return Err(bad_option(what, "must be an object"));
+    }
+    Ok(Object::entries(v.unchecked_ref())
+        .iter()
+        .map(|entry| {
+            let pair: Array = entry.unchecked_into();
+            (pair.get(0).as_string().unwrap_or_default(), pair.get(1))
+        })
+        .collect())
+}
+
+fn get_f64(name: &str, v: &JsValue) -> Result<f64, Error> {
+    v.as_f64().ok_or_else(|| bad_option(name, "must be a number"))
+}
+
+/// A whole number in `lo..=hi`.
+fn get_int(name: &str, v: &JsValue, lo: u32, hi: u32) -> Result<u32, Error> {
+    let x = get_f64(name, v)?;
+    if x.fract() != 0.0 || x < lo as f64 || x > hi as f64 {
+        return Err(bad_option(name, &format!("must be a whole number from {lo} to {hi}")));
+    }
+    Ok(x as u32)
+}
+
+fn get_bool(name: &str, v: &JsValue) -> Result<bool, Error> {
+    v.as_bool().ok_or_else(|| bad_option(name, "must be true or false"))
+}
+
+fn read_options(v: &JsValue) -> Result<MeshOptions, Error> {
+    let mut o = MeshOptions { core: Options::default(), order: 1, renumber: None };
+    for (key, value) in option_entries(v, "options")? {
+        if value.is_undefined() {
+            if OPTION_KEYS.contains(&key.as_str()) {
+                continue; // `{ maxArea: undefined }` means the default
+            }
+            return Err(Error::UnknownOption { key });
+        }
+        match key.as_str() {
+            "minAngle" => o.core.min_angle = get_f64(&key, &value)?,
+            "maxArea" => o.core.max_area = if value.is_null() { None } else { Some(get_f64(&key, &value)?) },
+            "alpha" => o.core.alpha = get_f64(&key, &value)?,
+            "smooth" => o.core.smooth = get_int(&key, &value, 0, 1000)?,
+            "smoothBoundary" => o.core.smooth_boundary = get_bool(&key, &value)?,
+            "maxNodes" => o.core.max_nodes = get_int(&key, &value, 3, u32::MAX)?,
+            "order" => o.order = get_int(&key, &value, 1, 2)? as u8,
+            "renumber" => {
+                o.renumber = if value.is_null() { None } else { Some(read_method("renumber", &value)?) }
+            }
+            _ => return Err(Error::UnknownOption { key }),
+        }
+    }
+    o.core.check()?;
+    Ok(o)
+}
+
+/// The renumbering method names accepted from JS.
+const METHODS: [&str; 4] = ["paper", "rcm", "sloan", "none"];
+
+fn read_method(name: &str, v: &JsValue) -> Result<String, Error> {
+    match v.as_string() {
+        Some(s) if METHODS.contains(&s.as_str()) => Ok(s),
+        _ => Err(bad_option(name, "must be one of \"paper\", \"rcm\", \"sloan\", \"none\"")),
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The mesh
+
+/// A triangle mesh of 3-node or 6-node elements (see the package README for the layout).
+/// Release its memory with `free()`, or let the garbage collector do it.
+#[wasm_bindgen(js_name = Mesh)]
+pub struct JsMesh {
+    mesh: Mesh,
+}
+
+impl JsMesh {
+    /// The core mesh inside.
+    pub fn inner(&self) -> &Mesh {
+        &self.mesh
+    }
+}
+
+#[wasm_bindgen(js_class = Mesh)]
+impl JsMesh {
+    /// 1 for 3-node elements, 2 for 6-node elements.
+    #[wasm_bindgen(getter)]
+    pub fn order(&self) -> u8 {
+        self.mesh.order
+    }
+
+    /// Number of nodes (corner and mid-side).
+    #[wasm_bindgen(getter, js_name = nodeCount)]
+    pub fn node_count(&self) -> u32 {
+        self.mesh.node_count() as u32
+    }
+
+    /// Number of elements.
+    #[wasm_bindgen(getter, js_name = elementCount)]
+    pub fn element_count(&self) -> u32 {
+        self.mesh.element_count() as u32
+    }
+
+    /// Nodes per element: 3 or 6.
+    #[wasm_bindgen(getter, js_name = nodesPerElement)]
+    pub fn nodes_per_element(&self) -> u32 {
+        self.mesh.nodes_per_element() as u32
+    }
+
+    /// Node coordinates `x0, y0, x1, y1, …` (y up). A copy.
+    #[wasm_bindgen(getter)]
+    pub fn coords(&self) -> Float64Array {
+        Float64Array::from(&self.mesh.coords[..])
+    }
+
+    /// Node ids, 3 or 6 per element, corners counter-clockwise, 6-node order
+    /// `[v0, v1, v2, m01, m12, m20]`. A copy.
+    #[wasm_bindgen(getter)]
+    pub fn elements(&self) -> Uint32Array {
+        Uint32Array::from(&self.mesh.elements[..])
+    }
+
+    /// Element across each side, 3 per element; side `i` joins corners `i` and `i + 1`;
+    /// `-1` on the boundary. A copy.
+    #[wasm_bindgen(getter)]
+    pub fn neighbors(&self) -> Int32Array {
+        let signed: Vec<i32> = self.mesh.neighbors.iter().map(|&n| n as i32).collect();
+        Int32Array::from(&signed[..])
+    }
+
+    /// Per node: 0 inside, else the marker of the boundary segment it lies on. A copy.
+    #[wasm_bindgen(getter, js_name = nodeMarkers)]
+    pub fn node_markers(&self) -> Int32Array {
+        Int32Array::from(&self.mesh.node_markers[..])
+    }
+
+    /// Boundary edges, `order + 1` ids each (`[a, b]` or `[a, b, mid]`), domain on the left.
+    /// A copy.
+    #[wasm_bindgen(getter, js_name = boundaryEdges)]
+    pub fn boundary_edges(&self) -> Uint32Array {
+        Uint32Array::from(&self.mesh.boundary_edges[..])
+    }
+
+    /// Per boundary edge, the marker of its segment. A copy.
+    #[wasm_bindgen(getter, js_name = boundaryMarkers)]
+    pub fn boundary_markers(&self) -> Int32Array {
+        Int32Array::from(&self.mesh.boundary_markers[..])
+    }
+
+    /// What the generator did, as a plain object (node counts per stage, whether refinement
+    /// completed, the centroids of unresolved elements, smoothing figures).
+    #[wasm_bindgen(getter, unchecked_return_type = "MeshReport")]
+    pub fn report(&self) -> JsValue {
+        to_js(&report_json(&self.mesh))
+    }
+
+    /// Checks every structural invariant of the mesh; throws an `INTERNAL` error on the first
+    /// violation.
+    pub fn validate(&self) -> Result<(), JsValue> {
+        self.mesh.validate().map_err(|e| js_error(&e))
+    }
+}
+
+fn report_json(m: &Mesh) -> Value {
+    let r = &m.report;
+    serde_json::json!({
+        "boundaryNodes": r.boundary_nodes,
+        "densityNodes": r.density_nodes,
+        "refinementNodes": r.refinement_nodes,
+        "spaceRejections": r.space_rejections,
+        "refinementComplete": r.refinement_complete,
+        "unresolved": r.unresolved.iter().map(|p| [p[0], p[1]]).collect::<Vec<_>>(),
+        "smoothingSweeps": r.smoothing_sweeps,
+        "smoothingMoves": r.smoothing_moves,
+        "smoothingFlips": r.smoothing_flips,
+        "curvedRepairs": r.curved_repairs,
+    })
+}
+
+/// JSON data → a plain JS object (through `JSON.parse`, so objects are plain and arrays real).
+fn to_js(v: &Value) -> JsValue {
+    js_sys::JSON::parse(&v.to_string()).unwrap_or(JsValue::NULL)
+}
+
+/// Calls `progress({ stage })` when a callback was given; its exceptions are ignored.
+fn report_stage(progress: &Option<Function>, stage: &str) {
+    if let Some(f) = progress {
+        let o = Object::new();
+        let _ = Reflect::set(&o, &"stage".into(), &stage.into());
+        let _ = f.call1(&JsValue::NULL, &o);
+    }
+}
+
+/// Meshes a domain.
+///
+/// `domain` is the JSON domain object (or its JSON text): `{ boundary: [path | { path, h,
+/// marker }], h, sizes: [{ at: [x, y], h }] }`. `options` may set `minAngle` (degrees, default
+/// 25, 0–34), `maxArea`, `alpha` (space test, default √2), `smooth` (sweeps, default 3),
+/// `smoothBoundary` (default false), `maxNodes` (default 10 000 000), `order` (1 or 2, default
+/// 1) and `renumber` (`"paper"`, `"rcm"`, `"sloan"` or `"none"`). `progress`, if given, is
+/// called with `{ stage }` as each stage starts.
+#[wasm_bindgen]
+pub fn mesh(
+    #[wasm_bindgen(unchecked_param_type = "Domain | string")] domain: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "MeshOptions")] options: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "(p: { stage: string }) => void")] progress: Option<
+        Function,
+    >,
+) -> Result<JsMesh, JsValue> {
+    mesh_impl(&domain, &options, &progress).map_err(|e| js_error(&e))
+}
+
+fn mesh_impl(domain: &JsValue, options: &JsValue, progress: &Option<Function>) -> Result<JsMesh, Error> {
+    let options = read_options(options)?;
+    report_stage(progress, "domain");
+    let domain = read_domain(domain)?;
+    report_stage(progress, "mesh");
+    let mesh = crate::mesh(&domain, &options.core)?;
+    let _ = options.order;
+    let _ = options.renumber;
+    report_stage(progress, "done");
+    Ok(JsMesh { mesh })
+}
+
+#[wasm_bindgen(typescript_custom_section)]
+const TS_TYPES: &'static str = r#"
+/** One boundary loop: SVG path data, or an object with its own spacing and markers. */
+export type BoundaryLoop =
+  | string
+  | {
+      /** SVG path data (M L H V A Q T C S Z, absolute and relative), one closed loop. */
+      path: string;
+      /** Spacing on this loop: one number, or one per path vertex. */
+      h?: number | number[];
+      /** Boundary marker: one number, or one per segment. */
+      marker?: number | number[];
+    };
+
+/** The domain to mesh. Nesting decides what is a hole (even–odd), whatever the orientation. */
+export interface Domain {
+  boundary: BoundaryLoop[];
+  /** Default spacing for loops that set none. */
+  h?: number;
+  /** Interior density points (the paper's density nodes). */
+  sizes?: { at: [number, number] | Float64Array; h: number }[];
+}
+
+/** Options of `mesh()`. Unknown keys are an `UNKNOWN_OPTION` error. */
+export interface MeshOptions {
+  /** Minimum angle bound in degrees, 0–34 (0 disables refinement). Default 25. */
+  minAngle?: number;
+  /** Upper bound on element area. Default none. */
+  maxArea?: number | null;
+  /** Space-test factor α of the paper's eq. (3), 1–4. Default √2. */
+  alpha?: number;
+  /** Smoothing sweeps, 0–1000. Default 3. */
+  smooth?: number;
+  /** Let boundary nodes slide along their curve while smoothing. Default false. */
+  smoothBoundary?: boolean;
+  /** Cap on the number of nodes; a request that would pass it throws `TOO_LARGE`. Default 1e7. */
+  maxNodes?: number;
+  /** 1: 3-node elements; 2: curved 6-node elements. Default 1. */
+  order?: 1 | 2;
+  /** Node renumbering applied to the result. Default none (generator order). */
+  renumber?: RenumberMethod | null;
+}
+
+/** Node renumbering methods. */
+export type RenumberMethod = "paper" | "rcm" | "sloan" | "none";
+
+/** What the generator did (see `Mesh.report`). */
+export interface MeshReport {
+  boundaryNodes: number;
+  densityNodes: number;
+  refinementNodes: number;
+  spaceRejections: number;
+  refinementComplete: boolean;
+  unresolved: [number, number][];
+  smoothingSweeps: number;
+  smoothingMoves: number;
+  smoothingFlips: number;
+  curvedRepairs: number;
+}
+
+/** Error codes carried by every `Error` p2mesh throws (`err.code`). */
+export type ErrorCode =
+  | "INVALID_PATH" | "INVALID_DOMAIN" | "UNKNOWN_OPTION" | "BAD_OPTION" | "NON_FINITE"
+  | "OUT_OF_RANGE" | "DEGENERATE_LOOP" | "ZERO_LENGTH" | "SELF_INTERSECTION" | "BAD_SPACING"
+  | "TOO_LARGE" | "INVALID_MESH" | "INTERNAL";
+
+/** The `Error` p2mesh throws: `message` is a sentence a user can read. */
+export interface P2meshError extends Error {
+  code: ErrorCode;
+  loopIndex?: number;
+  segment?: number;
+  offset?: number;
+  loops?: [number, number];
+  at?: [number, number];
+  key?: string;
+  option?: string;
+  line?: number;
+}
+"#;

@@ -1,0 +1,166 @@
+// The JS API of the built package (pkg/) in Node 20: layout of the typed arrays, options
+// checking, errors with codes, recovery after errors, memory release.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { readFileSync } from "node:fs";
+import { p2 } from "./load.mjs";
+import { README_DOMAIN, README_OPTIONS, README_AREA, checkLayout } from "./fixtures.mjs";
+
+const SQUARE = { boundary: ["M0 0 H1 V1 H0 Z"], h: 0.25 };
+
+/** Runs `f`, expects a p2mesh Error with `code`, returns it. */
+function throwsCode(f, code) {
+  let caught;
+  try {
+    f();
+  } catch (e) {
+    caught = e;
+  }
+  assert.ok(caught instanceof Error, `expected an Error with code ${code}, got ${caught}`);
+  assert.equal(caught.code, code, `code of "${caught.message}"`);
+  assert.equal(typeof caught.message, "string");
+  assert.ok(caught.message.length > 5);
+  return caught;
+}
+
+test("version() is the package version", () => {
+  const pkg = JSON.parse(readFileSync(new URL("../../package.json", import.meta.url), "utf8"));
+  assert.equal(p2.version(), pkg.version);
+});
+
+test("misspelt option keys are rejected with UNKNOWN_OPTION and the key", () => {
+  const e = throwsCode(() => p2.mesh(SQUARE, { minAngel: 20 }), "UNKNOWN_OPTION");
+  assert.equal(e.key, "minAngel");
+  assert.match(e.message, /minAngel/);
+  throwsCode(() => p2.mesh(SQUARE, { order: 1, Smooth: 2 }), "UNKNOWN_OPTION");
+});
+
+test("option values out of range or of the wrong type are BAD_OPTION naming the option", () => {
+  const cases = [
+    [{ minAngle: 50 }, "minAngle"],
+    [{ minAngle: "25" }, "minAngle"],
+    [{ minAngle: NaN }, "minAngle"],
+    [{ maxArea: -1 }, "maxArea"],
+    [{ alpha: 0.5 }, "alpha"],
+    [{ smooth: 1.5 }, "smooth"],
+    [{ smooth: -1 }, "smooth"],
+    [{ smoothBoundary: 1 }, "smoothBoundary"],
+    [{ maxNodes: 2 }, "maxNodes"],
+    [{ order: 3 }, "order"],
+    [{ renumber: "fast" }, "renumber"],
+    [5, "options"],
+    [[1, 2], "options"],
+  ];
+  for (const [options, name] of cases) {
+    const e = throwsCode(() => p2.mesh(SQUARE, options), "BAD_OPTION");
+    assert.equal(e.option, name, JSON.stringify(options));
+  }
+});
+
+test("domain values that are not JSON data are errors, not crashes", () => {
+  const cyclic = { boundary: ["M0 0 H1 V1 H0 Z"], h: 0.25 };
+  cyclic.self = cyclic;
+  throwsCode(() => p2.mesh(cyclic), "INVALID_DOMAIN");
+  throwsCode(() => p2.mesh({ boundary: [() => 1], h: 0.2 }), "INVALID_DOMAIN");
+  throwsCode(() => p2.mesh("{ not json"), "INVALID_DOMAIN");
+  const e = throwsCode(() => p2.mesh({ boundary: ["M0 0 H1 V1 H0 Z"], h: NaN }), "BAD_SPACING");
+  assert.match(e.message, /\bh\b/);
+  throwsCode(() => p2.mesh({ boundary: [{ path: "M0 0 H1 V1 H0 Z", h: [0.1, Infinity] }] }), "BAD_SPACING");
+});
+
+/** True once the core mesher is on main (until then it answers INTERNAL "being written"). */
+function coreMeshes() {
+  try {
+    p2.mesh(SQUARE).free();
+    return true;
+  } catch (e) {
+    if (e.code === "INTERNAL" && /being written/.test(e.message)) return false;
+    throw e;
+  }
+}
+const CORE = coreMeshes();
+const needsCore = CORE ? {} : { skip: "the core mesher is not on main yet" };
+
+test("the README domain meshes into valid typed arrays", needsCore, () => {
+  const m = p2.mesh(README_DOMAIN, README_OPTIONS);
+  assert.equal(m.order, 2);
+  assert.equal(m.nodesPerElement, 6);
+  const area = checkLayout(assert, m);
+  assert.ok(Math.abs(area - README_AREA) < 0.05, `corner area ${area} ≈ 16 − π`);
+  assert.ok(m.elementCount > 200, `${m.elementCount} elements at h = 0.2`);
+  m.validate();
+  m.free();
+});
+
+test("typed arrays are copies", needsCore, () => {
+  const m = p2.mesh(SQUARE);
+  const c = m.coords;
+  const x0 = c[0];
+  c[0] = 1e9;
+  assert.equal(m.coords[0], x0);
+  assert.notEqual(m.coords, m.coords);
+  m.free();
+  assert.equal(c[1], c[1], "a copy outlives free()");
+});
+
+test("a malformed path gives INVALID_PATH with its place, and the next call succeeds", needsCore, () => {
+  const e = throwsCode(() => p2.mesh({ boundary: ["M0 0 H4 V4 H0 Z", "M 3 2 A 1 1 0 1"], h: 0.2 }), "INVALID_PATH");
+  assert.equal(e.loopIndex, 1);
+  assert.equal(typeof e.offset, "number");
+  const m = p2.mesh(README_DOMAIN, README_OPTIONS);
+  checkLayout(assert, m);
+  m.free();
+});
+
+test("after every kind of error the module keeps working", needsCore, () => {
+  const bad = [
+    [{ boundary: ["M0 0 L1 1 L1 0 L0 1 Z"], h: 0.1 }, "SELF_INTERSECTION"],
+    [{ boundary: ["M0 0 H1 V1 H0 Z"], h: -1 }, "BAD_SPACING"],
+    [{ boundary: ["M0 0 H1 V1 H0 Z"], h: 1e-4 }, "TOO_LARGE", { maxNodes: 1000 }],
+    [{ boundary: ["M0 0 H1 V1 H0 Z"], h: 0.1, colour: 1 }, "UNKNOWN_OPTION"],
+    [{ boundary: ["M0 0 H1 V1 H0 Z", "M 0.5 0.5 X"], h: 0.1 }, "INVALID_PATH"],
+  ];
+  for (const [domain, code, options] of bad) {
+    const e = throwsCode(() => p2.mesh(domain, options), code);
+    if (code === "SELF_INTERSECTION") assert.equal(e.at.length, 2);
+    const m = p2.mesh(SQUARE);
+    checkLayout(assert, m);
+    m.free();
+  }
+});
+
+test("a JSON string is accepted as the domain", needsCore, () => {
+  const a = p2.mesh(JSON.stringify(SQUARE));
+  const b = p2.mesh(SQUARE);
+  assert.deepEqual(a.coords, b.coords);
+  assert.deepEqual(a.elements, b.elements);
+  a.free();
+  b.free();
+});
+
+test("meshing is deterministic", needsCore, () => {
+  const a = p2.mesh(README_DOMAIN, README_OPTIONS);
+  const b = p2.mesh(README_DOMAIN, README_OPTIONS);
+  assert.deepEqual(a.coords, b.coords);
+  assert.deepEqual(a.elements, b.elements);
+  a.free();
+  b.free();
+});
+
+test("progress callback sees the stages in order, and its exceptions do not break meshing", needsCore, () => {
+  const stages = [];
+  const m = p2.mesh(SQUARE, { order: 2 }, (p) => {
+    stages.push(p.stage);
+    throw new Error("ignored");
+  });
+  assert.equal(stages[0], "domain");
+  assert.equal(stages.at(-1), "done");
+  assert.ok(stages.includes("mesh"));
+  m.free();
+});
+
+test("free() releases the mesh; using it afterwards throws instead of reading garbage", needsCore, () => {
+  const m = p2.mesh(SQUARE);
+  m.free();
+  assert.throws(() => m.coords);
+});

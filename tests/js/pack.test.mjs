@@ -1,0 +1,116 @@
+// The packed tarball: `npm pack` of the repository, installed into an empty folder with npm, then
+// used by a plain Node script: `await init()`, and `initSync` with the file bytes, meshing the
+// README's domain; a malformed path gives INVALID_PATH and the next call succeeds.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { execFileSync } from "node:child_process";
+import { mkdtempSync, rmSync, writeFileSync, readFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { fileURLToPath } from "node:url";
+import { README_DOMAIN, README_OPTIONS } from "./fixtures.mjs";
+
+const ROOT = fileURLToPath(new URL("../../", import.meta.url));
+let dir, tarball, files;
+
+const npm = (args, cwd) => execFileSync("npm", args, { cwd, encoding: "utf8", stdio: ["ignore", "pipe", "pipe"] });
+
+before(() => {
+  dir = mkdtempSync(join(tmpdir(), "p2mesh-pack-"));
+  const out = JSON.parse(npm(["pack", "--json", "--pack-destination", dir], ROOT));
+  tarball = join(dir, out[0].filename);
+  files = out[0].files.map((f) => f.path).sort();
+  const app = join(dir, "app");
+  execFileSync("mkdir", ["-p", app]);
+  writeFileSync(join(app, "package.json"), JSON.stringify({ name: "app", private: true, type: "module" }));
+  npm(["install", "--no-audit", "--no-fund", "--offline", tarball], app);
+});
+after(() => {
+  if (dir) rmSync(dir, { recursive: true, force: true });
+});
+
+test("the tarball holds exactly the package files", () => {
+  for (const f of ["package.json", "README.md", "pkg/index.js", "pkg/index.d.ts", "pkg/p2mesh.js", "pkg/p2mesh.d.ts",
+    "pkg/p2mesh_bg.wasm", "pkg/mesher.js", "pkg/mesher.d.ts", "pkg/worker.js"]) {
+    assert.ok(files.includes(f), `${f} is packed (files: ${files.join(", ")})`);
+  }
+  for (const f of files) {
+    assert.ok(!/^(src|target|tests|scripts|node_modules|www)\//.test(f), `${f} should not be packed`);
+  }
+});
+
+/** Writes `code` as app/NAME.mjs, runs it with node, returns its JSON output. */
+function run(name, code) {
+  const app = join(dir, "app");
+  writeFileSync(join(app, name), code);
+  return JSON.parse(execFileSync(process.execPath, [name], { cwd: app, encoding: "utf8" }));
+}
+
+const USE = `
+const domain = ${JSON.stringify(README_DOMAIN)};
+const options = ${JSON.stringify(README_OPTIONS)};
+const out = { version: version() };
+try {
+  mesh({ boundary: ["M0 0 H4 V4 H0 Z", "M 3 2 A 1 1 0 1"], h: 0.2 }, options);
+} catch (e) {
+  out.bad = { isError: e instanceof Error, code: e.code, message: e.message };
+}
+try {
+  const m = mesh(domain, options);
+  out.mesh = {
+    order: m.order, nodeCount: m.nodeCount, elementCount: m.elementCount,
+    types: [m.coords, m.elements, m.neighbors, m.nodeMarkers, m.boundaryEdges].map((a) => a.constructor.name),
+    lens: [m.coords.length, m.elements.length, m.neighbors.length],
+    finite: m.coords.every(Number.isFinite),
+    idsInRange: m.elements.every((v) => v < m.nodeCount),
+  };
+  m.free();
+} catch (e) {
+  out.error = { code: e.code, message: e.message };
+}
+console.log(JSON.stringify(out));
+`;
+
+function check(out) {
+  assert.match(out.version, /^\d+\.\d+\.\d+/);
+  if (out.error && out.error.code === "INTERNAL" && /being written/.test(out.error.message)) {
+    return "core-missing";
+  }
+  assert.equal(out.error, undefined, JSON.stringify(out.error));
+  assert.deepEqual(out.bad && [out.bad.isError, out.bad.code], [true, "INVALID_PATH"]);
+  const m = out.mesh;
+  assert.equal(m.order, 2);
+  assert.deepEqual(m.types, ["Float64Array", "Uint32Array", "Int32Array", "Int32Array", "Uint32Array"]);
+  assert.deepEqual(m.lens, [2 * m.nodeCount, 6 * m.elementCount, 3 * m.elementCount]);
+  assert.ok(m.elementCount > 200);
+  assert.ok(m.finite && m.idsInRange);
+  return "ok";
+}
+
+test("installed package: `await init()` then mesh() in Node", (t) => {
+  const out = run("with-init.mjs", `import init, { mesh, version } from "p2mesh";\nawait init();\n${USE}`);
+  if (check(out) === "core-missing") t.skip("the core mesher is not on main yet (loading checked)");
+});
+
+test("installed package: initSync with the .wasm bytes", (t) => {
+  const out = run(
+    "with-init-sync.mjs",
+    `import { initSync, mesh, version } from "p2mesh";
+import { readFileSync } from "node:fs";
+import { fileURLToPath } from "node:url";
+initSync(readFileSync(fileURLToPath(import.meta.resolve("p2mesh/p2mesh_bg.wasm"))));
+${USE}`,
+  );
+  if (check(out) === "core-missing") t.skip("the core mesher is not on main yet (loading checked)");
+});
+
+test("installed package: the worker entry and the types resolve", () => {
+  const out = run(
+    "resolve.mjs",
+    `const w = await import("p2mesh/worker");
+console.log(JSON.stringify({ createMesher: typeof w.createMesher, types: import.meta.resolve("p2mesh") }));`,
+  );
+  assert.equal(out.createMesher, "function");
+  const pkg = JSON.parse(readFileSync(join(dir, "app/node_modules/p2mesh/package.json"), "utf8"));
+  assert.equal(pkg.types, "./pkg/index.d.ts");
+});
