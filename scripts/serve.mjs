@@ -1,11 +1,17 @@
-// A tiny static file server for the demo and the browser tests (no dependencies).
-//   node scripts/serve.mjs [ROOT=www] [--port 8080] [--host 127.0.0.1]
-// Serves .wasm as application/wasm (needed by WebAssembly.instantiateStreaming), never a file
-// outside ROOT, and no directory listings (a directory serves its index.html).
+#!/usr/bin/env node
+// The demo's static server: www/ at /, and the built package pkg/ at /pkg/ when www/pkg/ is
+// absent. GET/HEAD only, only files under those folders, .wasm as application/wasm (needed by
+// WebAssembly.instantiateStreaming), no caching.
+//
+//   node scripts/serve.mjs [PORT]        (default 8080; 0 picks a free port)
+//
+// Tests import `serve` and start it on 127.0.0.1 with a free port.
 import { createServer } from "node:http";
 import { readFile, stat } from "node:fs/promises";
 import { extname, join, normalize, resolve, sep } from "node:path";
 import { fileURLToPath } from "node:url";
+
+const REPO = resolve(fileURLToPath(new URL("..", import.meta.url)));
 
 const TYPES = {
   ".html": "text/html; charset=utf-8",
@@ -16,24 +22,42 @@ const TYPES = {
   ".wasm": "application/wasm",
   ".svg": "image/svg+xml",
   ".png": "image/png",
-  ".ico": "image/x-icon",
   ".txt": "text/plain; charset=utf-8",
-  ".msh": "text/plain; charset=utf-8",
   ".ts": "text/plain; charset=utf-8",
 };
 
-/** Starts serving `root`; resolves to `{ url, port, close() }`. Port 0 picks a free port. */
-export function startServer({ root = "www", port = 0, host = "127.0.0.1", quiet = true } = {}) {
-  const base = resolve(root);
-  const server = createServer(async (req, res) => {
+/** The file for URL path `path` under the first mount [prefix, folder] that has it, or null. */
+async function find(path, mounts) {
+  if (path.endsWith("/")) path += "index.html";
+  for (const [prefix, folder] of mounts) {
+    if (!path.startsWith(prefix)) continue;
+    const file = normalize(join(folder, path.slice(prefix.length)));
+    if (file !== folder && !file.startsWith(folder + sep)) continue;
     try {
-      const path = decodeURIComponent(new URL(req.url, "http://x").pathname);
-      let file = normalize(join(base, path));
-      if (file !== base && !file.startsWith(base + sep)) throw Object.assign(new Error("outside"), { status: 403 });
-      let info = await stat(file);
-      if (info.isDirectory()) {
-        file = join(file, "index.html");
-        info = await stat(file);
+      if ((await stat(file)).isFile()) return file;
+    } catch {
+      /* not here: try the next mount */
+    }
+  }
+  return null;
+}
+
+/** Starts the server; resolves to `{ server, port, url, close() }`. `mock` also mounts
+ * tests/e2e/mock/ at /mock/ (page development). */
+export async function serve({ port = 0, host = "127.0.0.1", mock = false } = {}) {
+  const mounts = [["/", join(REPO, "www")], ["/pkg/", join(REPO, "pkg")]];
+  if (mock) mounts.unshift(["/mock/", join(REPO, "tests", "e2e", "mock")]);
+  const server = createServer(async (req, res) => {
+    if (req.method !== "GET" && req.method !== "HEAD") {
+      res.writeHead(405).end();
+      return;
+    }
+    try {
+      const path = decodeURIComponent(new URL(req.url || "/", "http://x").pathname);
+      const file = await find(path, mounts);
+      if (!file) {
+        res.writeHead(404, { "content-type": "text/plain; charset=utf-8" }).end("not found\n");
+        return;
       }
       const body = await readFile(file);
       res.writeHead(200, {
@@ -42,38 +66,17 @@ export function startServer({ root = "www", port = 0, host = "127.0.0.1", quiet 
         "cache-control": "no-store",
       });
       res.end(req.method === "HEAD" ? undefined : body);
-      if (!quiet) console.log(`200 ${req.method} ${path}`);
     } catch (e) {
-      const status = e.status || (e.code === "ENOENT" || e.code === "ENOTDIR" ? 404 : 500);
-      res.writeHead(status, { "content-type": "text/plain; charset=utf-8" });
-      res.end(`${status}\n`);
-      if (!quiet) console.log(`${status} ${req.method} ${req.url}`);
+      res.writeHead(500, { "content-type": "text/plain; charset=utf-8" }).end(String(e));
     }
   });
-  return new Promise((ok, fail) => {
-    server.once("error", fail);
-    server.listen(port, host, () => {
-      const { port: actual } = server.address();
-      ok({
-        url: `http://${host}:${actual}/`,
-        port: actual,
-        close: () => new Promise((done) => server.close(done)),
-      });
-    });
-  });
+  await new Promise((ok, fail) => server.once("error", fail).listen(port, host, ok));
+  const actual = server.address().port;
+  return { server, port: actual, url: `http://${host}:${actual}/`, close: () => new Promise((ok) => server.close(ok)) };
 }
 
 if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
-  const args = process.argv.slice(2);
-  const opt = (name, dflt) => {
-    const i = args.indexOf(name);
-    if (i < 0) return dflt;
-    const [v] = args.splice(i, 2).slice(1);
-    return v;
-  };
-  const port = Number(opt("--port", process.env.PORT || 8080));
-  const host = opt("--host", "127.0.0.1");
-  const root = args[0] || "www";
-  const s = await startServer({ root, port, host, quiet: false });
-  console.log(`Serving ${resolve(root)} at ${s.url}  (Ctrl+C to stop)`);
+  const port = Number(process.argv[2] ?? process.env.PORT ?? 8080);
+  const s = await serve({ port, mock: process.env.P2MESH_MOCK === "1" });
+  console.log(`p2mesh demo at ${s.url}  (Ctrl+C stops the server)`);
 }

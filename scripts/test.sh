@@ -7,7 +7,7 @@
 #   3. browser       wasm-pack test --headless --chrome on tests/wasm_*.rs (real Chromium)
 #   4. node          node --test tests/js/: the built package in Node 20, the packed tarball
 #                    installed into an empty folder, the package and its Web Worker in Chromium
-#   5. page          node --test tests/page/ (the demo site in Chromium), when present
+#   5. page          node --test tests/e2e/ (the demo site in Chromium), when present
 # Every step runs even if an earlier one failed (except those that need the build); the exit
 # status is non-zero when any failed. Set P2MESH_SKIP_SETUP=1 to skip the setup step.
 set -uo pipefail
@@ -62,10 +62,10 @@ step browser browser_tests
 
 if [ "$BUILT" = ok ]; then
   step node node --test tests/js/
-  if compgen -G "tests/page/*.test.mjs" >/dev/null; then
-    step page node --test tests/page/
+  if compgen -G "tests/e2e/*.test.mjs" >/dev/null; then
+    step page node --test tests/e2e/
   else
-    skip page "no tests/page/*.test.mjs yet"
+    skip page "no tests/e2e/*.test.mjs yet"
   fi
 else
   skip node "the build failed"
