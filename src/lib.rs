@@ -38,7 +38,7 @@ pub mod renumber;
 pub mod solver;
 mod triangulation;
 
-pub use domain::{Curve, Domain, Loop, Segment, SizePoint};
+pub use domain::{discretize, Boundary, BoundaryNode, Curve, Domain, Loop, Segment, SizeGrid, SizePoint};
 pub use error::{Error, Result};
 pub use geometry::Point;
 pub use mesh::{CurveSpan, Mesh, Report, NONE};
