@@ -18,7 +18,7 @@ use serde_json::{Map, Value};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
-use crate::{Domain, Error, Mesh, Options};
+use crate::{Domain, Error, Mesh, Method, Options};
 
 /// Routes a Rust panic (always a bug: the core never panics on input) to `console.error`
 /// before the instance traps, so that it can be reported.
@@ -160,29 +160,14 @@ fn number(x: f64, path: &[String]) -> Result<Value, Error> {
 
 /// Reads the domain argument: a plain object (or typed arrays inside it) or its JSON text.
 fn read_domain(domain: &JsValue) -> Result<Domain, Error> {
-    let value = match domain.as_string() {
-        Some(text) => serde_json::from_str::<Value>(&text)
-            .map_err(|e| Error::InvalidDomain { message: format!("not valid JSON: {e}") })?,
-        None => js_to_json(domain, &mut Vec::new())?,
-    };
-    domain_from_value(&value)
-}
-
-// Until the domain parser lands on main.
-fn domain_from_value(_v: &Value) -> Result<Domain, Error> {
-    Err(Error::Internal { message: "the domain parser is being written".into() })
+    match domain.as_string() {
+        Some(text) => Domain::from_json(&text),
+        None => Domain::from_value(&js_to_json(domain, &mut Vec::new())?),
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
 // Options
-
-/// The options of [`mesh`]: the core's [`Options`] plus what the binding does after meshing.
-#[derive(Clone, Debug)]
-struct MeshOptions {
-    core: Options,
-    order: u8,
-    renumber: Option<String>,
-}
 
 /// The option keys [`mesh`] accepts, in the order the docs list them.
 const OPTION_KEYS: [&str; 8] =
@@ -222,8 +207,8 @@ fn get_bool(name: &str, v: &JsValue) -> Result<bool, Error> {
     v.as_bool().ok_or_else(|| bad_option(name, "must be true or false"))
 }
 
-fn read_options(v: &JsValue) -> Result<MeshOptions, Error> {
-    let mut o = MeshOptions { core: Options::default(), order: 1, renumber: None };
+fn read_options(v: &JsValue) -> Result<Options, Error> {
+    let mut o = Options::default();
     for (key, value) in option_entries(v, "options")? {
         if value.is_undefined() {
             if OPTION_KEYS.contains(&key.as_str()) {
@@ -232,31 +217,26 @@ fn read_options(v: &JsValue) -> Result<MeshOptions, Error> {
             return Err(Error::UnknownOption { key });
         }
         match key.as_str() {
-            "minAngle" => o.core.min_angle = get_f64(&key, &value)?,
-            "maxArea" => o.core.max_area = if value.is_null() { None } else { Some(get_f64(&key, &value)?) },
-            "alpha" => o.core.alpha = get_f64(&key, &value)?,
-            "smooth" => o.core.smooth = get_int(&key, &value, 0, 1000)?,
-            "smoothBoundary" => o.core.smooth_boundary = get_bool(&key, &value)?,
-            "maxNodes" => o.core.max_nodes = get_int(&key, &value, 3, u32::MAX)?,
+            "minAngle" => o.min_angle = get_f64(&key, &value)?,
+            "maxArea" => o.max_area = if value.is_null() { None } else { Some(get_f64(&key, &value)?) },
+            "alpha" => o.alpha = get_f64(&key, &value)?,
+            "smooth" => o.smooth = get_int(&key, &value, 0, 1000)?,
+            "smoothBoundary" => o.smooth_boundary = get_bool(&key, &value)?,
+            "maxNodes" => o.max_nodes = get_int(&key, &value, 3, u32::MAX)?,
             "order" => o.order = get_int(&key, &value, 1, 2)? as u8,
             "renumber" => {
-                o.renumber = if value.is_null() { None } else { Some(read_method("renumber", &value)?) }
+                o.renumber = if value.is_null() { Method::None } else { read_method("renumber", &value)? }
             }
             _ => return Err(Error::UnknownOption { key }),
         }
     }
-    o.core.check()?;
+    o.check()?;
     Ok(o)
 }
 
-/// The renumbering method names accepted from JS.
-const METHODS: [&str; 4] = ["paper", "rcm", "sloan", "none"];
-
-fn read_method(name: &str, v: &JsValue) -> Result<String, Error> {
-    match v.as_string() {
-        Some(s) if METHODS.contains(&s.as_str()) => Ok(s),
-        _ => Err(bad_option(name, "must be one of \"paper\", \"rcm\", \"sloan\", \"none\"")),
-    }
+fn read_method(name: &str, v: &JsValue) -> Result<Method, Error> {
+    let bad = || bad_option(name, "must be one of \"paper\", \"rcm\", \"sloan\", \"best\", \"none\"");
+    v.as_string().ok_or_else(bad)?.parse::<Method>().map_err(|_| bad())
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -406,13 +386,17 @@ pub fn mesh(
 }
 
 fn mesh_impl(domain: &JsValue, options: &JsValue, progress: &Option<Function>) -> Result<JsMesh, Error> {
-    let options = read_options(options)?;
+    let mut options = read_options(options)?;
+    // Renumbered here rather than inside the pipeline, to keep what the renumbering measured.
+    let method = std::mem::replace(&mut options.renumber, Method::None);
     report_stage(progress, "domain");
     let domain = read_domain(domain)?;
     report_stage(progress, "mesh");
-    let mesh = crate::mesh(&domain, &options.core)?;
-    let _ = options.order;
-    let _ = options.renumber;
+    let mut mesh = crate::mesh(&domain, &options)?;
+    if method != Method::None {
+        report_stage(progress, "renumber");
+        mesh = crate::renumber(&mesh, method)?.0;
+    }
     report_stage(progress, "done");
     Ok(JsMesh { mesh })
 }
@@ -456,12 +440,12 @@ export interface MeshOptions {
   maxNodes?: number;
   /** 1: 3-node elements; 2: curved 6-node elements. Default 1. */
   order?: 1 | 2;
-  /** Node renumbering applied to the result. Default none (generator order). */
+  /** Node renumbering applied to the result. Default "best" (the smallest profile). */
   renumber?: RenumberMethod | null;
 }
 
 /** Node renumbering methods. */
-export type RenumberMethod = "paper" | "rcm" | "sloan" | "none";
+export type RenumberMethod = "paper" | "rcm" | "sloan" | "best" | "none";
 
 /** What the generator did (see `Mesh.report`). */
 export interface MeshReport {

@@ -53,7 +53,7 @@ fn bad_option_values_name_the_option() {
         (r#"{ "minAngle": 40 }"#, "minAngle"),
         (r#"{ "order": 4 }"#, "order"),
         (r#"{ "smooth": 2.5 }"#, "smooth"),
-        (r#"{ "renumber": "best" }"#, "renumber"),
+        (r#"{ "renumber": "fastest" }"#, "renumber"),
         (r#"{ "maxNodes": 1 }"#, "maxNodes"),
         (r#""fast""#, "options"),
     ] {
@@ -77,4 +77,58 @@ fn cyclic_domain_is_an_error_not_a_stack_overflow() {
     Reflect::set(&domain, &"again".into(), &domain).unwrap();
     let e = wasm::mesh(domain, JsValue::UNDEFINED, None).err().expect("an error");
     assert_eq!(code_of(e), "INVALID_DOMAIN");
+}
+
+const README_DOMAIN: &str =
+    r#"{ "boundary": ["M0 0 H4 V4 H0 Z", "M3 2 A1 1 0 1 0 1 2 A1 1 0 1 0 3 2 Z"], "h": 0.2 }"#;
+const README_OPTIONS: &str = r#"{ "order": 2, "minAngle": 25, "smooth": 5, "renumber": "sloan" }"#;
+
+fn mesh_ok(domain: &str, options: &str) -> wasm::JsMesh {
+    match wasm::mesh(js(domain), js(options), None) {
+        Ok(m) => m,
+        Err(e) => panic!("mesh failed: {:?}", get(&e, "message").as_string()),
+    }
+}
+
+#[wasm_bindgen_test]
+fn readme_domain_gives_consistent_typed_arrays() {
+    let m = mesh_ok(README_DOMAIN, README_OPTIONS);
+    let (n, ne) = (m.node_count(), m.element_count());
+    assert_eq!(m.order(), 2);
+    assert_eq!(m.coords().length(), 2 * n);
+    assert_eq!(m.elements().length(), 6 * ne);
+    assert_eq!(m.neighbors().length(), 3 * ne);
+    assert_eq!(m.node_markers().length(), n);
+    let open = m.neighbors().to_vec().iter().filter(|&&x| x == -1).count() as u32;
+    assert_eq!(open * 3, m.boundary_edges().length(), "one boundary edge per side without neighbour");
+    assert!(m.elements().to_vec().iter().all(|&v| v < n));
+    m.inner().validate().expect("a valid mesh");
+}
+
+#[wasm_bindgen_test]
+fn errors_leave_the_module_working() {
+    for (domain, code) in [
+        (r#"{ "boundary": ["M0 0 H4 V4 H0 Z", "M 3 2 A 1 1 0 1"], "h": 0.2 }"#, "INVALID_PATH"),
+        (r#"{ "boundary": ["M0 0 L1 1 L1 0 L0 1 Z"], "h": 0.1 }"#, "SELF_INTERSECTION"),
+        (r#"{ "boundary": ["M0 0 H1 V1 H0 Z"], "h": 0 }"#, "BAD_SPACING"),
+        (r#"{ "boundry": ["M0 0 H1 V1 H0 Z"] }"#, "UNKNOWN_OPTION"),
+    ] {
+        assert_eq!(code_of(mesh_err(domain, "{}")), code, "{domain}");
+        let m = mesh_ok(SQUARE, "{}");
+        m.inner().validate().expect("the next mesh is valid");
+    }
+    let e = mesh_err(SQUARE, r#"{ "maxNodes": 10, "minAngle": 30 }"#);
+    assert_eq!(code_of(e), "TOO_LARGE");
+}
+
+#[wasm_bindgen_test]
+fn progress_reports_each_stage_in_order() {
+    let f = js_sys::Function::new_with_args("p", "(globalThis.__p2stages ||= []).push(p.stage)");
+    let m = wasm::mesh(js(README_DOMAIN), js(README_OPTIONS), Some(f)).unwrap_or_else(|_| panic!("mesh"));
+    let stages: Vec<String> = js_sys::Array::from(&get(&js_sys::global().into(), "__p2stages"))
+        .iter()
+        .filter_map(|s| s.as_string())
+        .collect();
+    assert_eq!(stages, ["domain", "mesh", "renumber", "done"]);
+    drop(m);
 }

@@ -4,7 +4,7 @@ import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { p2 } from "./load.mjs";
-import { README_DOMAIN, README_OPTIONS, README_AREA, checkLayout } from "./fixtures.mjs";
+import { README_DOMAIN, README_OPTIONS, README_AREA, boundaryArea, checkLayout } from "./fixtures.mjs";
 
 const SQUARE = { boundary: ["M0 0 H1 V1 H0 Z"], h: 0.25 };
 
@@ -68,31 +68,23 @@ test("domain values that are not JSON data are errors, not crashes", () => {
   throwsCode(() => p2.mesh({ boundary: [{ path: "M0 0 H1 V1 H0 Z", h: [0.1, Infinity] }] }), "BAD_SPACING");
 });
 
-/** True once the core mesher is on main (until then it answers INTERNAL "being written"). */
-function coreMeshes() {
-  try {
-    p2.mesh(SQUARE).free();
-    return true;
-  } catch (e) {
-    if (e.code === "INTERNAL" && /being written/.test(e.message)) return false;
-    throw e;
-  }
-}
-const CORE = coreMeshes();
-const needsCore = CORE ? {} : { skip: "the core mesher is not on main yet" };
-
-test("the README domain meshes into valid typed arrays", needsCore, () => {
+test("the README domain meshes into valid typed arrays", () => {
   const m = p2.mesh(README_DOMAIN, README_OPTIONS);
   assert.equal(m.order, 2);
   assert.equal(m.nodesPerElement, 6);
   const area = checkLayout(assert, m);
-  assert.ok(Math.abs(area - README_AREA) < 0.05, `corner area ${area} ≈ 16 − π`);
+  const b = boundaryArea(m);
+  assert.ok(Math.abs(area - b.chords) < 1e-9 * README_AREA, `elements ${area} fill the boundary ${b.chords}`);
+  assert.ok(Math.abs(area - README_AREA) < 0.2, `straight-sided area ${area} ≈ 16 − π`);
+  // Boundary mid-nodes on the circle: the curved area is far closer to 16 − π than the chords'.
+  assert.ok(Math.abs(b.curved - README_AREA) < 2e-3, `curved area ${b.curved} ≈ 16 − π = ${README_AREA}`);
+  assert.ok(Math.abs(b.curved - README_AREA) < Math.abs(area - README_AREA) / 10);
   assert.ok(m.elementCount > 200, `${m.elementCount} elements at h = 0.2`);
   m.validate();
   m.free();
 });
 
-test("typed arrays are copies", needsCore, () => {
+test("typed arrays are copies", () => {
   const m = p2.mesh(SQUARE);
   const c = m.coords;
   const x0 = c[0];
@@ -103,7 +95,7 @@ test("typed arrays are copies", needsCore, () => {
   assert.equal(c[1], c[1], "a copy outlives free()");
 });
 
-test("a malformed path gives INVALID_PATH with its place, and the next call succeeds", needsCore, () => {
+test("a malformed path gives INVALID_PATH with its place, and the next call succeeds", () => {
   const e = throwsCode(() => p2.mesh({ boundary: ["M0 0 H4 V4 H0 Z", "M 3 2 A 1 1 0 1"], h: 0.2 }), "INVALID_PATH");
   assert.equal(e.loopIndex, 1);
   assert.equal(typeof e.offset, "number");
@@ -112,7 +104,7 @@ test("a malformed path gives INVALID_PATH with its place, and the next call succ
   m.free();
 });
 
-test("after every kind of error the module keeps working", needsCore, () => {
+test("after every kind of error the module keeps working", () => {
   const bad = [
     [{ boundary: ["M0 0 L1 1 L1 0 L0 1 Z"], h: 0.1 }, "SELF_INTERSECTION"],
     [{ boundary: ["M0 0 H1 V1 H0 Z"], h: -1 }, "BAD_SPACING"],
@@ -129,7 +121,7 @@ test("after every kind of error the module keeps working", needsCore, () => {
   }
 });
 
-test("a JSON string is accepted as the domain", needsCore, () => {
+test("a JSON string is accepted as the domain", () => {
   const a = p2.mesh(JSON.stringify(SQUARE));
   const b = p2.mesh(SQUARE);
   assert.deepEqual(a.coords, b.coords);
@@ -138,7 +130,7 @@ test("a JSON string is accepted as the domain", needsCore, () => {
   b.free();
 });
 
-test("meshing is deterministic", needsCore, () => {
+test("meshing is deterministic", () => {
   const a = p2.mesh(README_DOMAIN, README_OPTIONS);
   const b = p2.mesh(README_DOMAIN, README_OPTIONS);
   assert.deepEqual(a.coords, b.coords);
@@ -147,7 +139,7 @@ test("meshing is deterministic", needsCore, () => {
   b.free();
 });
 
-test("progress callback sees the stages in order, and its exceptions do not break meshing", needsCore, () => {
+test("progress callback sees the stages in order, and its exceptions do not break meshing", () => {
   const stages = [];
   const m = p2.mesh(SQUARE, { order: 2 }, (p) => {
     stages.push(p.stage);
@@ -159,7 +151,7 @@ test("progress callback sees the stages in order, and its exceptions do not brea
   m.free();
 });
 
-test("free() releases the mesh; using it afterwards throws instead of reading garbage", needsCore, () => {
+test("free() releases the mesh; using it afterwards throws instead of reading garbage", () => {
   const m = p2.mesh(SQUARE);
   m.free();
   assert.throws(() => m.coords);

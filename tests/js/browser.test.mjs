@@ -16,21 +16,6 @@ after(async () => {
 
 const SQUARE = { boundary: ["M0 0 H1 V1 H0 Z"], h: 0.25 };
 
-/** Whether the core mesher is on main (it answers INTERNAL "being written" until then). */
-async function coreMeshes() {
-  return ctx.page.evaluate(async (square) => {
-    const p2 = await import("/pkg/index.js");
-    await p2.default();
-    try {
-      p2.mesh(square).free();
-      return true;
-    } catch (e) {
-      if (e.code === "INTERNAL" && /being written/.test(e.message)) return false;
-      throw e;
-    }
-  }, SQUARE);
-}
-
 test("init() fetches the wasm next to the module; errors keep their code in the browser", async () => {
   const r = await ctx.page.evaluate(async (square) => {
     const p2 = await import("/pkg/index.js");
@@ -80,8 +65,7 @@ test("createMesher() forwards errors from the worker with code and fields", asyn
   assert.equal(r.afterTerminate, "CANCELLED");
 });
 
-test("createMesher() meshes off the main thread, reports progress, cancels and recovers", async (t) => {
-  if (!(await coreMeshes())) return t.skip("the core mesher is not on main yet");
+test("createMesher() meshes off the main thread, reports progress, cancels and recovers", async () => {
   const r = await ctx.page.evaluate(
     async ({ domain, options, square }) => {
       const { createMesher } = await import("/pkg/mesher.js");

@@ -59,3 +59,21 @@ export function checkLayout(assert, m) {
   assert.equal(open, boundaryEdges.length / (k === 6 ? 3 : 2), "one boundary edge per open side");
   return area;
 }
+
+/**
+ * Area enclosed by the boundary edges (domain on their left): the shoelace sum over the chords
+ * and, for 3-id edges [a, b, mid], the parabolic segment through the mid-node (4/3 of the
+ * triangle a, b, mid, on the side the mid-node lies).
+ */
+export function boundaryArea(m) {
+  const { coords, boundaryEdges } = m;
+  const be = m.order === 2 ? 3 : 2;
+  let chords = 0;
+  let curved = 0;
+  for (let i = 0; i < boundaryEdges.length; i += be) {
+    const a = boundaryEdges[i], b = boundaryEdges[i + 1];
+    chords += (coords[2 * a] * coords[2 * b + 1] - coords[2 * b] * coords[2 * a + 1]) / 2;
+    if (be === 3) curved -= (2 / 3) * area2(coords, a, b, boundaryEdges[i + 2]);
+  }
+  return { chords, curved: chords + curved };
+}

@@ -73,9 +73,6 @@ console.log(JSON.stringify(out));
 
 function check(out) {
   assert.match(out.version, /^\d+\.\d+\.\d+/);
-  if (out.error && out.error.code === "INTERNAL" && /being written/.test(out.error.message)) {
-    return "core-missing";
-  }
   assert.equal(out.error, undefined, JSON.stringify(out.error));
   assert.deepEqual(out.bad && [out.bad.isError, out.bad.code], [true, "INVALID_PATH"]);
   const m = out.mesh;
@@ -84,15 +81,13 @@ function check(out) {
   assert.deepEqual(m.lens, [2 * m.nodeCount, 6 * m.elementCount, 3 * m.elementCount]);
   assert.ok(m.elementCount > 200);
   assert.ok(m.finite && m.idsInRange);
-  return "ok";
 }
 
-test("installed package: `await init()` then mesh() in Node", (t) => {
-  const out = run("with-init.mjs", `import init, { mesh, version } from "p2mesh";\nawait init();\n${USE}`);
-  if (check(out) === "core-missing") t.skip("the core mesher is not on main yet (loading checked)");
+test("installed package: `await init()` then mesh() in Node", () => {
+  check(run("with-init.mjs", `import init, { mesh, version } from "p2mesh";\nawait init();\n${USE}`));
 });
 
-test("installed package: initSync with the .wasm bytes", (t) => {
+test("installed package: initSync with the .wasm bytes", () => {
   const out = run(
     "with-init-sync.mjs",
     `import { initSync, mesh, version } from "p2mesh";
@@ -101,7 +96,7 @@ import { fileURLToPath } from "node:url";
 initSync(readFileSync(fileURLToPath(import.meta.resolve("p2mesh/p2mesh_bg.wasm"))));
 ${USE}`,
   );
-  if (check(out) === "core-missing") t.skip("the core mesher is not on main yet (loading checked)");
+  check(out);
 });
 
 test("installed package: the worker entry and the types resolve", () => {
