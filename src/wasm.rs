@@ -18,7 +18,9 @@ use serde_json::{Map, Value};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
-use crate::{Domain, Error, Mesh, Method, Options};
+use std::cell::OnceCell;
+
+use crate::{Domain, Error, Format, Mesh, Method, Options, Renumbering};
 
 /// Routes a Rust panic (always a bug: the core never panics on input) to `console.error`
 /// before the instance traps, so that it can be reported.
@@ -247,6 +249,16 @@ fn read_method(name: &str, v: &JsValue) -> Result<Method, Error> {
 #[wasm_bindgen(js_name = Mesh)]
 pub struct JsMesh {
     mesh: Mesh,
+    /// What the renumbering that produced this mesh measured (None: not renumbered).
+    renumbering: Option<Renumbering>,
+    /// Metrics of the current numbering, computed on first use by `stats`.
+    current: OnceCell<Option<Renumbering>>,
+}
+
+impl From<Mesh> for JsMesh {
+    fn from(mesh: Mesh) -> Self {
+        JsMesh { mesh, renumbering: None, current: OnceCell::new() }
+    }
 }
 
 impl JsMesh {
@@ -254,6 +266,58 @@ impl JsMesh {
     pub fn inner(&self) -> &Mesh {
         &self.mesh
     }
+
+    /// The core mesh, taken out.
+    pub fn into_inner(self) -> Mesh {
+        self.mesh
+    }
+
+    fn stats_json(&self) -> Value {
+        let mut stats = serde_json::to_value(crate::quality_stats(&self.mesh)).unwrap_or(Value::Null);
+        let Value::Object(map) = &mut stats else { return stats };
+        map.insert("order".into(), self.mesh.order.into());
+        map.insert("boundaryEdges".into(), (self.mesh.boundary_markers.len() as u64).into());
+        let current = match &self.renumbering {
+            Some(r) => Some(r.after),
+            None => self
+                .current
+                .get_or_init(|| crate::renumber(&self.mesh, Method::None).ok().map(|(_, r)| r))
+                .as_ref()
+                .map(|r| r.after),
+        };
+        if let Some(m) = current {
+            if let Value::Object(metrics) = metrics_json(&m) {
+                map.extend(metrics);
+            }
+        }
+        let renumbering = match &self.renumbering {
+            Some(r) => serde_json::json!({
+                "method": r.method.as_str(),
+                "before": metrics_json(&r.before),
+                "after": metrics_json(&r.after),
+                "maxFront": r.max_front,
+                "rmsFront": r.rms_front,
+            }),
+            None => Value::Null,
+        };
+        map.insert("renumbering".into(), renumbering);
+        stats
+    }
+
+    fn export(&self, format: Format) -> Result<String, JsValue> {
+        crate::write(&self.mesh, format).map_err(|e| js_error(&e))
+    }
+}
+
+fn metrics_json(m: &crate::Metrics) -> Value {
+    serde_json::json!({
+        "halfBandwidth": m.half_bandwidth,
+        "envelope": m.envelope,
+        "totalProfile": m.total_profile,
+        "averageProfile": m.average_profile,
+        "maxWavefront": m.max_wavefront,
+        "rmsWavefront": m.rms_wavefront,
+    })
 }
 
 #[wasm_bindgen(js_class = Mesh)]
@@ -322,11 +386,93 @@ impl JsMesh {
         Int32Array::from(&self.mesh.boundary_markers[..])
     }
 
+    /// Quality `Q = (4/√3)·A/L²` per element (the paper's eq. 5; 1 for equilateral). A copy.
+    #[wasm_bindgen(getter)]
+    pub fn quality(&self) -> Float64Array {
+        Float64Array::from(&crate::element_quality(&self.mesh)[..])
+    }
+
+    /// Summary figures as a plain object: counts, `qMin`, `qMean`, `minAngle`, `maxAngle`,
+    /// histograms of Q and of angles, the worst elements, the profile metrics of the current
+    /// numbering (`halfBandwidth`, `envelope`, `totalProfile`, `averageProfile`, `maxWavefront`,
+    /// `rmsWavefront`) and, for a renumbered mesh, `renumbering` with the metrics before and after.
+    #[wasm_bindgen(getter, unchecked_return_type = "MeshStats")]
+    pub fn stats(&self) -> JsValue {
+        to_js(&self.stats_json())
+    }
+
     /// What the generator did, as a plain object (node counts per stage, whether refinement
     /// completed, the centroids of unresolved elements, smoothing figures).
     #[wasm_bindgen(getter, unchecked_return_type = "MeshReport")]
     pub fn report(&self) -> JsValue {
         to_js(&report_json(&self.mesh))
+    }
+
+    /// Gmsh MSH text: version `"4.1"` (default) or `"2.2"`, ASCII, physical groups from the
+    /// markers.
+    #[wasm_bindgen(js_name = toMsh)]
+    pub fn to_msh(
+        &self,
+        #[wasm_bindgen(unchecked_optional_param_type = "\"4.1\" | \"2.2\"")] version: JsValue,
+    ) -> Result<String, JsValue> {
+        let format = match version.as_string().as_deref() {
+            _ if version.is_undefined() || version.is_null() => Format::Msh41,
+            Some("4.1") | Some("4") => Format::Msh41,
+            Some("2.2") | Some("2") => Format::Msh22,
+            _ => return Err(js_error(&bad_option("version", "must be \"4.1\" or \"2.2\""))),
+        };
+        self.export(format)
+    }
+
+    /// VTK legacy unstructured grid text (linear or quadratic triangles, Q as cell data).
+    #[wasm_bindgen(js_name = toVtk)]
+    pub fn to_vtk(&self) -> Result<String, JsValue> {
+        self.export(Format::Vtk)
+    }
+
+    /// VTK XML unstructured grid (`.vtu`) text.
+    #[wasm_bindgen(js_name = toVtu)]
+    pub fn to_vtu(&self) -> Result<String, JsValue> {
+        self.export(Format::Vtu)
+    }
+
+    /// An SVG picture of the mesh (6-node sides drawn as curves).
+    #[wasm_bindgen(js_name = toSvg)]
+    pub fn to_svg(&self) -> Result<String, JsValue> {
+        self.export(Format::Svg)
+    }
+
+    /// The mesh JSON export as a plain object (`coords`, `elements`, `order`, `neighbors`,
+    /// `nodeMarkers`, `boundaryEdges`, `quality`, `stats`), so `JSON.stringify(mesh)` writes it.
+    #[wasm_bindgen(js_name = toJSON)]
+    pub fn to_json(&self) -> Result<JsValue, JsValue> {
+        let text = self.export(Format::Json)?;
+        js_sys::JSON::parse(&text)
+    }
+
+    /// Triangle's files as `{ node, ele, poly }` texts (6-node elements in its `-o2` order).
+    #[wasm_bindgen(js_name = toTriangle, unchecked_return_type = "{ node: string; ele: string; poly: string }")]
+    pub fn to_triangle(&self) -> Result<JsValue, JsValue> {
+        let (node, ele, poly) = crate::write_triangle(&self.mesh).map_err(|e| js_error(&e))?;
+        Ok(to_js(&serde_json::json!({ "node": node, "ele": ele, "poly": poly })))
+    }
+
+    /// Saint-Venant torsion on this mesh (−Δφ = 2, φ = 0 on the boundary):
+    /// `{ j, phi, maxStress, profileStorage }` with `J = 2∫φ` and `phi` per node.
+    #[wasm_bindgen(
+        unchecked_return_type = "{ j: number; phi: Float64Array; maxStress: number; profileStorage: number }"
+    )]
+    pub fn torsion(&self) -> Result<JsValue, JsValue> {
+        let t = crate::solver::torsion(&self.mesh).map_err(|e| js_error(&e))?;
+        let o = Object::new();
+        let set = |k: &str, v: JsValue| {
+            let _ = Reflect::set(&o, &k.into(), &v);
+        };
+        set("j", t.j.into());
+        set("phi", Float64Array::from(&t.phi[..]).into());
+        set("maxStress", t.max_stress.into());
+        set("profileStorage", (t.profile_storage as f64).into());
+        Ok(o.into())
     }
 
     /// Checks every structural invariant of the mesh; throws an `INTERNAL` error on the first
@@ -369,11 +515,13 @@ fn report_stage(progress: &Option<Function>, stage: &str) {
 /// Meshes a domain.
 ///
 /// `domain` is the JSON domain object (or its JSON text): `{ boundary: [path | { path, h,
-/// marker }], h, sizes: [{ at: [x, y], h }] }`. `options` may set `minAngle` (degrees, default
-/// 25, 0–34), `maxArea`, `alpha` (space test, default √2), `smooth` (sweeps, default 3),
-/// `smoothBoundary` (default false), `maxNodes` (default 10 000 000), `order` (1 or 2, default
-/// 1) and `renumber` (`"paper"`, `"rcm"`, `"sloan"` or `"none"`). `progress`, if given, is
-/// called with `{ stage }` as each stage starts.
+/// marker } | { points, h, marker }], h, sizes: [{ at: [x, y], h }], sizeField }`. `options`
+/// may set `minAngle` (degrees, default 25, 0–34), `maxArea`, `alpha` (space test, default √2),
+/// `smooth` (sweeps, default 3), `smoothBoundary` (default false), `maxNodes` (default
+/// 10 000 000), `order` (1 or 2, default 1) and `renumber` (`"paper"`, `"rcm"`, `"sloan"`,
+/// `"best"` (default: the smallest profile) or `"none"`). `progress`, if given, is called with
+/// `{ stage }` as each stage starts: `"domain"`, `"mesh"` (generation and 6-node elements),
+/// `"renumber"`, `"done"`.
 #[wasm_bindgen]
 pub fn mesh(
     #[wasm_bindgen(unchecked_param_type = "Domain | string")] domain: JsValue,
@@ -392,17 +540,40 @@ fn mesh_impl(domain: &JsValue, options: &JsValue, progress: &Option<Function>) -
     report_stage(progress, "domain");
     let domain = read_domain(domain)?;
     report_stage(progress, "mesh");
-    let mut mesh = crate::mesh(&domain, &options)?;
+    let mut out = JsMesh::from(crate::mesh(&domain, &options)?);
     if method != Method::None {
         report_stage(progress, "renumber");
-        mesh = crate::renumber(&mesh, method)?.0;
+        let (mesh, r) = crate::renumber(&out.mesh, method)?;
+        out = JsMesh { mesh, renumbering: Some(r), current: OnceCell::new() };
     }
     report_stage(progress, "done");
-    Ok(JsMesh { mesh })
+    Ok(out)
+}
+
+/// Renumbers the nodes (by `method`: `"paper"`, `"rcm"`, `"sloan"`, `"best"` or `"none"`) and
+/// the elements (the paper's §5.2) of a copy of `mesh`; its `stats.renumbering` holds the
+/// profile metrics before and after. `mesh` itself is unchanged.
+#[wasm_bindgen(js_name = renumber)]
+pub fn renumber_mesh(
+    mesh: &JsMesh,
+    #[wasm_bindgen(unchecked_param_type = "RenumberMethod")] method: JsValue,
+) -> Result<JsMesh, JsValue> {
+    (|| {
+        let method = read_method("method", &method)?;
+        let (m, r) = crate::renumber(&mesh.mesh, method)?;
+        Ok(JsMesh { mesh: m, renumbering: Some(r), current: OnceCell::new() })
+    })()
+    .map_err(|e: Error| js_error(&e))
+}
+
+/// Reads a Gmsh MSH 2.2 or 4.1 ASCII file (3-node or 6-node triangles) into a `Mesh`.
+#[wasm_bindgen(js_name = fromMsh)]
+pub fn from_msh(text: &str) -> Result<JsMesh, JsValue> {
+    crate::read_msh(text).map(JsMesh::from).map_err(|e| js_error(&e))
 }
 
 #[wasm_bindgen(typescript_custom_section)]
-const TS_TYPES: &'static str = r#"
+const TS_TYPES: &'static str = r##"
 /** One boundary loop: SVG path data, or an object with its own spacing and markers. */
 export type BoundaryLoop =
   | string
@@ -461,6 +632,81 @@ export interface MeshReport {
   curvedRepairs: number;
 }
 
+/** Profile metrics of a node numbering (definitions in the README). */
+export interface ProfileMetrics {
+  halfBandwidth: number;
+  envelope: number;
+  totalProfile: number;
+  averageProfile: number;
+  maxWavefront: number;
+  rmsWavefront: number;
+}
+
+/** `Mesh.stats`: counts, quality, and the profile metrics of the current numbering. */
+export interface MeshStats extends ProfileMetrics {
+  nodes: number;
+  elements: number;
+  order: 1 | 2;
+  boundaryEdges: number;
+  /** Smallest and mean quality Q (eq. 5; 1 for equilateral). */
+  qMin: number;
+  qMean: number;
+  /** Smallest and largest corner angle, degrees. */
+  minAngle: number;
+  maxAngle: number;
+  /** Elements per Q bin [0, 0.1), …, [0.9, 1]. */
+  histogram: number[];
+  /** Corner angles per 10° bin [0, 10), …, [170, 180]. */
+  angleHistogram: number[];
+  /** Up to 10 element ids, worst Q first. */
+  worst: number[];
+  /** For a renumbered mesh: the method used and the metrics before and after. */
+  renumbering: null | {
+    method: Exclude<RenumberMethod, "best">;
+    before: ProfileMetrics;
+    after: ProfileMetrics;
+    maxFront: number;
+    rmsFront: number;
+  };
+}
+
+/** A colour: "#rgb", "#rrggbb" or "#rrggbbaa". */
+export type Color = string;
+
+/** `Mesh.render` style; every key optional. Unknown keys are an `UNKNOWN_OPTION` error. */
+export interface RenderStyle {
+  /** Default "#ffffff". */
+  background?: Color;
+  /** Colour of the element sides. Default "#334155". */
+  edgeColor?: Color;
+  /** Width of the element sides; 0 hides them. Default 1. */
+  edgeWidth?: number;
+  /** Element fill. Default "quality". */
+  fill?: "none" | "solid" | "quality" | "marker";
+  /** Colour of "solid" fill (and interior elements in "marker" fill). Default "#dbe7f5". */
+  fillColor?: Color;
+  /** Draw the boundary edges thicker, coloured by marker. Default true. */
+  boundary?: boolean;
+  /** Default 2.5. */
+  boundaryWidth?: number;
+  /** Marker palette: marker m takes entry m mod length. */
+  markerColors?: Color[];
+  /** Draw a dot on every node. Default false. */
+  nodes?: boolean;
+  nodeRadius?: number;
+  nodeColor?: Color;
+  /** Draw 6-node sides as curves through the mid-node. Default true. */
+  curved?: boolean;
+  /** World point at the image centre; null fits the mesh. */
+  center?: [number, number] | null;
+  /** Magnification relative to the fitted view. Default 1. */
+  zoom?: number;
+  /** Margin in pixels between the fitted mesh and the border. Default 8. */
+  padding?: number;
+  /** Device pixel ratio: scales widths, radii and padding. Default 1. */
+  pixelRatio?: number;
+}
+
 /** Error codes carried by every `Error` p2mesh throws (`err.code`). */
 export type ErrorCode =
   | "INVALID_PATH" | "INVALID_DOMAIN" | "UNKNOWN_OPTION" | "BAD_OPTION" | "NON_FINITE"
@@ -479,4 +725,4 @@ export interface P2meshError extends Error {
   option?: string;
   line?: number;
 }
-"#;
+"##;

@@ -103,6 +103,7 @@ fn readme_domain_gives_consistent_typed_arrays() {
     assert_eq!(open * 3, m.boundary_edges().length(), "one boundary edge per side without neighbour");
     assert!(m.elements().to_vec().iter().all(|&v| v < n));
     m.inner().validate().expect("a valid mesh");
+    assert_eq!(m.quality().length(), ne);
 }
 
 #[wasm_bindgen_test]
@@ -131,4 +132,15 @@ fn progress_reports_each_stage_in_order() {
         .collect();
     assert_eq!(stages, ["domain", "mesh", "renumber", "done"]);
     drop(m);
+}
+
+#[wasm_bindgen_test]
+fn exports_in_the_browser() {
+    let m = mesh_ok(README_DOMAIN, README_OPTIONS);
+    let msh = m.to_msh(JsValue::UNDEFINED).unwrap_or_else(|_| panic!("toMsh"));
+    assert!(msh.starts_with("$MeshFormat\n4.1"));
+    let back = wasm::from_msh(&msh).unwrap_or_else(|_| panic!("fromMsh"));
+    assert_eq!(back.elements().to_vec(), m.elements().to_vec());
+    let json = m.to_json().unwrap_or_else(|_| panic!("toJSON"));
+    assert_eq!(get(&json, "order").as_f64(), Some(2.0));
 }

@@ -109,3 +109,43 @@ console.log(JSON.stringify({ createMesher: typeof w.createMesher, types: import.
   const pkg = JSON.parse(readFileSync(join(dir, "app/node_modules/p2mesh/package.json"), "utf8"));
   assert.equal(pkg.types, "./pkg/index.d.ts");
 });
+
+test("installed package: the README's TypeScript usage type-checks under --strict", () => {
+  const app = join(dir, "app");
+  writeFileSync(
+    join(app, "check.ts"),
+    `import init, { mesh, renumber, fromMsh, initSync, version, type Domain, type MeshOptions, type P2meshError } from "p2mesh";
+import { createMesher, type MeshResult } from "p2mesh/worker";
+await init();
+const domain: Domain = ${JSON.stringify(README_DOMAIN)};
+const options: MeshOptions = ${JSON.stringify(README_OPTIONS)};
+const m = mesh(domain, options);
+const xs: Float64Array = m.coords;
+const ids: Uint32Array = m.elements;
+const nb: Int32Array = m.neighbors;
+const q: Float64Array = m.quality;
+const r = renumber(m, "rcm");
+const back = fromMsh(r.toMsh("2.2"));
+const s: string = m.toVtu() + m.toSvg() + version();
+try { mesh("{}"); } catch (e) { const code: string = (e as P2meshError).code; void code; }
+const mesher = createMesher();
+const res: Promise<MeshResult> = mesher.mesh(domain, { order: 2 }, { onProgress: (p) => p.stage, formats: ["msh"] });
+void [xs, ids, nb, q, back, s, res, initSync];
+// @ts-expect-error a misspelt option key is a type error too
+mesh(domain, { minAngel: 20 });
+m.free();
+`,
+  );
+  const tsc = fileURLToPath(new URL("../../node_modules/typescript/bin/tsc", import.meta.url));
+  const run = () => execFileSync(
+    process.execPath,
+    [tsc, "--noEmit", "--strict", "--module", "nodenext", "--moduleResolution", "nodenext", "--target", "es2022",
+      "--lib", "es2022,dom,esnext.disposable", "check.ts"],
+    { cwd: app, encoding: "utf8", stdio: ["ignore", "pipe", "pipe"] },
+  );
+  try {
+    run();
+  } catch (e) {
+    assert.fail(`tsc found type errors:\n${e.stdout}${e.stderr}`);
+  }
+});

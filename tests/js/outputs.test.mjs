@@ -1,0 +1,177 @@
+// The outputs of a Mesh through the JS API: exports read back by meshio (an independent reader)
+// and by fromMsh, pixels drawn by tiny-skia at the right places, renumbering as a permutation,
+// stats consistent with the arrays, torsion of the unit disk against the exact J = π/2.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { execFileSync } from "node:child_process";
+import { mkdtempSync, rmSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { p2 } from "./load.mjs";
+import { README_DOMAIN, README_OPTIONS, area2, checkLayout } from "./fixtures.mjs";
+
+const m1 = p2.mesh(README_DOMAIN, { order: 1, renumber: "none" });
+const m2 = p2.mesh(README_DOMAIN, README_OPTIONS);
+
+function meshioAvailable() {
+  try {
+    execFileSync("python3", ["-c", "import meshio"], { stdio: "ignore" });
+    return true;
+  } catch {
+    return false;
+  }
+}
+// CI installs meshio (scripts/setup.sh); elsewhere its absence skips the check instead of failing.
+const MESHIO = meshioAvailable();
+const needsMeshio = MESHIO || process.env.CI ? {} : { skip: "python3 -m pip install meshio to run this" };
+
+test("MSH 4.1, MSH 2.2, VTK and VTU exports are read by meshio with the same counts", needsMeshio, () => {
+  const dir = mkdtempSync(join(tmpdir(), "p2mesh-io-"));
+  try {
+    for (const [m, cell] of [[m1, "triangle"], [m2, "triangle6"]]) {
+      const files = { "a.msh": m.toMsh(), "b.msh": m.toMsh("2.2"), "c.vtk": m.toVtk(), "d.vtu": m.toVtu() };
+      for (const [name, text] of Object.entries(files)) writeFileSync(join(dir, name), text);
+      const script = `
+import json, sys, meshio
+out = {}
+for name in sys.argv[1:]:
+    r = meshio.read(name)
+    out[name.rsplit("/", 1)[-1]] = {"points": len(r.points),
+        "cells": {c.type: len(c.data) for c in r.cells}}
+print(json.dumps(out))`;
+      const got = JSON.parse(
+        execFileSync("python3", ["-c", script, ...Object.keys(files).map((f) => join(dir, f))], { encoding: "utf8" }),
+      );
+      for (const name of Object.keys(files)) {
+        assert.equal(got[name].points, m.nodeCount, `${name} nodes`);
+        assert.equal(got[name].cells[cell], m.elementCount, `${name} ${cell} cells (${JSON.stringify(got[name].cells)})`);
+      }
+    }
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test("fromMsh reads back both MSH versions: same nodes, elements and markers", () => {
+  for (const m of [m1, m2]) {
+    for (const version of ["4.1", "2.2"]) {
+      const back = p2.fromMsh(m.toMsh(version));
+      assert.equal(back.order, m.order);
+      assert.deepEqual(back.elements, m.elements, `elements survive MSH ${version}`);
+      const a = m.coords, b = back.coords;
+      assert.equal(b.length, a.length);
+      for (let i = 0; i < a.length; i++) assert.ok(Math.abs(a[i] - b[i]) <= 1e-12 * (1 + Math.abs(a[i])));
+      checkLayout(assert, back);
+      back.free();
+    }
+  }
+});
+
+test("fromMsh rejects a broken file with INVALID_MESH and a line number", () => {
+  let err;
+  try {
+    p2.fromMsh("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 2 1 2\n");
+  } catch (e) {
+    err = e;
+  }
+  assert.ok(err instanceof Error);
+  assert.equal(err.code, "INVALID_MESH");
+  assert.equal(typeof err.line, "number");
+});
+
+test("toJSON() is the JSON export as an object, so JSON.stringify(mesh) writes it", () => {
+  const o = m2.toJSON();
+  assert.equal(o.order, 2);
+  assert.deepEqual(o.coords, Array.from(m2.coords));
+  assert.deepEqual(o.elements, Array.from(m2.elements));
+  assert.equal(JSON.stringify(m2), JSON.stringify(o));
+});
+
+test("toSvg() and toTriangle() give their texts", () => {
+  const svg = m2.toSvg();
+  assert.match(svg, /^<svg[\s>]/);
+  assert.match(svg.trim(), /<\/svg>$/);
+  const t = m1.toTriangle();
+  // Triangle's .node header: <#nodes> <dim = 2> …; .ele header: <#elements> <nodes per element> …
+  assert.deepEqual(t.node.trim().split(/\s+/).slice(0, 2).map(Number), [m1.nodeCount, 2]);
+  const ele = t.ele.split("\n").find((l) => l.trim() && !l.trim().startsWith("#"));
+  assert.deepEqual(ele.trim().split(/\s+/).slice(0, 2).map(Number), [m1.elementCount, 3]);
+  assert.match(t.poly, /\d/);
+});
+
+/** Element corner sets as sorted coordinate keys: invariant under any renumbering. */
+function elementKeys(m) {
+  const { coords, elements } = m;
+  const k = m.nodesPerElement;
+  const keys = [];
+  for (let e = 0; e < m.elementCount; e++) {
+    const pts = Array.from(elements.subarray(k * e, k * e + k), (v) => `${coords[2 * v]},${coords[2 * v + 1]}`);
+    keys.push(pts.sort().join(";"));
+  }
+  return keys.sort();
+}
+
+test("renumber() permutes nodes and elements, keeps the input, and 'best' has the smallest profile", () => {
+  const keys = elementKeys(m2);
+  const before = m2.coords;
+  const profiles = {};
+  for (const method of ["paper", "rcm", "sloan", "best", "none"]) {
+    const r = p2.renumber(m2, method);
+    checkLayout(assert, r);
+    r.validate();
+    assert.deepEqual(elementKeys(r), keys, `${method} keeps every element's nodes`);
+    const s = r.stats;
+    assert.ok(s.renumbering, `${method} reports what it measured`);
+    assert.equal(s.totalProfile, s.renumbering.after.totalProfile);
+    profiles[method] = s.renumbering.after.totalProfile;
+    r.free();
+  }
+  assert.deepEqual(m2.coords, before, "the input mesh is unchanged");
+  assert.equal(profiles.best, Math.min(profiles.paper, profiles.rcm, profiles.sloan));
+  assert.throws(() => p2.renumber(m2, "fastest"), (e) => e.code === "BAD_OPTION");
+});
+
+test("stats agree with the arrays: counts, Q range, smallest angle", () => {
+  for (const m of [m1, m2]) {
+    const s = m.stats;
+    const q = m.quality;
+    assert.equal(q.length, m.elementCount);
+    assert.equal(s.elements, m.elementCount);
+    assert.equal(s.nodes, m.nodeCount);
+    assert.equal(s.order, m.order);
+    assert.ok(Math.abs(s.qMin - Math.min(...q)) < 1e-12);
+    assert.ok(s.qMin <= s.qMean && s.qMean <= 1);
+    let minAngle = 180;
+    const { coords, elements } = m;
+    const k = m.nodesPerElement;
+    for (let e = 0; e < m.elementCount; e++) {
+      const v = [0, 1, 2].map((i) => elements[k * e + i]);
+      for (let i = 0; i < 3; i++) {
+        const [a, b, c] = [v[i], v[(i + 1) % 3], v[(i + 2) % 3]];
+        const ux = coords[2 * b] - coords[2 * a], uy = coords[2 * b + 1] - coords[2 * a + 1];
+        const wx = coords[2 * c] - coords[2 * a], wy = coords[2 * c + 1] - coords[2 * a + 1];
+        const angle = (Math.atan2(Math.abs(ux * wy - uy * wx), ux * wx + uy * wy) * 180) / Math.PI;
+        minAngle = Math.min(minAngle, angle);
+      }
+      assert.ok(area2(coords, v[0], v[1], v[2]) > 0);
+    }
+    assert.ok(Math.abs(s.minAngle - minAngle) < 1e-9, `stats.minAngle ${s.minAngle} = ${minAngle}`);
+    assert.ok(s.minAngle >= 20, `the 25° bound holds up to smoothing (${s.minAngle})`);
+    assert.equal(s.histogram.reduce((a, b) => a + b, 0), m.elementCount);
+  }
+});
+
+test("torsion of the unit disk: J = π/2, far more accurate with curved 6-node elements", () => {
+  const disk = { boundary: ["M1 0 A1 1 0 1 1 -1 0 A1 1 0 1 1 1 0 Z"], h: 0.1 };
+  const err = {};
+  for (const order of [1, 2]) {
+    const m = p2.mesh(disk, { order });
+    const t = m.torsion();
+    assert.ok(t.phi instanceof Float64Array);
+    assert.equal(t.phi.length, m.nodeCount);
+    err[order] = Math.abs(t.j - Math.PI / 2);
+    m.free();
+  }
+  assert.ok(err[2] < 2e-6, `P2 error ${err[2]} (the fem tests reach below 1e-6 at h = 0.1)`);
+  assert.ok(err[2] < err[1] / 1000, `P2 error ${err[2]} ≪ P1 error ${err[1]}`);
+});
