@@ -96,6 +96,13 @@ test("createMesher() meshes off the main thread, reports progress, cancels and r
       out.ticks = ticks;
       const again = await mesher.mesh(square);
       out.againElements = again.elementCount;
+      // An AbortSignal cancels its own job only: the job queued behind it still runs.
+      const ctl = new AbortController();
+      const first = mesher.mesh({ boundary: ["M0 0 H1 V1 H0 Z"], h: 0.002 }, { maxNodes: 5000000 }, { signal: ctl.signal });
+      const second = mesher.mesh(square);
+      setTimeout(() => ctl.abort(), 200);
+      out.aborted = await first.then(() => "finished", (e) => e.code);
+      out.second = (await second).elementCount;
       mesher.terminate();
       return out;
     },
@@ -106,7 +113,9 @@ test("createMesher() meshes off the main thread, reports progress, cancels and r
   assert.equal(r.order, 2);
   assert.deepEqual(r.types, ["Float64Array", "Uint32Array", "Int32Array"]);
   assert.deepEqual(r.lens, [2 * r.n, 6 * r.ne, 3 * r.ne]);
-  assert.ok(r.big === "CANCELLED" || r.big === "finished", r.big);
+  assert.equal(r.big, "CANCELLED", "a 350 000-node job takes seconds; cancel() after 300 ms stops it");
+  assert.equal(r.aborted, "CANCELLED");
+  assert.equal(r.second, r.againElements, "the job queued behind the aborted one still runs");
   assert.ok(r.ticks >= 10, `main thread ticked ${r.ticks} times in 300 ms`);
   assert.ok(r.againElements > 0);
 });
