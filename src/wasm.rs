@@ -23,12 +23,14 @@ use std::cell::OnceCell;
 use crate::{Domain, Error, Format, Mesh, Method, Options, Renumbering};
 
 /// Routes a Rust panic (always a bug: the core never panics on input) to `console.error`
-/// before the instance traps, so that it can be reported.
-#[wasm_bindgen(start)]
-fn start() {
-    std::panic::set_hook(Box::new(|info| {
-        web_sys::console::error_1(&format!("p2mesh panicked (please report): {info}").into());
-    }));
+/// before the instance traps, so that it can be reported. Installed by the first call in.
+fn panic_hook() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        std::panic::set_hook(Box::new(|info| {
+            web_sys::console::error_1(&format!("p2mesh panicked (please report): {info}").into());
+        }));
+    });
 }
 
 /// The crate version, e.g. `"0.1.0"`.
@@ -530,6 +532,7 @@ pub fn mesh(
         Function,
     >,
 ) -> Result<JsMesh, JsValue> {
+    panic_hook();
     mesh_impl(&domain, &options, &progress).map_err(|e| js_error(&e))
 }
 
@@ -569,6 +572,7 @@ pub fn renumber_mesh(
 /// Reads a Gmsh MSH 2.2 or 4.1 ASCII file (3-node or 6-node triangles) into a `Mesh`.
 #[wasm_bindgen(js_name = fromMsh)]
 pub fn from_msh(text: &str) -> Result<JsMesh, JsValue> {
+    panic_hook();
     crate::read_msh(text).map(JsMesh::from).map_err(|e| js_error(&e))
 }
 
