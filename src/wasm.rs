@@ -13,14 +13,14 @@
 //! - option objects are checked key by key: a misspelt key is an `UNKNOWN_OPTION` error, never
 //!   silently ignored.
 
-use js_sys::{Array, Float64Array, Function, Int32Array, Object, Reflect, Uint32Array};
+use js_sys::{Array, Float64Array, Function, Int32Array, Object, Reflect, Uint32Array, Uint8ClampedArray};
 use serde_json::{Map, Value};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
 use std::cell::OnceCell;
 
-use crate::{Domain, Error, Format, Mesh, Method, Options, Renumbering};
+use crate::{Domain, Error, Format, Mesh, Method, Options, RenderStyle, Renumbering};
 
 /// Routes a Rust panic (always a bug: the core never panics on input) to `console.error`
 /// before the instance traps, so that it can be reported. Installed by the first call in.
@@ -459,6 +459,37 @@ impl JsMesh {
         Ok(to_js(&serde_json::json!({ "node": node, "ele": ele, "poly": poly })))
     }
 
+    /// RGBA pixels (`width × height × 4`, rows from the top, unpremultiplied) of the mesh drawn
+    /// by tiny-skia, a JS-owned copy ready for `new ImageData(pixels, width)`.
+    /// `style` keys (all optional): `background`, `edgeColor`, `edgeWidth`, `fill` (`"none"`,
+    /// `"solid"`, `"quality"`, `"marker"`), `fillColor`, `boundary`, `boundaryWidth`,
+    /// `markerColors`, `nodes`, `nodeRadius`, `nodeColor`, `curved`, `center`, `zoom`,
+    /// `padding`, `pixelRatio`; colours as `"#rrggbb"` strings.
+    pub fn render(
+        &self,
+        width: f64,
+        height: f64,
+        #[wasm_bindgen(unchecked_optional_param_type = "RenderStyle")] style: JsValue,
+    ) -> Result<Uint8ClampedArray, JsValue> {
+        (|| {
+            let w = pixels("width", width)?;
+            let h = pixels("height", height)?;
+            let style = read_style(&style)?;
+            crate::render_rgba(&self.mesh, w, h, &style)
+        })()
+        .map(|rgba| Uint8ClampedArray::from(&rgba[..]))
+        .map_err(|e| js_error(&e))
+    }
+
+    /// The non-zero pattern of the stiffness matrix as a `size × size` RGBA image (row 0 at the
+    /// top): compare it before and after `renumber()`.
+    pub fn sparsity(&self, size: f64) -> Result<Uint8ClampedArray, JsValue> {
+        pixels("size", size)
+            .and_then(|n| crate::render_sparsity(&self.mesh, n))
+            .map(|rgba| Uint8ClampedArray::from(&rgba[..]))
+            .map_err(|e| js_error(&e))
+    }
+
     /// Saint-Venant torsion on this mesh (−Δφ = 2, φ = 0 on the boundary):
     /// `{ j, phi, maxStress, profileStorage }` with `J = 2∫φ` and `phi` per node.
     #[wasm_bindgen(
@@ -482,6 +513,41 @@ impl JsMesh {
     pub fn validate(&self) -> Result<(), JsValue> {
         self.mesh.validate().map_err(|e| js_error(&e))
     }
+}
+
+/// Largest image side accepted by `render` and `sparsity`.
+const MAX_PIXELS: u32 = 16_384;
+
+fn pixels(name: &str, v: f64) -> Result<u32, Error> {
+    if v.fract() != 0.0 || !(1.0..=MAX_PIXELS as f64).contains(&v) {
+        return Err(bad_option(name, &format!("must be a whole number of pixels from 1 to {MAX_PIXELS}")));
+    }
+    Ok(v as u32)
+}
+
+/// A render style from JS: every key optional; unknown keys are `UNKNOWN_OPTION`.
+fn read_style(v: &JsValue) -> Result<RenderStyle, Error> {
+    if v.is_undefined() || v.is_null() {
+        return Ok(RenderStyle::default());
+    }
+    if !v.is_object() || Array::is_array(v) || v.is_function() {
+        return Err(bad_option("style", "must be an object"));
+    }
+    let value = js_to_json(v, &mut vec!["style".to_string()]).map_err(|e| match e {
+        Error::InvalidDomain { message } | Error::BadSpacing { message } => bad_option("style", &message),
+        other => other,
+    })?;
+    serde_json::from_value::<RenderStyle>(value).map_err(|e| serde_error("style", &e.to_string()))
+}
+
+/// Maps a serde message to `UNKNOWN_OPTION` (for "unknown field `k`") or `BAD_OPTION`.
+fn serde_error(name: &str, message: &str) -> Error {
+    if let Some(rest) = message.strip_prefix("unknown field `") {
+        if let Some(end) = rest.find('`') {
+            return Error::UnknownOption { key: rest[..end].to_string() };
+        }
+    }
+    bad_option(name, message)
 }
 
 fn report_json(m: &Mesh) -> Value {

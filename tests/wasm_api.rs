@@ -135,12 +135,16 @@ fn progress_reports_each_stage_in_order() {
 }
 
 #[wasm_bindgen_test]
-fn exports_in_the_browser() {
+fn exports_and_pixels_in_the_browser() {
     let m = mesh_ok(README_DOMAIN, README_OPTIONS);
     let msh = m.to_msh(JsValue::UNDEFINED).unwrap_or_else(|_| panic!("toMsh"));
     assert!(msh.starts_with("$MeshFormat\n4.1"));
     let back = wasm::from_msh(&msh).unwrap_or_else(|_| panic!("fromMsh"));
     assert_eq!(back.elements().to_vec(), m.elements().to_vec());
+    let px = m.render(40.0, 30.0, JsValue::UNDEFINED).unwrap_or_else(|_| panic!("render"));
+    assert_eq!(px.length(), 40 * 30 * 4);
+    let bad = m.render(40.0, 30.0, js(r#"{ "zoom": 2, "edgeColour": "red" }"#)).err().expect("a bad key");
+    assert_eq!(code_of(bad), "UNKNOWN_OPTION");
     let json = m.to_json().unwrap_or_else(|_| panic!("toJSON"));
     assert_eq!(get(&json, "order").as_f64(), Some(2.0));
 }

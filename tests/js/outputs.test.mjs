@@ -99,6 +99,46 @@ test("toSvg() and toTriangle() give their texts", () => {
   assert.match(t.poly, /\d/);
 });
 
+test("render() draws with y up, fitted to the image: material filled, the hole left as background", () => {
+  const W = 100, H = 100;
+  const style = { background: "#102030", fill: "solid", fillColor: "#ff0000", edgeWidth: 0, boundary: false, padding: 8 };
+  for (const m of [m1, m2]) {
+    const px = m.render(W, H, style);
+    assert.ok(px instanceof Uint8ClampedArray);
+    assert.equal(px.length, W * H * 4);
+    const at = (x, y) => Array.from(px.subarray(4 * (y * W + x), 4 * (y * W + x) + 4));
+    for (let i = 3; i < px.length; i += 4) assert.equal(px[i], 255, "opaque");
+    // The 4×4 square fills [8, 92]²: world (0.5, 0.5) is pixel (18, 81) (y up), inside the
+    // material; world (2, 2) is the disk's centre, a hole; the image corner is outside.
+    assert.deepEqual(at(18, 81), [255, 0, 0, 255], "material");
+    assert.deepEqual(at(50, 50), [16, 32, 48, 255], "hole");
+    assert.deepEqual(at(1, 1), [16, 32, 48, 255], "outside");
+  }
+});
+
+test("render() rejects misspelt style keys and bad sizes, then keeps working", () => {
+  for (const [w, h, style, code] of [
+    [10, 10, { edgeColour: "#000000" }, "UNKNOWN_OPTION"],
+    [0, 10, {}, "BAD_OPTION"],
+    [10.5, 10, {}, "BAD_OPTION"],
+    [10, 1e9, {}, "BAD_OPTION"],
+    [10, 10, { fill: "plaid" }, "BAD_OPTION"],
+  ]) {
+    assert.throws(() => m1.render(w, h, style), (e) => e instanceof Error && e.code === code, JSON.stringify([w, h, style]));
+  }
+  assert.equal(m1.render(8, 8).length, 256);
+});
+
+test("sparsity() marks the diagonal of the stiffness pattern", () => {
+  const n = 64;
+  const px = m1.sparsity(n);
+  assert.equal(px.length, n * n * 4);
+  for (let i = 0; i < n; i++) {
+    const o = 4 * (i * n + i);
+    assert.notDeepEqual(Array.from(px.subarray(o, o + 3)), [255, 255, 255], `diagonal pixel ${i} is set`);
+  }
+});
+
 /** Element corner sets as sorted coordinate keys: invariant under any renumbering. */
 function elementKeys(m) {
   const { coords, elements } = m;

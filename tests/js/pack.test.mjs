@@ -124,13 +124,14 @@ const xs: Float64Array = m.coords;
 const ids: Uint32Array = m.elements;
 const nb: Int32Array = m.neighbors;
 const q: Float64Array = m.quality;
+const px: Uint8ClampedArray = m.render(64, 64, { fill: "quality" });
 const r = renumber(m, "rcm");
 const back = fromMsh(r.toMsh("2.2"));
 const s: string = m.toVtu() + m.toSvg() + version();
 try { mesh("{}"); } catch (e) { const code: string = (e as P2meshError).code; void code; }
 const mesher = createMesher();
 const res: Promise<MeshResult> = mesher.mesh(domain, { order: 2 }, { onProgress: (p) => p.stage, formats: ["msh"] });
-void [xs, ids, nb, q, back, s, res, initSync];
+void [xs, ids, nb, q, px, back, s, res, initSync];
 // @ts-expect-error a misspelt option key is a type error too
 mesh(domain, { minAngel: 20 });
 m.free();
