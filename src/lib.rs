@@ -74,3 +74,7 @@ pub use quality::{
 };
 pub use render::{render_rgba, render_sparsity, RenderStyle};
 pub use renumber::{renumber, Method, Metrics, Renumbering};
+
+/// The JavaScript binding (wasm-bindgen); public so that browser tests can call it from Rust.
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
