@@ -6,7 +6,7 @@
 
 mod predicates;
 
-pub use predicates::{in_circle, orient, orient_value, Orientation};
+pub use predicates::{in_circle, orient, Orientation};
 
 /// A point or vector in the plane, `[x, y]`.
 pub type Point = [f64; 2];

@@ -22,7 +22,7 @@ fn c(p: Point) -> Coord<f64> {
 
 /// The exact sign of twice the area of abc, as a float whose sign is right (magnitude approximate).
 #[inline]
-pub fn orient_value(a: Point, b: Point, p: Point) -> f64 {
+pub(crate) fn orient_value(a: Point, b: Point, p: Point) -> f64 {
     robust::orient2d(c(a), c(b), c(p))
 }
 

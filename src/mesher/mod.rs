@@ -175,7 +175,7 @@ impl Generator<'_> {
 
     /// Refuses requests whose estimated node count exceeds the cap, before doing the work:
     /// about area / (0.433 h²) nodes per triangle of the boundary triangulation.
-    fn check_budget_estimate(&self) -> Result<()> {
+    fn check_budget_estimate(&mut self) -> Result<()> {
         let mut estimate = self.node_count() as f64;
         for t in 0..self.tri.slots() as u32 {
             if !self.tri.alive(t) || !self.tri.inside[t as usize] {
@@ -200,6 +200,13 @@ impl Generator<'_> {
                 what: "nodes (estimated from the spacing)",
             });
         }
+        // Reserve the arrays up front: running out of memory is an error, not a trap.
+        let extra = (1.2 * estimate) as usize + 64;
+        self.tri.try_reserve(extra).map_err(|_| Error::TooLarge {
+            requested: extra as u64,
+            limit: self.node_count() as u64,
+            what: "memory for the triangulation (nodes)",
+        })?;
         Ok(())
     }
 

@@ -338,10 +338,5 @@ impl Generator<'_> {
 
 /// The angle x–c–y at `c`, in degrees.
 pub(super) fn angle_at(c: Point, x: Point, y: Point) -> f64 {
-    let (u, w) = ([x[0] - c[0], x[1] - c[1]], [y[0] - c[0], y[1] - c[1]]);
-    let d = (u[0] * u[0] + u[1] * u[1]).sqrt() * (w[0] * w[0] + w[1] * w[1]).sqrt();
-    if !(d > 0.0) {
-        return 180.0;
-    }
-    ((u[0] * w[0] + u[1] * w[1]) / d).clamp(-1.0, 1.0).acos().to_degrees()
+    crate::quality::triangle_angles(c, x, y)[0]
 }

@@ -183,16 +183,8 @@ impl Generator<'_> {
     }
 }
 
-/// Smallest angle of triangle abc in degrees (opposite its shortest side).
+/// Smallest angle of triangle abc in degrees.
 fn min_angle(a: Point, b: Point, c: Point) -> f64 {
-    let (la, lb, lc) = (dist2(b, c), dist2(c, a), dist2(a, b));
-    let (s, o1, o2) = if la <= lb && la <= lc {
-        (la, lb, lc)
-    } else if lb <= lc {
-        (lb, lc, la)
-    } else {
-        (lc, la, lb)
-    };
-    let cos = (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt());
-    cos.clamp(-1.0, 1.0).acos().to_degrees()
+    let [x, y, z] = crate::quality::triangle_angles(a, b, c);
+    x.min(y).min(z)
 }
