@@ -26,6 +26,7 @@
 
 #![forbid(unsafe_code)]
 
+mod delaunay;
 mod domain;
 mod error;
 mod geometry;
@@ -35,6 +36,7 @@ mod quadratic;
 pub mod solver;
 mod triangulation;
 
+pub use delaunay::{delaunay, Delaunay};
 pub use domain::{Curve, Domain, Loop, Segment, SizePoint};
 pub use error::{Error, Result};
 pub use geometry::Point;

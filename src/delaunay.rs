@@ -1,0 +1,458 @@
+//! Points-only Delaunay triangulation with delaunator's data layout.
+//!
+//! Output: `triangles` holds three point ids per triangle, counter-clockwise; halfedge `e` runs from
+//! `triangles[e]` to `triangles[next(e)]` in triangle `e / 3`, and `halfedges[e]` is its twin in the
+//! neighbouring triangle, or [`NONE`] on the convex hull; `hull` lists the hull's point ids
+//! counter-clockwise. Exact duplicates are skipped (only their first occurrence appears); input
+//! that is all on one line gives no triangles and a hull of its distinct points in line order.
+//!
+//! Method: points are sorted along a Hilbert curve, then inserted one by one. Each is located by a
+//! visibility walk from the triangle of the previous point (short, thanks to the sort), the
+//! containing triangle is split in three and Lawson flips restore the Delaunay property. The hull is
+//! closed by *ghost* triangles that share one extra vertex, so a point outside the hull is inserted
+//! exactly like one inside (a ghost "contains" the points strictly beyond its hull edge, and its
+//! "circumcircle" is the open half-plane beyond that edge plus the open edge itself). All decisions
+//! use the exact predicates of [`crate::geometry`]; the arrays are flat `u32` with no allocation per
+//! point.
+
+use crate::error::{Error, Result};
+use crate::geometry::{in_circle, orient_value, Point};
+use crate::mesh::NONE;
+
+/// A Delaunay triangulation of a point set; see the module doc for the conventions.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Delaunay {
+    /// Three point ids per triangle, counter-clockwise.
+    pub triangles: Vec<u32>,
+    /// Twin of each halfedge, [`NONE`] on the hull.
+    pub halfedges: Vec<u32>,
+    /// Hull point ids, counter-clockwise.
+    pub hull: Vec<u32>,
+}
+
+/// Largest accepted point count: keeps every halfedge id below [`NONE`].
+const MAX_POINTS: usize = 700_000_000;
+/// Largest accepted coordinate magnitude (squares of differences must stay finite in the
+/// in-circle test).
+const MAX_COORD: f64 = 1e60;
+
+/// Delaunay triangulation of the points `coords = [x0, y0, x1, y1, …]`.
+///
+/// Errors: odd length ([`Error::InvalidDomain`]), a NaN or infinite coordinate
+/// ([`Error::NonFinite`], `segment` = the point's index), a magnitude above 1e60
+/// ([`Error::OutOfRange`]), more than 700 million points or memory refused ([`Error::TooLarge`]).
+pub fn delaunay(coords: &[f64]) -> Result<Delaunay> {
+    if coords.len() % 2 != 0 {
+        return Err(Error::InvalidDomain {
+            message: format!("coords must hold x, y pairs; its length {} is odd", coords.len()),
+        });
+    }
+    let n = coords.len() / 2;
+    if n > MAX_POINTS {
+        return Err(Error::TooLarge { requested: n as u64, limit: MAX_POINTS as u64, what: "points" });
+    }
+    for (i, &v) in coords.iter().enumerate() {
+        if !v.is_finite() {
+            return Err(Error::NonFinite { loop_index: 0, segment: i / 2 });
+        }
+        if v.abs() > MAX_COORD {
+            return Err(Error::OutOfRange { value: v });
+        }
+    }
+    let order = hilbert_order(coords)?;
+    let mut pts: Vec<Point> = Vec::new();
+    reserve(&mut pts, n)?;
+    pts.extend(order.iter().map(|&i| [coords[2 * i as usize], coords[2 * i as usize + 1]]));
+
+    let Some((i0, i1, i2)) = seed(&pts) else {
+        return Ok(Delaunay { hull: collinear_hull(&pts, &order), ..Default::default() });
+    };
+    let mut b = Builder::new(pts, i0, i1, i2)?;
+    let mut last = 0u32;
+    for i in 0..n as u32 {
+        if i != i0 && i != i1 && i != i2 {
+            last = b.insert(i, last);
+        }
+    }
+    Ok(b.finish(&order))
+}
+
+fn reserve<T>(v: &mut Vec<T>, n: usize) -> Result<()> {
+    v.try_reserve_exact(n).map_err(|_| Error::TooLarge {
+        requested: (n as u64).saturating_mul(std::mem::size_of::<T>() as u64),
+        limit: isize::MAX as u64,
+        what: "bytes of memory for the Delaunay triangulation",
+    })
+}
+
+/// Point ids sorted along a Hilbert curve over the bounding box (16 bits per axis; ties by id).
+fn hilbert_order(coords: &[f64]) -> Result<Vec<u32>> {
+    let n = coords.len() / 2;
+    let (mut x0, mut y0, mut x1, mut y1) =
+        (f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
+    for p in coords.chunks_exact(2) {
+        x0 = x0.min(p[0]);
+        x1 = x1.max(p[0]);
+        y0 = y0.min(p[1]);
+        y1 = y1.max(p[1]);
+    }
+    let side = (x1 - x0).max(y1 - y0);
+    let scale = if side > 0.0 { 65535.0 / side } else { 0.0 };
+    let mut keys: Vec<u64> = Vec::new();
+    reserve(&mut keys, n)?;
+    keys.extend(coords.chunks_exact(2).enumerate().map(|(i, p)| {
+        let qx = ((p[0] - x0) * scale) as u32;
+        let qy = ((p[1] - y0) * scale) as u32;
+        (u64::from(hilbert_index(qx.min(65535), qy.min(65535))) << 32) | i as u64
+    }));
+    radix_sort_high32(&mut keys)?;
+    Ok(keys.into_iter().map(|k| k as u32).collect())
+}
+
+/// Position of cell (x, y) of a 2^16 × 2^16 grid along the Hilbert curve.
+#[inline]
+fn hilbert_index(mut x: u32, mut y: u32) -> u32 {
+    let mut d = 0u32;
+    let mut s = 1u32 << 15;
+    while s > 0 {
+        let rx = u32::from(x & s != 0);
+        let ry = u32::from(y & s != 0);
+        d += s * s * ((3 * rx) ^ ry);
+        // Rotate the quadrant so the sub-curve has the standard orientation.
+        if ry == 0 {
+            if rx == 1 {
+                x = s.wrapping_mul(2).wrapping_sub(1) - x;
+                y = s.wrapping_mul(2).wrapping_sub(1) - y;
+            }
+            std::mem::swap(&mut x, &mut y);
+        }
+        x &= s.wrapping_sub(1);
+        y &= s.wrapping_sub(1);
+        s >>= 1;
+    }
+    d
+}
+
+/// Stable LSD radix sort of the keys by their high 32 bits (two 16-bit passes); the low 32 bits
+/// (point ids, already increasing) break ties.
+fn radix_sort_high32(keys: &mut Vec<u64>) -> Result<()> {
+    let mut tmp: Vec<u64> = Vec::new();
+    reserve(&mut tmp, keys.len())?;
+    tmp.resize(keys.len(), 0);
+    let mut count = vec![0usize; 1 << 16];
+    for shift in [32u32, 48] {
+        count.iter_mut().for_each(|c| *c = 0);
+        for &k in keys.iter() {
+            count[((k >> shift) & 0xffff) as usize] += 1;
+        }
+        let mut sum = 0;
+        for c in count.iter_mut() {
+            let here = *c;
+            *c = sum;
+            sum += here;
+        }
+        for &k in keys.iter() {
+            let slot = &mut count[((k >> shift) & 0xffff) as usize];
+            tmp[*slot] = k;
+            *slot += 1;
+        }
+        std::mem::swap(keys, &mut tmp);
+    }
+    Ok(())
+}
+
+/// The first point, the first point different from it and the first point off their line.
+fn seed(pts: &[Point]) -> Option<(u32, u32, u32)> {
+    let p0 = *pts.first()?;
+    let i1 = pts.iter().position(|&p| p != p0)?;
+    let p1 = pts[i1];
+    let i2 = (i1 + 1..pts.len()).find(|&i| orient_value(p0, p1, pts[i]) != 0.0)?;
+    Some((0, i1 as u32, i2 as u32))
+}
+
+/// Hull of collinear points: the distinct points in order along their line.
+fn collinear_hull(pts: &[Point], order: &[u32]) -> Vec<u32> {
+    let Some(&p0) = pts.first() else { return Vec::new() };
+    let far = pts.iter().copied().find(|&p| p != p0).unwrap_or(p0);
+    let d = [far[0] - p0[0], far[1] - p0[1]];
+    let mut ids: Vec<u32> = (0..pts.len() as u32).collect();
+    // Points on a line compare exactly by (x, y) in the line's direction.
+    let key = |i: u32| {
+        let p = pts[i as usize];
+        let sx = if d[0] < 0.0 { -p[0] } else { p[0] };
+        let sy = if d[1] < 0.0 { -p[1] } else { p[1] };
+        (sx, sy, order[i as usize])
+    };
+    ids.sort_unstable_by(|&a, &b| key(a).partial_cmp(&key(b)).unwrap_or(std::cmp::Ordering::Equal));
+    ids.dedup_by(|a, b| pts[*a as usize] == pts[*b as usize]);
+    ids.into_iter().map(|i| order[i as usize]).collect()
+}
+
+#[inline]
+fn next(e: u32) -> u32 {
+    if e % 3 == 2 {
+        e - 2
+    } else {
+        e + 1
+    }
+}
+
+#[inline]
+fn prev(e: u32) -> u32 {
+    if e % 3 == 0 {
+        e + 2
+    } else {
+        e - 1
+    }
+}
+
+/// The triangulation under construction, in Hilbert-sorted point ids, closed by ghost triangles
+/// on the extra vertex `ghost = pts.len()`.
+struct Builder {
+    pts: Vec<Point>,
+    tri: Vec<u32>,
+    half: Vec<u32>,
+    ghost: u32,
+    stack: Vec<u32>,
+}
+
+impl Builder {
+    /// One real triangle on the seed points and the three ghosts around it.
+    fn new(pts: Vec<Point>, i0: u32, i1: u32, i2: u32) -> Result<Builder> {
+        let n = pts.len();
+        let ghost = n as u32;
+        let (a, mut b, mut c) = (i0, i1, i2);
+        if orient_value(pts[a as usize], pts[b as usize], pts[c as usize]) < 0.0 {
+            std::mem::swap(&mut b, &mut c);
+        }
+        // A closed triangulation of n + 1 vertices has 2n - 2 triangles.
+        let cap = 3 * (2 * n).max(4);
+        let mut tri = Vec::new();
+        let mut half = Vec::new();
+        reserve(&mut tri, cap)?;
+        reserve(&mut half, cap)?;
+        // Real (a, b, c); the ghost of hull edge u → v is (v, u, ghost).
+        tri.extend_from_slice(&[a, b, c, b, a, ghost, c, b, ghost, a, c, ghost]);
+        half.extend_from_slice(&[3, 6, 9, 0, 11, 7, 1, 5, 10, 2, 8, 4]);
+        Ok(Builder { pts, tri, half, ghost, stack: Vec::with_capacity(64) })
+    }
+
+    #[inline]
+    fn pt(&self, v: u32) -> Point {
+        self.pts[v as usize]
+    }
+
+    /// Inserts sorted point `p` (skipped when it duplicates a vertex) and returns a triangle
+    /// incident to it, the next walk's start.
+    fn insert(&mut self, p: u32, start: u32) -> u32 {
+        let pp = self.pt(p);
+        let t = self.locate(pp, start);
+        let e = 3 * t as usize;
+        let g = self.ghost;
+        for &v in &self.tri[e..e + 3] {
+            if v != g && self.pts[v as usize] == pp {
+                return t;
+            }
+        }
+        self.split(t, p);
+        self.legalize(p);
+        t
+    }
+
+    /// A triangle whose closure holds `p` (real), or a ghost whose hull edge `p` is strictly
+    /// beyond. Visibility walk from `start`; it terminates on Delaunay triangulations, and a full
+    /// scan backs it up should it ever exceed the number of triangles.
+    fn locate(&self, p: Point, start: u32) -> u32 {
+        let g = self.ghost;
+        let mut t = start;
+        let mut entry = NONE; // the halfedge we came in through: p is strictly inside it
+        let limit = self.tri.len() / 3 + 8;
+        for _ in 0..limit {
+            let e = 3 * t;
+            let v = [self.tri[e as usize], self.tri[e as usize + 1], self.tri[e as usize + 2]];
+            if let Some(k) = v.iter().position(|&x| x == g) {
+                // Ghost (v, u, ghost) of hull edge u → v, G at position k.
+                let a = v[(k + 1) % 3];
+                let b = v[(k + 2) % 3];
+                if orient_value(self.pt(a), self.pt(b), p) > 0.0 {
+                    return t;
+                }
+                let across = self.half[(e + (k as u32 + 1) % 3) as usize];
+                entry = across;
+                t = across / 3;
+                continue;
+            }
+            let mut moved = false;
+            let first = if entry == NONE { e } else { next(entry) };
+            let mut f = first;
+            for _ in 0..3 {
+                if f != entry {
+                    let a = self.tri[f as usize];
+                    let b = self.tri[next(f) as usize];
+                    if orient_value(self.pt(a), self.pt(b), p) < 0.0 {
+                        entry = self.half[f as usize];
+                        t = entry / 3;
+                        moved = true;
+                        break;
+                    }
+                }
+                f = next(f);
+            }
+            if !moved {
+                return t;
+            }
+        }
+        self.locate_by_scan(p)
+    }
+
+    fn locate_by_scan(&self, p: Point) -> u32 {
+        let g = self.ghost;
+        let nt = (self.tri.len() / 3) as u32;
+        let mut outside = None;
+        for t in 0..nt {
+            let e = 3 * t as usize;
+            let v = [self.tri[e], self.tri[e + 1], self.tri[e + 2]];
+            if let Some(k) = v.iter().position(|&x| x == g) {
+                let (a, b) = (v[(k + 1) % 3], v[(k + 2) % 3]);
+                if outside.is_none() && orient_value(self.pt(a), self.pt(b), p) > 0.0 {
+                    outside = Some(t);
+                }
+            } else if (0..3).all(|i| orient_value(self.pt(v[i]), self.pt(v[(i + 1) % 3]), p) >= 0.0) {
+                return t;
+            }
+        }
+        outside.unwrap_or(0)
+    }
+
+    /// Splits triangle `t` = (a, b, c) into (a, b, p), (b, c, p), (c, a, p) in place and stacks
+    /// the three outer edges.
+    fn split(&mut self, t: u32, p: u32) {
+        let e0 = 3 * t;
+        let t1 = (self.tri.len() / 3) as u32;
+        let (f1, f2) = (3 * t1, 3 * t1 + 3);
+        let (a, b, c) = (self.tri[e0 as usize], self.tri[e0 as usize + 1], self.tri[e0 as usize + 2]);
+        let (h1, h2) = (self.half[e0 as usize + 1], self.half[e0 as usize + 2]);
+        self.tri[e0 as usize + 2] = p;
+        self.tri.extend_from_slice(&[b, c, p, c, a, p]);
+        self.half[e0 as usize + 1] = f1 + 2;
+        self.half[e0 as usize + 2] = f2 + 1;
+        self.half.extend_from_slice(&[h1, f2 + 2, e0 + 1, h2, e0 + 2, f1 + 1]);
+        self.half[h1 as usize] = f1;
+        self.half[h2 as usize] = f2;
+        self.stack.extend_from_slice(&[e0, f1, f2]);
+    }
+
+    /// Lawson flips: every stacked halfedge lies opposite `p` in a triangle (x, y, p) with `p` at
+    /// `prev(e)`; it flips while `p` is inside the circle of the triangle across.
+    fn legalize(&mut self, p: u32) {
+        let g = self.ghost;
+        let pp = self.pt(p);
+        while let Some(a) = self.stack.pop() {
+            let b = self.half[a as usize];
+            let x = self.tri[a as usize];
+            let y = self.tri[next(a) as usize];
+            let b2 = prev(b);
+            let q = self.tri[b2 as usize];
+            // Triangle across is (y, x, q).
+            let inside = if x == g || y == g || q == g {
+                let (u, v) = if q == g {
+                    (y, x)
+                } else if x == g {
+                    (q, y)
+                } else {
+                    (x, q)
+                };
+                self.in_ghost(u, v, pp)
+            } else {
+                in_circle(self.pt(y), self.pt(x), self.pt(q), pp)
+            };
+            if !inside {
+                continue;
+            }
+            // (x, y, p) + (y, x, q) → (x, q, p) + (y, p, q), reusing both slots.
+            let a1 = next(a);
+            let b1 = next(b);
+            let ha1 = self.half[a1 as usize];
+            let hb1 = self.half[b1 as usize];
+            self.tri[a1 as usize] = q;
+            self.tri[b1 as usize] = p;
+            self.half[a as usize] = hb1;
+            self.half[hb1 as usize] = a;
+            self.half[b as usize] = ha1;
+            self.half[ha1 as usize] = b;
+            self.half[a1 as usize] = b1;
+            self.half[b1 as usize] = a1;
+            self.stack.push(a);
+            self.stack.push(b2);
+        }
+    }
+
+    /// Whether `p` is in the "circle" of ghost (u, v, ghost): strictly left of u → v, or on the
+    /// open segment uv.
+    #[inline]
+    fn in_ghost(&self, u: u32, v: u32, p: Point) -> bool {
+        let (pu, pv) = (self.pt(u), self.pt(v));
+        let o = orient_value(pu, pv, p);
+        if o != 0.0 {
+            return o > 0.0;
+        }
+        let between = |a: f64, b: f64, c: f64| (a < c && c < b) || (b < c && c < a);
+        if pu[0] != pv[0] {
+            between(pu[0], pv[0], p[0])
+        } else {
+            between(pu[1], pv[1], p[1])
+        }
+    }
+
+    /// Drops the ghosts (compacting in place), walks the hull and maps ids back to the input's.
+    fn finish(mut self, order: &[u32]) -> Delaunay {
+        let g = self.ghost;
+        let nt = self.tri.len() / 3;
+        let mut map: Vec<u32> = vec![NONE; nt];
+        let mut k = 0u32;
+        let mut a_ghost = None;
+        for (t, slot) in map.iter_mut().enumerate() {
+            let e = 3 * t;
+            if self.tri[e] != g && self.tri[e + 1] != g && self.tri[e + 2] != g {
+                *slot = k;
+                k += 1;
+            } else if a_ghost.is_none() {
+                a_ghost = Some(t as u32);
+            }
+        }
+        // The hull, from the ghosts: ghost (v, u, G) of edge u → v; its edge G → v twins the
+        // next ghost's v → G.
+        let mut hull = Vec::new();
+        if let Some(g0) = a_ghost {
+            let mut t = g0;
+            loop {
+                let e = 3 * t as usize;
+                let k = (0..3).find(|&i| self.tri[e + i] == g).unwrap_or(0);
+                hull.push(order[self.tri[e + (k + 2) % 3] as usize]);
+                t = self.half[e + k] / 3;
+                if t == g0 || hull.len() > nt {
+                    break;
+                }
+            }
+        }
+        let mut w = 0usize;
+        for t in 0..nt {
+            if map[t] == NONE {
+                continue;
+            }
+            for i in 0..3 {
+                let h = self.half[3 * t + i];
+                let mt = map[(h / 3) as usize];
+                self.tri[w] = order[self.tri[3 * t + i] as usize];
+                self.half[w] = if mt == NONE { NONE } else { 3 * mt + h % 3 };
+                w += 1;
+            }
+        }
+        self.tri.truncate(w);
+        self.half.truncate(w);
+        Delaunay { triangles: self.tri, halfedges: self.half, hull }
+    }
+}
+
+#[cfg(test)]
+mod tests;
