@@ -4,7 +4,8 @@
 //! `triangles[e]` to `triangles[next(e)]` in triangle `e / 3`, and `halfedges[e]` is its twin in the
 //! neighbouring triangle, or [`NONE`] on the convex hull; `hull` lists the hull's point ids
 //! counter-clockwise. Exact duplicates are skipped (only their first occurrence appears); input
-//! that is all on one line gives no triangles and a hull of its distinct points in line order.
+//! that is all on one line gives no triangles and a hull of its distinct points in increasing
+//! (x, y) order.
 //!
 //! Method: points are sorted along a Hilbert curve, then inserted one by one. Each is located by a
 //! visibility walk from the triangle of the previous point (short, thanks to the sort), the
@@ -85,7 +86,8 @@ fn reserve<T>(v: &mut Vec<T>, n: usize) -> Result<()> {
     })
 }
 
-/// Point ids sorted along a Hilbert curve over the bounding box (16 bits per axis; ties by id).
+/// Point ids sorted along a Hilbert curve over the bounding box (ties by id). The grid has about
+/// four cells per point (at most 2^16 × 2^16): finer buys no locality, only sorting work.
 fn hilbert_order(coords: &[f64]) -> Result<Vec<u32>> {
     let n = coords.len() / 2;
     let (mut x0, mut y0, mut x1, mut y1) =
@@ -96,24 +98,27 @@ fn hilbert_order(coords: &[f64]) -> Result<Vec<u32>> {
         y0 = y0.min(p[1]);
         y1 = y1.max(p[1]);
     }
+    let bits = ((usize::BITS - n.leading_zeros()) / 2 + 1).clamp(1, 16);
+    let cells = ((1u32 << bits) - 1) as f64;
     let side = (x1 - x0).max(y1 - y0);
-    let scale = if side > 0.0 { 65535.0 / side } else { 0.0 };
+    let scale = if side > 0.0 { cells / side } else { 0.0 };
+    let top = (1u32 << bits) - 1;
     let mut keys: Vec<u64> = Vec::new();
     reserve(&mut keys, n)?;
     keys.extend(coords.chunks_exact(2).enumerate().map(|(i, p)| {
-        let qx = ((p[0] - x0) * scale) as u32;
-        let qy = ((p[1] - y0) * scale) as u32;
-        (u64::from(hilbert_index(qx.min(65535), qy.min(65535))) << 32) | i as u64
+        let qx = (((p[0] - x0) * scale) as u32).min(top);
+        let qy = (((p[1] - y0) * scale) as u32).min(top);
+        (u64::from(hilbert_index(qx, qy, bits)) << 32) | i as u64
     }));
-    radix_sort_high32(&mut keys)?;
+    radix_sort_high32(&mut keys, 2 * bits)?;
     Ok(keys.into_iter().map(|k| k as u32).collect())
 }
 
-/// Position of cell (x, y) of a 2^16 × 2^16 grid along the Hilbert curve.
+/// Position of cell (x, y) of a 2^bits × 2^bits grid along the Hilbert curve.
 #[inline]
-fn hilbert_index(mut x: u32, mut y: u32) -> u32 {
+fn hilbert_index(mut x: u32, mut y: u32, bits: u32) -> u32 {
     let mut d = 0u32;
-    let mut s = 1u32 << 15;
+    let mut s = 1u32 << (bits - 1);
     while s > 0 {
         let rx = u32::from(x & s != 0);
         let ry = u32::from(y & s != 0);
@@ -133,14 +138,15 @@ fn hilbert_index(mut x: u32, mut y: u32) -> u32 {
     d
 }
 
-/// Stable LSD radix sort of the keys by their high 32 bits (two 16-bit passes); the low 32 bits
-/// (point ids, already increasing) break ties.
-fn radix_sort_high32(keys: &mut Vec<u64>) -> Result<()> {
+/// Stable LSD radix sort of the keys by their high 32 bits, of which only the low `key_bits` are
+/// used (16-bit digits); the low 32 bits (point ids, already increasing) break ties.
+fn radix_sort_high32(keys: &mut Vec<u64>, key_bits: u32) -> Result<()> {
     let mut tmp: Vec<u64> = Vec::new();
     reserve(&mut tmp, keys.len())?;
     tmp.resize(keys.len(), 0);
     let mut count = vec![0usize; 1 << 16];
-    for shift in [32u32, 48] {
+    let mut shift = 32;
+    while shift < 32 + key_bits {
         count.iter_mut().for_each(|c| *c = 0);
         for &k in keys.iter() {
             count[((k >> shift) & 0xffff) as usize] += 1;
@@ -157,6 +163,7 @@ fn radix_sort_high32(keys: &mut Vec<u64>) -> Result<()> {
             *slot += 1;
         }
         std::mem::swap(keys, &mut tmp);
+        shift += 16;
     }
     Ok(())
 }
@@ -170,19 +177,11 @@ fn seed(pts: &[Point]) -> Option<(u32, u32, u32)> {
     Some((0, i1 as u32, i2 as u32))
 }
 
-/// Hull of collinear points: the distinct points in order along their line.
+/// Hull of collinear points: the distinct points in order along their line, which is the
+/// lexicographic (x, y) order.
 fn collinear_hull(pts: &[Point], order: &[u32]) -> Vec<u32> {
-    let Some(&p0) = pts.first() else { return Vec::new() };
-    let far = pts.iter().copied().find(|&p| p != p0).unwrap_or(p0);
-    let d = [far[0] - p0[0], far[1] - p0[1]];
     let mut ids: Vec<u32> = (0..pts.len() as u32).collect();
-    // Points on a line compare exactly by (x, y) in the line's direction.
-    let key = |i: u32| {
-        let p = pts[i as usize];
-        let sx = if d[0] < 0.0 { -p[0] } else { p[0] };
-        let sy = if d[1] < 0.0 { -p[1] } else { p[1] };
-        (sx, sy, order[i as usize])
-    };
+    let key = |i: u32| (pts[i as usize][0], pts[i as usize][1], order[i as usize]);
     ids.sort_unstable_by(|&a, &b| key(a).partial_cmp(&key(b)).unwrap_or(std::cmp::Ordering::Equal));
     ids.dedup_by(|a, b| pts[*a as usize] == pts[*b as usize]);
     ids.into_iter().map(|i| order[i as usize]).collect()

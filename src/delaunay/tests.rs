@@ -189,7 +189,7 @@ fn hilbert_index_visits_every_cell_once_between_neighbours() {
     let mut cells: Vec<(u32, u32, u32)> = Vec::new();
     for x in 0..256u32 {
         for y in 0..256u32 {
-            cells.push((hilbert_index(x << 8, y << 8), x, y));
+            cells.push((hilbert_index(x, y, 8), x, y));
         }
     }
     cells.sort_unstable();

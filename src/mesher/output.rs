@@ -99,7 +99,8 @@ impl Generator<'_> {
     /// Splits the given boundary edges of the last [`Generator::output`] at their curve midpoints
     /// (then restores the quality bounds around them). Returns how many were split.
     pub(crate) fn split_output_edges(&mut self, edges: &[u32]) -> Result<u32> {
-        let halfedges: Vec<u32> = edges.iter().filter_map(|&i| self.output_edges.get(i as usize).copied()).collect();
+        let halfedges: Vec<u32> =
+            edges.iter().filter_map(|&i| self.output_edges.get(i as usize).copied()).collect();
         let mut split = 0;
         for e in halfedges {
             // Output edges are only valid until the first split; re-find the edge by its ends.

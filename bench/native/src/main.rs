@@ -1,0 +1,200 @@
+//! Native side of the p2mesh benchmark suite (run through `bash scripts/bench.sh`).
+//!
+//! `p2mesh-bench all OUT.json` runs every case in a child process of its own
+//! (`p2mesh-bench case NAME SIZE REPS`) so each case's peak memory (VmHWM) is its own, and writes
+//! one JSON record per case. Times are wall-clock medians of REPS runs on identical inputs
+//! (xorshift32 with a fixed seed, the same generator as `bench/node/points.mjs`).
+//! Memory is the growth of VmHWM over the process's high-water mark once the input exists.
+
+use std::process::Command;
+use std::time::Instant;
+
+use p2mesh::{Curve, Domain, Loop, Options, Segment};
+
+/// Uniform points in the unit square from xorshift32 (seed fixed), as f64 pairs.
+fn points(n: usize) -> Vec<f64> {
+    let mut s: u32 = 0x9e37_79b9;
+    let mut f = || {
+        s ^= s << 13;
+        s ^= s >> 17;
+        s ^= s << 5;
+        s as f64 / 4_294_967_296.0
+    };
+    (0..2 * n).map(|_| f()).collect()
+}
+
+fn vm_hwm() -> u64 {
+    let s = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    s.lines()
+        .find(|l| l.starts_with("VmHWM:"))
+        .and_then(|l| l.split_whitespace().nth(1))
+        .and_then(|v| v.parse::<u64>().ok())
+        .map_or(0, |kb| kb * 1024)
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    v[v.len() / 2]
+}
+
+/// Unit square with spacing h on every side.
+fn square(h: f64) -> Domain {
+    let pts = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    let segments = (0..4)
+        .map(|i| Segment {
+            curve: Curve::Line { a: pts[i], b: pts[(i + 1) % 4] },
+            marker: 1,
+            h_start: h,
+            h_end: h,
+        })
+        .collect();
+    Domain { loops: vec![Loop { segments }], ..Default::default() }
+}
+
+/// Spacing that gives about `elements` triangles on the unit square (measured: N ≈ 2.7 / h²).
+fn h_for(elements: usize) -> f64 {
+    (2.7 / elements as f64).sqrt()
+}
+
+fn bench_options() -> Options {
+    // The quality-mesh case: 25°, density-driven insertion plus refinement, one smoothing sweep.
+    Options { smooth: 1, ..Options::default() }
+}
+
+/// Runs `f` `reps` times (after building its input once) and returns (median s, output count).
+fn time<I, F: FnMut(&I) -> usize>(input: I, reps: usize, mut f: F) -> (Vec<f64>, usize, u64) {
+    let base = vm_hwm();
+    let mut times = Vec::new();
+    let mut count = 0;
+    for _ in 0..reps {
+        let t = Instant::now();
+        count = f(&input);
+        times.push(t.elapsed().as_secs_f64());
+    }
+    (times, count, vm_hwm().saturating_sub(base))
+}
+
+fn spade_refine(max_area: f64) -> usize {
+    use spade::{AngleLimit, ConstrainedDelaunayTriangulation, Point2, RefinementParameters, Triangulation};
+    let v = vec![Point2::new(0.0, 0.0), Point2::new(1.0, 0.0), Point2::new(1.0, 1.0), Point2::new(0.0, 1.0)];
+    let mut cdt = ConstrainedDelaunayTriangulation::<Point2<f64>>::bulk_load_cdt(
+        v,
+        vec![[0, 1], [1, 2], [2, 3], [3, 0]],
+    )
+    .unwrap();
+    let r = cdt.refine(
+        RefinementParameters::new()
+            .with_angle_limit(AngleLimit::from_deg(20.0))
+            .with_max_allowed_area(max_area)
+            .with_max_additional_vertices((20.0 / max_area) as usize + 1000)
+            .exclude_outer_faces(true),
+    );
+    assert!(r.refinement_complete);
+    cdt.num_inner_faces() - r.excluded_faces.len()
+}
+
+/// Spade's max area that gives about `elements` triangles on the unit square (measured ratio).
+fn spade_area_for(elements: usize) -> f64 {
+    1.55 / elements as f64
+}
+
+fn run_case(name: &str, size: usize, reps: usize) -> String {
+    let (times, count, mem) = match name {
+        "delaunay/p2mesh" => time(points(size), reps, |c| p2mesh::delaunay(c).unwrap().triangles.len() / 3),
+        "delaunay/delaunator-rs" => {
+            let c = points(size);
+            let p: Vec<delaunator::Point> =
+                c.chunks(2).map(|q| delaunator::Point { x: q[0], y: q[1] }).collect();
+            time(p, reps, |p| delaunator::triangulate(p).triangles.len() / 3)
+        }
+        "delaunay/spade" => {
+            use spade::{DelaunayTriangulation, Point2, Triangulation};
+            let c = points(size);
+            let p: Vec<Point2<f64>> = c.chunks(2).map(|q| Point2::new(q[0], q[1])).collect();
+            // bulk_load consumes its input: the copy is part of every run for spade (a memcpy).
+            time(p, reps, |p| {
+                DelaunayTriangulation::<Point2<f64>>::bulk_load(p.clone()).unwrap().num_inner_faces()
+            })
+        }
+        "mesh/p2mesh" => {
+            time(square(h_for(size)), reps, |d| p2mesh::mesh(d, &bench_options()).unwrap().element_count())
+        }
+        "mesh/spade" => time(spade_area_for(size), reps, |&a| spade_refine(a)),
+        "quadratic/p2mesh" => {
+            let m = p2mesh::mesh(&square(h_for(size)), &bench_options()).unwrap();
+            time(m, reps, |m| p2mesh::to_quadratic(m).unwrap().element_count())
+        }
+        "renumber-rcm/p2mesh" | "renumber-sloan/p2mesh" => {
+            // `size` counts nodes here: about 2 elements per node.
+            let m = p2mesh::mesh(&square(h_for(2 * size)), &bench_options()).unwrap();
+            let method =
+                if name.starts_with("renumber-rcm") { p2mesh::Method::Rcm } else { p2mesh::Method::Sloan };
+            time(m, reps, |m| {
+                p2mesh::renumber(m, method).unwrap();
+                m.node_count()
+            })
+        }
+        _ => panic!("unknown case {name}"),
+    };
+    format!(
+        "{{\"platform\":\"native\",\"case\":\"{name}\",\"size\":{size},\"count\":{count},\"median_s\":{},\"min_s\":{},\"reps\":{reps},\"peak_bytes\":{mem}}}",
+        median(times.clone()),
+        times.iter().cloned().fold(f64::INFINITY, f64::min)
+    )
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    match args.get(1).map(String::as_str) {
+        Some("case") => {
+            let size = args[3].parse().unwrap();
+            let reps = args[4].parse().unwrap();
+            println!("{}", run_case(&args[2], size, reps));
+        }
+        Some("all") => {
+            let out = args.get(2).cloned().unwrap_or_else(|| "native.json".into());
+            let only = args.get(3).cloned().unwrap_or_default();
+            let exe = std::env::current_exe().unwrap();
+            let reps = |n: usize| {
+                if n <= 10_000 {
+                    15
+                } else if n <= 100_000 {
+                    7
+                } else {
+                    5
+                }
+            };
+            let mut cases: Vec<(&str, usize, usize)> = Vec::new();
+            for n in [10_000, 100_000, 1_000_000] {
+                for c in ["delaunay/p2mesh", "delaunay/delaunator-rs", "delaunay/spade"] {
+                    cases.push((c, n, reps(n)));
+                }
+            }
+            for n in [10_000, 100_000, 1_000_000] {
+                let r = if n >= 1_000_000 { 3 } else { reps(n).min(7) };
+                cases.push(("mesh/p2mesh", n, r));
+                cases.push(("mesh/spade", n, r));
+            }
+            cases.push(("quadratic/p2mesh", 1_000_000, 7));
+            cases.push(("renumber-rcm/p2mesh", 1_000_000, 3));
+            cases.push(("renumber-sloan/p2mesh", 1_000_000, 3));
+            let mut lines = Vec::new();
+            for (c, n, r) in cases {
+                if !only.is_empty() && !c.starts_with(&only) {
+                    continue;
+                }
+                let o =
+                    Command::new(&exe).args(["case", c, &n.to_string(), &r.to_string()]).output().unwrap();
+                let line = String::from_utf8_lossy(&o.stdout).trim().to_string();
+                if !o.status.success() || line.is_empty() {
+                    eprintln!("case {c} {n} failed: {}", String::from_utf8_lossy(&o.stderr));
+                    continue;
+                }
+                eprintln!("{line}");
+                lines.push(line);
+            }
+            std::fs::write(&out, format!("[\n{}\n]\n", lines.join(",\n"))).unwrap();
+        }
+        _ => eprintln!("usage: p2mesh-bench all OUT.json [CASE-PREFIX] | case NAME SIZE REPS"),
+    }
+}

@@ -1,0 +1,73 @@
+// Wasm side of the p2mesh benchmarks under Node (run through `bash scripts/bench.sh`).
+//
+//   node run.mjs all OUT.json [CASE-PREFIX]   every case, each in a fresh Node process
+//   node run.mjs case NAME SIZE REPS          one case: the cold first call, then REPS warm calls
+//
+// A fresh process per case makes the first call really cold (module compile, JIT, memory growth)
+// and keeps maxRSS per case. Times are wall-clock (performance.now()) medians.
+import { createRequire } from 'node:module';
+import { execFileSync } from 'node:child_process';
+import { writeFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { points, hFor, spadeAreaFor } from './points.mjs';
+
+const require = createRequire(import.meta.url);
+const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
+
+async function runCase(name, n, reps) {
+  let f, input;
+  if (name.startsWith('delaunay/')) input = points(n);
+  if (name === 'delaunay/delaunator-js') {
+    const Delaunator = (await import('delaunator')).default;
+    f = (c) => new Delaunator(c).triangles.length / 3;
+  } else {
+    const w = require('./pkg/p2mesh_bench_wasm.js');
+    f = {
+      'delaunay/p2mesh-wasm': (c) => w.p2mesh_delaunay(c).triangles.length / 3,
+      'delaunay/spade-wasm': (c) => w.spade_delaunay(c),
+      'mesh/p2mesh-wasm': () => w.p2mesh_mesh_square(hFor(n)),
+      'mesh/spade-wasm': () => w.spade_refine_square(spadeAreaFor(n)),
+    }[name];
+    if (!f) throw new Error(`unknown case ${name}`);
+  }
+  const rss0 = process.resourceUsage().maxRSS * 1024;
+  let t = performance.now();
+  const count = f(input);
+  const cold = (performance.now() - t) / 1000;
+  const times = [];
+  for (let i = 0; i < reps; i++) {
+    t = performance.now();
+    f(input);
+    times.push((performance.now() - t) / 1000);
+  }
+  const peak = process.resourceUsage().maxRSS * 1024 - rss0;
+  return { platform: 'wasm', case: name, size: n, count, cold_s: cold, median_s: median(times), min_s: Math.min(...times), reps, peak_bytes: peak };
+}
+
+const [mode, a, b, c] = process.argv.slice(2);
+if (mode === 'case') {
+  console.log(JSON.stringify(await runCase(a, Number(b), Number(c))));
+} else if (mode === 'all') {
+  const only = b ?? '';
+  const reps = (n) => (n <= 1e4 ? 15 : n <= 1e5 ? 7 : 5);
+  const cases = [];
+  for (const n of [1e4, 1e5, 1e6])
+    for (const k of ['delaunay/p2mesh-wasm', 'delaunay/delaunator-js', 'delaunay/spade-wasm']) cases.push([k, n, reps(n)]);
+  for (const n of [1e4, 1e5, 1e6])
+    for (const k of ['mesh/p2mesh-wasm', 'mesh/spade-wasm']) cases.push([k, n, n >= 1e6 ? 3 : Math.min(7, reps(n))]);
+  const out = [];
+  const self = fileURLToPath(import.meta.url);
+  for (const [k, n, r] of cases) {
+    if (!k.startsWith(only)) continue;
+    try {
+      const line = execFileSync(process.execPath, ['--max-old-space-size=4096', self, 'case', k, String(n), String(r)], { encoding: 'utf8' }).trim();
+      console.error(line);
+      out.push(JSON.parse(line));
+    } catch (e) {
+      console.error(`case ${k} ${n} failed: ${e.message}`);
+    }
+  }
+  writeFileSync(a ?? 'wasm.json', JSON.stringify(out, null, 1) + '\n');
+} else {
+  console.error('usage: node run.mjs all OUT.json [PREFIX] | case NAME SIZE REPS');
+}
