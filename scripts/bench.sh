@@ -21,6 +21,7 @@ echo "== building native bench" >&2
 echo "== building wasm bench" >&2
 (cd bench/wasm && cargo build --release --quiet --target wasm32-unknown-unknown)
 wasm-bindgen --target nodejs --out-dir bench/node/pkg "$CARGO_TARGET_DIR/wasm32-unknown-unknown/release/p2mesh_bench_wasm.wasm"
+echo '{ "type": "commonjs" }' > bench/node/pkg/package.json  # the bindings are CommonJS
 (cd bench/node && { [ -d node_modules/delaunator ] || npm install --no-audit --no-fund --silent; })
 
 echo "== native cases" >&2

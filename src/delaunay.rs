@@ -7,8 +7,10 @@
 //! that is all on one line gives no triangles and a hull of its distinct points in increasing
 //! (x, y) order.
 //!
-//! Method: points are sorted along a Hilbert curve, then inserted one by one. Each is located by a
-//! visibility walk from the triangle of the previous point (short, thanks to the sort), the
+//! Method: points are put in a biased randomised insertion order (BRIO: rounds of doubling size,
+//! chosen by a hash of the coordinates) with each round sorted along a Hilbert curve, then
+//! inserted one by one. Each is located by a
+//! visibility walk from the triangle of the previous point (short, thanks to the order), the
 //! containing triangle is split in three and Lawson flips restore the Delaunay property. The hull is
 //! closed by *ghost* triangles that share one extra vertex, so a point outside the hull is inserted
 //! exactly like one inside (a ghost "contains" the points strictly beyond its hull edge, and its
@@ -98,20 +100,39 @@ fn hilbert_order(coords: &[f64]) -> Result<Vec<u32>> {
         y0 = y0.min(p[1]);
         y1 = y1.max(p[1]);
     }
-    let bits = ((usize::BITS - n.leading_zeros()) / 2 + 1).clamp(1, 16);
+    let bits = ((usize::BITS - n.leading_zeros()) / 2 + 1).clamp(1, 13);
     let cells = ((1u32 << bits) - 1) as f64;
     let side = (x1 - x0).max(y1 - y0);
     let scale = if side > 0.0 { cells / side } else { 0.0 };
     let top = (1u32 << bits) - 1;
+    // Rounds of a biased randomised insertion order (BRIO): the last round holds about half the
+    // points, the one before a quarter, …, the first about 64. A point's round comes from a hash
+    // of its coordinates, so the order is deterministic. Each round is Hilbert-sorted on its own.
+    let rounds = (usize::BITS - (n / 64).leading_zeros()).max(1);
     let mut keys: Vec<u64> = Vec::new();
     reserve(&mut keys, n)?;
     keys.extend(coords.chunks_exact(2).enumerate().map(|(i, p)| {
         let qx = (((p[0] - x0) * scale) as u32).min(top);
         let qy = (((p[1] - y0) * scale) as u32).min(top);
-        (u64::from(hilbert_index(qx, qy, bits)) << 32) | i as u64
+        // Hashing the coordinates (−0 as +0) puts duplicates in one round, where the id order
+        // keeps the first of them.
+        let h = mix((p[0] + 0.0).to_bits() ^ (p[1] + 0.0).to_bits().rotate_left(29));
+        let level = h.leading_zeros().min(rounds - 1);
+        let round = rounds - 1 - level;
+        let key = (round << (2 * bits)) | hilbert_index(qx, qy, bits);
+        (u64::from(key) << 32) | i as u64
     }));
-    radix_sort_high32(&mut keys, 2 * bits)?;
+    radix_sort_high32(&mut keys, 2 * bits + 6)?;
     Ok(keys.into_iter().map(|k| k as u32).collect())
+}
+
+/// A 32-bit hash of `i` (the splitmix64 finaliser, high half).
+#[inline]
+fn mix(i: u64) -> u32 {
+    let mut z = i.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    ((z ^ (z >> 31)) >> 32) as u32
 }
 
 /// Position of cell (x, y) of a 2^bits × 2^bits grid along the Hilbert curve.

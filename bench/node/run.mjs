@@ -4,7 +4,8 @@
 //   node run.mjs case NAME SIZE REPS          one case: the cold first call, then REPS warm calls
 //
 // A fresh process per case makes the first call really cold (module compile, JIT, memory growth)
-// and keeps maxRSS per case. Times are wall-clock (performance.now()) medians.
+// and keeps maxRSS per case. Times are CPU-time medians (process.cpuUsage, user + system): far
+// steadier than wall-clock time on a shared machine.
 import { createRequire } from 'node:module';
 import { execFileSync } from 'node:child_process';
 import { writeFileSync } from 'node:fs';
@@ -12,6 +13,7 @@ import { fileURLToPath } from 'node:url';
 import { points, hFor, spadeAreaFor } from './points.mjs';
 
 const require = createRequire(import.meta.url);
+const cpu = () => { const u = process.cpuUsage(); return (u.user + u.system) / 1e6; };
 const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
 
 async function runCase(name, n, reps) {
@@ -31,14 +33,14 @@ async function runCase(name, n, reps) {
     if (!f) throw new Error(`unknown case ${name}`);
   }
   const rss0 = process.resourceUsage().maxRSS * 1024;
-  let t = performance.now();
+  let t = cpu();
   const count = f(input);
-  const cold = (performance.now() - t) / 1000;
+  const cold = cpu() - t;
   const times = [];
   for (let i = 0; i < reps; i++) {
-    t = performance.now();
+    t = cpu();
     f(input);
-    times.push((performance.now() - t) / 1000);
+    times.push(cpu() - t);
   }
   const peak = process.resourceUsage().maxRSS * 1024 - rss0;
   return { platform: 'wasm', case: name, size: n, count, cold_s: cold, median_s: median(times), min_s: Math.min(...times), reps, peak_bytes: peak };

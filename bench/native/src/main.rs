@@ -2,12 +2,11 @@
 //!
 //! `p2mesh-bench all OUT.json` runs every case in a child process of its own
 //! (`p2mesh-bench case NAME SIZE REPS`) so each case's peak memory (VmHWM) is its own, and writes
-//! one JSON record per case. Times are wall-clock medians of REPS runs on identical inputs
+//! one JSON record per case. Times are CPU-time medians of REPS runs on identical inputs
 //! (xorshift32 with a fixed seed, the same generator as `bench/node/points.mjs`).
 //! Memory is the growth of VmHWM over the process's high-water mark once the input exists.
 
 use std::process::Command;
-use std::time::Instant;
 
 use p2mesh::{Curve, Domain, Loop, Options, Segment};
 
@@ -21,6 +20,15 @@ fn points(n: usize) -> Vec<f64> {
         s as f64 / 4_294_967_296.0
     };
     (0..2 * n).map(|_| f()).collect()
+}
+
+/// CPU time of this process in seconds (user + system): on a shared machine it is far steadier
+/// than wall-clock time, and it is what the reference numbers measure.
+fn cpu_time() -> f64 {
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: clock_gettime writes one timespec through a valid pointer.
+    unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
+    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
 }
 
 fn vm_hwm() -> u64 {
@@ -67,9 +75,9 @@ fn time<I, F: FnMut(&I) -> usize>(input: I, reps: usize, mut f: F) -> (Vec<f64>,
     let mut times = Vec::new();
     let mut count = 0;
     for _ in 0..reps {
-        let t = Instant::now();
+        let t = cpu_time();
         count = f(&input);
-        times.push(t.elapsed().as_secs_f64());
+        times.push(cpu_time() - t);
     }
     (times, count, vm_hwm().saturating_sub(base))
 }
