@@ -208,6 +208,10 @@ fn collinear_hull(pts: &[Point], order: &[u32]) -> Vec<u32> {
     ids.into_iter().map(|i| order[i as usize]).collect()
 }
 
+/// Offset of the next / previous halfedge within a triangle, by position.
+const NEXT: [u32; 3] = [1, 2, 0];
+const PREV: [u32; 3] = [2, 0, 1];
+
 #[inline]
 fn next(e: u32) -> u32 {
     if e % 3 == 2 {
@@ -369,9 +373,13 @@ impl Builder {
         let pp = self.pt(p);
         while let Some(a) = self.stack.pop() {
             let b = self.half[a as usize];
+            let (ba, ia) = (a - a % 3, a % 3);
+            let (bb, ib) = (b - b % 3, b % 3);
+            let a1 = ba + NEXT[ia as usize];
+            let b1 = bb + NEXT[ib as usize];
+            let b2 = bb + PREV[ib as usize];
             let x = self.tri[a as usize];
-            let y = self.tri[next(a) as usize];
-            let b2 = prev(b);
+            let y = self.tri[a1 as usize];
             let q = self.tri[b2 as usize];
             // Triangle across is (y, x, q).
             let inside = if x == g || y == g || q == g {
@@ -390,8 +398,6 @@ impl Builder {
                 continue;
             }
             // (x, y, p) + (y, x, q) → (x, q, p) + (y, p, q), reusing both slots.
-            let a1 = next(a);
-            let b1 = next(b);
             let ha1 = self.half[a1 as usize];
             let hb1 = self.half[b1 as usize];
             self.tri[a1 as usize] = q;
