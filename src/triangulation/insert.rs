@@ -25,11 +25,14 @@ pub struct Cavity {
     pub boundary: Vec<u32>,
     /// The triangles of the fan, after a commit.
     pub created: Vec<u32>,
+    /// Scratch for [`Triangulation::commit_cavity`]: the boundary edges recorded before their
+    /// slots are overwritten (kept here so that a commit allocates nothing).
+    edges: Vec<(u32, u32, u32, u32, bool)>,
 }
 
 impl Cavity {
     pub fn new() -> Cavity {
-        Cavity { triangles: Vec::new(), boundary: Vec::new(), created: Vec::new() }
+        Cavity { triangles: Vec::new(), boundary: Vec::new(), created: Vec::new(), edges: Vec::new() }
     }
 }
 
@@ -225,7 +228,8 @@ impl Triangulation {
     /// triangle.
     pub fn commit_cavity(&mut self, v: u32, cav: &mut Cavity) -> u32 {
         // Record each boundary edge before overwriting the slots.
-        let mut edges: Vec<(u32, u32, u32, u32, bool)> = Vec::with_capacity(cav.boundary.len());
+        let mut edges = std::mem::take(&mut cav.edges);
+        edges.clear();
         for &e in &cav.boundary {
             let a = self.tri[e as usize];
             let b = self.tri[next(e) as usize];
@@ -273,6 +277,7 @@ impl Triangulation {
             self.twin[e as usize] = f;
             self.twin[f as usize] = e;
         }
+        cav.edges = edges;
         first
     }
 

@@ -151,6 +151,46 @@ fn run_case(name: &str, size: usize, reps: usize) -> String {
     )
 }
 
+/// FNV-1a over the mesh's coordinates (bits) and elements: equal hashes = identical output.
+fn mesh_hash(m: &p2mesh::Mesh) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |x: u64| {
+        for b in x.to_le_bytes() {
+            h = (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3);
+        }
+    };
+    m.coords.iter().for_each(|c| eat(c.to_bits()));
+    m.elements.iter().for_each(|&e| eat(u64::from(e)));
+    h
+}
+
+/// Hashes of the generator's output on several domains (to check that a performance edit keeps
+/// the output byte for byte).
+fn hashes() {
+    use std::f64::consts::TAU;
+    let circle = |r: f64, h: f64, ccw: bool| Loop {
+        segments: vec![Segment {
+            curve: Curve::Arc { center: [0.0, 0.0], rx: r, ry: r, phi: 0.0, theta0: 0.0, dtheta: if ccw { TAU } else { -TAU } },
+            marker: 1,
+            h_start: h,
+            h_end: h,
+        }],
+    };
+    let mut graded = square(0.05);
+    graded.sizes.push(p2mesh::SizePoint { at: [0.3, 0.6], h: 0.004 });
+    let annulus = Domain { loops: vec![circle(1.0, 0.03, true), circle(0.4, 0.01, false)], ..Default::default() };
+    let disk = Domain { loops: vec![circle(1.0, 0.01, true)], ..Default::default() };
+    let cases = [("disk", disk), ("square h=0.02", square(0.02)), ("square h=0.004", square(0.004)), ("graded square", graded), ("annulus", annulus)];
+    for (name, d) in cases {
+        for opts in [Options::default(), bench_options()] {
+            match p2mesh::mesh(&d, &opts) {
+                Ok(m) => println!("{name} smooth={}: {} elements, hash {:016x}", opts.smooth, m.element_count(), mesh_hash(&m)),
+                Err(e) => println!("{name}: error {e}"),
+            }
+        }
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     match args.get(1).map(String::as_str) {
@@ -159,6 +199,7 @@ fn main() {
             let reps = args[4].parse().unwrap();
             println!("{}", run_case(&args[2], size, reps));
         }
+        Some("hash") => hashes(),
         Some("all") => {
             let out = args.get(2).cloned().unwrap_or_else(|| "native.json".into());
             let only = args.get(3).cloned().unwrap_or_default();
