@@ -221,15 +221,6 @@ fn next(e: u32) -> u32 {
     }
 }
 
-#[inline]
-fn prev(e: u32) -> u32 {
-    if e % 3 == 0 {
-        e + 2
-    } else {
-        e - 1
-    }
-}
-
 /// The triangulation under construction, in Hilbert-sorted point ids, closed by ghost triangles
 /// on the extra vertex `ghost = pts.len()`.
 struct Builder {
