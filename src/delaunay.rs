@@ -421,52 +421,54 @@ impl Builder {
         }
     }
 
-    /// Drops the ghosts (compacting in place), walks the hull and maps ids back to the input's.
+    /// Drops the ghosts, walks the hull and maps ids back to the input's. The ghosts are the
+    /// few triangles on hull edges: real triangles from the tail move into their slots, so the
+    /// work beyond one pass over the vertex ids is proportional to the hull.
     fn finish(mut self, order: &[u32]) -> Delaunay {
         let g = self.ghost;
         let nt = self.tri.len() / 3;
-        let mut map: Vec<u32> = vec![NONE; nt];
-        let mut k = 0u32;
-        let mut a_ghost = None;
-        for (t, slot) in map.iter_mut().enumerate() {
+        let is_ghost = |tri: &[u32], t: usize| tri[3 * t] == g || tri[3 * t + 1] == g || tri[3 * t + 2] == g;
+        let Some(g0) = (0..nt).find(|&t| is_ghost(&self.tri, t)) else {
+            return Delaunay::default();
+        };
+        // The hull, from the ghosts: ghost (v, u, G) of edge u → v; its edge G → v twins the next
+        // ghost's v → G. Each ghost's hull edge becomes open.
+        let mut hull = Vec::new();
+        let mut ghosts = Vec::new();
+        let mut t = g0;
+        loop {
             let e = 3 * t;
-            if self.tri[e] != g && self.tri[e + 1] != g && self.tri[e + 2] != g {
-                *slot = k;
-                k += 1;
-            } else if a_ghost.is_none() {
-                a_ghost = Some(t as u32);
+            let k = (0..3).find(|&i| self.tri[e + i] == g).unwrap_or(0);
+            hull.push(order[self.tri[e + (k + 2) % 3] as usize]);
+            ghosts.push(t as u32);
+            let real_side = self.half[e + (k + 1) % 3];
+            self.half[real_side as usize] = NONE;
+            t = (self.half[e + k] / 3) as usize;
+            if t == g0 || hull.len() > nt {
+                break;
             }
         }
-        // The hull, from the ghosts: ghost (v, u, G) of edge u → v; its edge G → v twins the
-        // next ghost's v → G.
-        let mut hull = Vec::new();
-        if let Some(g0) = a_ghost {
-            let mut t = g0;
-            loop {
-                let e = 3 * t as usize;
-                let k = (0..3).find(|&i| self.tri[e + i] == g).unwrap_or(0);
-                hull.push(order[self.tri[e + (k + 2) % 3] as usize]);
-                t = self.half[e + k] / 3;
-                if t == g0 || hull.len() > nt {
-                    break;
+        // Move the real triangles of the tail into the ghost slots below the new length.
+        let keep = nt - ghosts.len();
+        ghosts.sort_unstable();
+        let holes = ghosts.iter().copied().filter(|&t| (t as usize) < keep);
+        let movers = (keep..nt).filter(|&t| !is_ghost(&self.tri, t)).collect::<Vec<_>>();
+        for (hole, from) in holes.zip(movers) {
+            let (h, f) = (3 * hole as usize, 3 * from);
+            for i in 0..3 {
+                self.tri[h + i] = self.tri[f + i];
+                let twin = self.half[f + i];
+                self.half[h + i] = twin;
+                if twin != NONE {
+                    self.half[twin as usize] = (h + i) as u32;
                 }
             }
         }
-        let mut w = 0usize;
-        for t in 0..nt {
-            if map[t] == NONE {
-                continue;
-            }
-            for i in 0..3 {
-                let h = self.half[3 * t + i];
-                let mt = map[(h / 3) as usize];
-                self.tri[w] = order[self.tri[3 * t + i] as usize];
-                self.half[w] = if mt == NONE { NONE } else { 3 * mt + h % 3 };
-                w += 1;
-            }
+        self.tri.truncate(3 * keep);
+        self.half.truncate(3 * keep);
+        for v in self.tri.iter_mut() {
+            *v = order[*v as usize];
         }
-        self.tri.truncate(w);
-        self.half.truncate(w);
         Delaunay { triangles: self.tri, halfedges: self.half, hull }
     }
 }
