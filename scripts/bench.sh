@@ -24,8 +24,14 @@ wasm-bindgen --target nodejs --out-dir bench/node/pkg "$CARGO_TARGET_DIR/wasm32-
 echo '{ "type": "commonjs" }' > bench/node/pkg/package.json  # the bindings are CommonJS
 (cd bench/node && { [ -d node_modules/delaunator ] || npm install --no-audit --no-fund --silent; })
 
+# A partial run (a case prefix) replaces only its own records in the saved results.
+suffix=${only:+-part}
 echo "== native cases" >&2
-"$CARGO_TARGET_DIR/release/p2mesh-bench" all "$out/native.json" "$only"
+"$CARGO_TARGET_DIR/release/p2mesh-bench" all "$out/native$suffix.json" "$only"
 echo "== wasm cases (Node $(node --version))" >&2
-node bench/node/run.mjs all "$out/wasm.json" "$only"
+node bench/node/run.mjs all "$out/wasm$suffix.json" "$only"
+if [ -n "$only" ]; then
+  node bench/node/merge.mjs "$out/native.json" "$out/native-part.json"
+  node bench/node/merge.mjs "$out/wasm.json" "$out/wasm-part.json"
+fi
 node bench/node/report.mjs "$out/native.json" "$out/wasm.json" BENCHMARKS.md

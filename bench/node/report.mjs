@@ -22,7 +22,7 @@ L.push('# Benchmarks');
 L.push('');
 L.push(`Produced by \`bash scripts/bench.sh\` on ${new Date().toISOString().slice(0, 10)}: ${cpu}, ${os.cpus().length} cores, ` +
   `load average ${os.loadavg().map((x) => x.toFixed(1)).join(' / ')} at the end, Node ${process.version}, ${rustc}. ` +
-  'CPU-time medians (user + system) over several runs on identical inputs (xorshift32, fixed seed); each case in a fresh process. ' +
+  'CPU-time medians (user + system) on identical inputs (xorshift32, fixed seed); the tools of one row run round-robin in three fresh processes each (so load changes hit all alike) and the median is over all their runs; wasm "cold" is the first call in a fresh Node process (compile + JIT + memory growth), the median of the three. ' +
   'Ratios are p2mesh ÷ peer in the same run (below 1 = p2mesh faster). Peak memory = growth of the process high-water mark ' +
   'during the case, divided by the triangle count (includes the output; for wasm under Node it is the whole process, so only indicative).');
 L.push('');

@@ -43,7 +43,7 @@ async function runCase(name, n, reps) {
     times.push(cpu() - t);
   }
   const peak = process.resourceUsage().maxRSS * 1024 - rss0;
-  return { platform: 'wasm', case: name, size: n, count, cold_s: cold, median_s: median(times), min_s: Math.min(...times), reps, peak_bytes: peak };
+  return { platform: 'wasm', case: name, size: n, count, cold_s: cold, times, median_s: median(times), min_s: Math.min(...times), reps, peak_bytes: peak };
 }
 
 const [mode, a, b, c] = process.argv.slice(2);
@@ -57,16 +57,43 @@ if (mode === 'case') {
     for (const k of ['delaunay/p2mesh-wasm', 'delaunay/delaunator-js', 'delaunay/spade-wasm']) cases.push([k, n, reps(n)]);
   for (const n of [1e4, 1e5, 1e6])
     for (const k of ['mesh/p2mesh-wasm', 'mesh/spade-wasm']) cases.push([k, n, n >= 1e6 ? 3 : Math.min(7, reps(n))]);
+  // Cases of one size run round-robin in ROUNDS fresh processes each, so that a change in the
+  // machine's load hits every tool alike; the median is over all warm runs, the cold time is the
+  // median of the rounds' first calls.
+  const ROUNDS = 3;
   const out = [];
   const self = fileURLToPath(import.meta.url);
-  for (const [k, n, r] of cases) {
-    if (!k.startsWith(only)) continue;
-    try {
-      const line = execFileSync(process.execPath, ['--max-old-space-size=4096', self, 'case', k, String(n), String(r)], { encoding: 'utf8' }).trim();
-      console.error(line);
-      out.push(JSON.parse(line));
-    } catch (e) {
-      console.error(`case ${k} ${n} failed: ${e.message}`);
+  const groups = [];
+  for (const c of cases) {
+    const g = groups.at(-1);
+    if (g && g[0][1] === c[1] && g[0][0].split('/')[0] === c[0].split('/')[0]) g.push(c);
+    else groups.push([c]);
+  }
+  for (const group of groups) {
+    const todo = group.filter(([k]) => k.startsWith(only));
+    const acc = new Map();
+    for (let round = 0; round < ROUNDS; round++) {
+      for (const [k, n, r] of todo) {
+        try {
+          const per = Math.max(1, Math.ceil(r / ROUNDS));
+          const line = execFileSync(process.execPath, ['--max-old-space-size=4096', self, 'case', k, String(n), String(per)], { encoding: 'utf8' }).trim();
+          const v = JSON.parse(line);
+          const a = acc.get(k);
+          if (!a) acc.set(k, { ...v, colds: [v.cold_s] });
+          else {
+            a.times.push(...v.times);
+            a.colds.push(v.cold_s);
+            a.peak_bytes = Math.max(a.peak_bytes, v.peak_bytes);
+          }
+        } catch (e) {
+          console.error(`case ${k} ${n} failed: ${e.message}`);
+        }
+      }
+    }
+    for (const a of acc.values()) {
+      Object.assign(a, { median_s: median(a.times), min_s: Math.min(...a.times), cold_s: median(a.colds), reps: a.times.length });
+      console.error(JSON.stringify(a));
+      out.push(a);
     }
   }
   writeFileSync(a ?? 'wasm.json', JSON.stringify(out, null, 1) + '\n');

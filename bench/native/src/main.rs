@@ -144,11 +144,12 @@ fn run_case(name: &str, size: usize, reps: usize) -> String {
         }
         _ => panic!("unknown case {name}"),
     };
-    format!(
-        "{{\"platform\":\"native\",\"case\":\"{name}\",\"size\":{size},\"count\":{count},\"median_s\":{},\"min_s\":{},\"reps\":{reps},\"peak_bytes\":{mem}}}",
-        median(times.clone()),
-        times.iter().cloned().fold(f64::INFINITY, f64::min)
-    )
+    serde_json::json!({
+        "platform": "native", "case": name, "size": size, "count": count, "times": times,
+        "median_s": median(times.clone()), "min_s": times.iter().cloned().fold(f64::INFINITY, f64::min),
+        "reps": reps, "peak_bytes": mem,
+    })
+    .to_string()
 }
 
 /// FNV-1a over the mesh's coordinates (bits) and elements: equal hashes = identical output.
@@ -170,7 +171,14 @@ fn hashes() {
     use std::f64::consts::TAU;
     let circle = |r: f64, h: f64, ccw: bool| Loop {
         segments: vec![Segment {
-            curve: Curve::Arc { center: [0.0, 0.0], rx: r, ry: r, phi: 0.0, theta0: 0.0, dtheta: if ccw { TAU } else { -TAU } },
+            curve: Curve::Arc {
+                center: [0.0, 0.0],
+                rx: r,
+                ry: r,
+                phi: 0.0,
+                theta0: 0.0,
+                dtheta: if ccw { TAU } else { -TAU },
+            },
             marker: 1,
             h_start: h,
             h_end: h,
@@ -178,13 +186,25 @@ fn hashes() {
     };
     let mut graded = square(0.05);
     graded.sizes.push(p2mesh::SizePoint { at: [0.3, 0.6], h: 0.004 });
-    let annulus = Domain { loops: vec![circle(1.0, 0.03, true), circle(0.4, 0.01, false)], ..Default::default() };
+    let annulus =
+        Domain { loops: vec![circle(1.0, 0.03, true), circle(0.4, 0.01, false)], ..Default::default() };
     let disk = Domain { loops: vec![circle(1.0, 0.01, true)], ..Default::default() };
-    let cases = [("disk", disk), ("square h=0.02", square(0.02)), ("square h=0.004", square(0.004)), ("graded square", graded), ("annulus", annulus)];
+    let cases = [
+        ("disk", disk),
+        ("square h=0.02", square(0.02)),
+        ("square h=0.004", square(0.004)),
+        ("graded square", graded),
+        ("annulus", annulus),
+    ];
     for (name, d) in cases {
         for opts in [Options::default(), bench_options()] {
             match p2mesh::mesh(&d, &opts) {
-                Ok(m) => println!("{name} smooth={}: {} elements, hash {:016x}", opts.smooth, m.element_count(), mesh_hash(&m)),
+                Ok(m) => println!(
+                    "{name} smooth={}: {} elements, hash {:016x}",
+                    opts.smooth,
+                    m.element_count(),
+                    mesh_hash(&m)
+                ),
                 Err(e) => println!("{name}: error {e}"),
             }
         }
@@ -227,20 +247,63 @@ fn main() {
             cases.push(("quadratic/p2mesh", 1_000_000, 7));
             cases.push(("renumber-rcm/p2mesh", 1_000_000, 3));
             cases.push(("renumber-sloan/p2mesh", 1_000_000, 3));
+            // Cases of one size run round-robin in ROUNDS children each, so that a change in the
+            // machine's load hits every tool alike; the median is over all runs of all rounds.
+            const ROUNDS: usize = 3;
             let mut lines = Vec::new();
-            for (c, n, r) in cases {
-                if !only.is_empty() && !c.starts_with(&only) {
-                    continue;
+            let mut k = 0;
+            while k < cases.len() {
+                let group: Vec<_> = cases[k..]
+                    .iter()
+                    .take_while(|c| {
+                        c.1 == cases[k].1 && c.0.split('/').next() == cases[k].0.split('/').next()
+                    })
+                    .cloned()
+                    .collect();
+                k += group.len();
+                let group: Vec<_> =
+                    group.into_iter().filter(|c| only.is_empty() || c.0.starts_with(&only)).collect();
+                let mut acc: Vec<Option<serde_json::Value>> = vec![None; group.len()];
+                for _ in 0..ROUNDS {
+                    for (j, &(c, n, r)) in group.iter().enumerate() {
+                        let per = r.div_ceil(ROUNDS).max(1);
+                        let o = Command::new(&exe)
+                            .args(["case", c, &n.to_string(), &per.to_string()])
+                            .output()
+                            .unwrap();
+                        let line = String::from_utf8_lossy(&o.stdout).trim().to_string();
+                        let Ok(v) = serde_json::from_str::<serde_json::Value>(&line) else {
+                            eprintln!("case {c} {n} failed: {}", String::from_utf8_lossy(&o.stderr));
+                            continue;
+                        };
+                        acc[j] = Some(match acc[j].take() {
+                            None => v,
+                            Some(mut a) => {
+                                let mut t: Vec<f64> = a["times"]
+                                    .as_array()
+                                    .unwrap()
+                                    .iter()
+                                    .filter_map(|x| x.as_f64())
+                                    .collect();
+                                t.extend(v["times"].as_array().unwrap().iter().filter_map(|x| x.as_f64()));
+                                a["peak_bytes"] =
+                                    a["peak_bytes"].as_u64().max(v["peak_bytes"].as_u64()).into();
+                                a["times"] = t.clone().into();
+                                a
+                            }
+                        });
+                    }
                 }
-                let o =
-                    Command::new(&exe).args(["case", c, &n.to_string(), &r.to_string()]).output().unwrap();
-                let line = String::from_utf8_lossy(&o.stdout).trim().to_string();
-                if !o.status.success() || line.is_empty() {
-                    eprintln!("case {c} {n} failed: {}", String::from_utf8_lossy(&o.stderr));
-                    continue;
+                for mut a in acc.into_iter().flatten() {
+                    let t: Vec<f64> =
+                        a["times"].as_array().unwrap().iter().filter_map(|x| x.as_f64()).collect();
+                    a["median_s"] = median(t.clone()).into();
+                    a["min_s"] = t.iter().cloned().fold(f64::INFINITY, f64::min).into();
+                    a["reps"] = t.len().into();
+                    let line = a.to_string();
+                    eprintln!("{line}");
+                    lines.push(line);
                 }
-                eprintln!("{line}");
-                lines.push(line);
             }
             std::fs::write(&out, format!("[\n{}\n]\n", lines.join(",\n"))).unwrap();
         }
