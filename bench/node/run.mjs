@@ -51,7 +51,7 @@ if (mode === 'case') {
   console.log(JSON.stringify(await runCase(a, Number(b), Number(c))));
 } else if (mode === 'all') {
   const only = b ?? '';
-  const reps = (n) => (n <= 1e4 ? 15 : n <= 1e5 ? 7 : 5);
+  const reps = (n) => (n <= 1e4 ? 15 : 9);
   const cases = [];
   for (const n of [1e4, 1e5, 1e6])
     for (const k of ['delaunay/p2mesh-wasm', 'delaunay/delaunator-js', 'delaunay/spade-wasm']) cases.push([k, n, reps(n)]);

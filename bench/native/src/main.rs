@@ -224,15 +224,7 @@ fn main() {
             let out = args.get(2).cloned().unwrap_or_else(|| "native.json".into());
             let only = args.get(3).cloned().unwrap_or_default();
             let exe = std::env::current_exe().unwrap();
-            let reps = |n: usize| {
-                if n <= 10_000 {
-                    15
-                } else if n <= 100_000 {
-                    7
-                } else {
-                    5
-                }
-            };
+            let reps = |n: usize| if n <= 10_000 { 15 } else { 9 };
             let mut cases: Vec<(&str, usize, usize)> = Vec::new();
             for n in [10_000, 100_000, 1_000_000] {
                 for c in ["delaunay/p2mesh", "delaunay/delaunator-rs", "delaunay/spade"] {
