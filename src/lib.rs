@@ -42,6 +42,7 @@
 
 #![forbid(unsafe_code)]
 
+mod delaunay;
 mod domain;
 mod error;
 mod geometry;
@@ -57,6 +58,7 @@ pub mod renumber;
 pub mod solver;
 mod triangulation;
 
+pub use delaunay::{delaunay, Delaunay};
 pub use domain::{discretize, Boundary, BoundaryNode, Curve, Domain, Loop, Segment, SizeGrid, SizePoint};
 pub use error::{Error, Result};
 pub use geometry::Point;

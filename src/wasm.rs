@@ -22,6 +22,9 @@ use std::cell::OnceCell;
 
 use crate::{Domain, Error, Format, Mesh, Method, Options, RenderStyle, Renumbering};
 
+#[path = "wasm_delaunay.rs"]
+mod wasm_delaunay;
+
 /// Routes a Rust panic (always a bug: the core never panics on input) to `console.error`
 /// before the instance traps, so that it can be reported. Installed by the first call in.
 fn panic_hook() {

@@ -1,0 +1,304 @@
+//! Native side of the p2mesh benchmark suite (run through `bash scripts/bench.sh`).
+//!
+//! `p2mesh-bench all OUT.json` runs every case in a child process of its own
+//! (`p2mesh-bench case NAME SIZE REPS`) so each case's peak memory (VmHWM) is its own, and writes
+//! one JSON record per case. Times are CPU-time medians of REPS runs on identical inputs
+//! (xorshift32 with a fixed seed, the same generator as `bench/node/points.mjs`).
+//! Memory is the growth of VmHWM over the process's high-water mark once the input exists.
+
+use std::process::Command;
+
+use p2mesh::{Curve, Domain, Loop, Options, Segment};
+
+/// Uniform points in the unit square from xorshift32 (seed fixed), as f64 pairs.
+fn points(n: usize) -> Vec<f64> {
+    let mut s: u32 = 0x9e37_79b9;
+    let mut f = || {
+        s ^= s << 13;
+        s ^= s >> 17;
+        s ^= s << 5;
+        s as f64 / 4_294_967_296.0
+    };
+    (0..2 * n).map(|_| f()).collect()
+}
+
+/// CPU time of this process in seconds (user + system): on a shared machine it is far steadier
+/// than wall-clock time, and it is what the reference numbers measure.
+fn cpu_time() -> f64 {
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: clock_gettime writes one timespec through a valid pointer.
+    unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
+    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+}
+
+fn vm_hwm() -> u64 {
+    let s = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    s.lines()
+        .find(|l| l.starts_with("VmHWM:"))
+        .and_then(|l| l.split_whitespace().nth(1))
+        .and_then(|v| v.parse::<u64>().ok())
+        .map_or(0, |kb| kb * 1024)
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    v[v.len() / 2]
+}
+
+/// Unit square with spacing h on every side.
+fn square(h: f64) -> Domain {
+    let pts = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    let segments = (0..4)
+        .map(|i| Segment {
+            curve: Curve::Line { a: pts[i], b: pts[(i + 1) % 4] },
+            marker: 1,
+            h_start: h,
+            h_end: h,
+        })
+        .collect();
+    Domain { loops: vec![Loop { segments }], ..Default::default() }
+}
+
+/// Spacing that gives about `elements` triangles on the unit square (measured: N ≈ 2.7 / h²).
+fn h_for(elements: usize) -> f64 {
+    (2.7 / elements as f64).sqrt()
+}
+
+fn bench_options() -> Options {
+    // The quality-mesh case: 25°, density-driven insertion plus refinement, one smoothing sweep.
+    Options { smooth: 1, ..Options::default() }
+}
+
+/// Runs `f` `reps` times (after building its input once) and returns (median s, output count).
+fn time<I, F: FnMut(&I) -> usize>(input: I, reps: usize, mut f: F) -> (Vec<f64>, usize, u64) {
+    let base = vm_hwm();
+    let mut times = Vec::new();
+    let mut count = 0;
+    for _ in 0..reps {
+        let t = cpu_time();
+        count = f(&input);
+        times.push(cpu_time() - t);
+    }
+    (times, count, vm_hwm().saturating_sub(base))
+}
+
+fn spade_refine(max_area: f64) -> usize {
+    use spade::{AngleLimit, ConstrainedDelaunayTriangulation, Point2, RefinementParameters, Triangulation};
+    let v = vec![Point2::new(0.0, 0.0), Point2::new(1.0, 0.0), Point2::new(1.0, 1.0), Point2::new(0.0, 1.0)];
+    let mut cdt = ConstrainedDelaunayTriangulation::<Point2<f64>>::bulk_load_cdt(
+        v,
+        vec![[0, 1], [1, 2], [2, 3], [3, 0]],
+    )
+    .unwrap();
+    let r = cdt.refine(
+        RefinementParameters::new()
+            .with_angle_limit(AngleLimit::from_deg(20.0))
+            .with_max_allowed_area(max_area)
+            .with_max_additional_vertices((20.0 / max_area) as usize + 1000)
+            .exclude_outer_faces(true),
+    );
+    assert!(r.refinement_complete);
+    cdt.num_inner_faces() - r.excluded_faces.len()
+}
+
+/// Spade's max area that gives about `elements` triangles on the unit square (measured ratio).
+fn spade_area_for(elements: usize) -> f64 {
+    1.55 / elements as f64
+}
+
+fn run_case(name: &str, size: usize, reps: usize) -> String {
+    let (times, count, mem) = match name {
+        "delaunay/p2mesh" => time(points(size), reps, |c| p2mesh::delaunay(c).unwrap().triangles.len() / 3),
+        "delaunay/delaunator-rs" => {
+            let c = points(size);
+            let p: Vec<delaunator::Point> =
+                c.chunks(2).map(|q| delaunator::Point { x: q[0], y: q[1] }).collect();
+            time(p, reps, |p| delaunator::triangulate(p).triangles.len() / 3)
+        }
+        "delaunay/spade" => {
+            use spade::{DelaunayTriangulation, Point2, Triangulation};
+            let c = points(size);
+            let p: Vec<Point2<f64>> = c.chunks(2).map(|q| Point2::new(q[0], q[1])).collect();
+            // bulk_load consumes its input: the copy is part of every run for spade (a memcpy).
+            time(p, reps, |p| {
+                DelaunayTriangulation::<Point2<f64>>::bulk_load(p.clone()).unwrap().num_inner_faces()
+            })
+        }
+        "mesh/p2mesh" => {
+            time(square(h_for(size)), reps, |d| p2mesh::mesh(d, &bench_options()).unwrap().element_count())
+        }
+        "mesh/spade" => time(spade_area_for(size), reps, |&a| spade_refine(a)),
+        "quadratic/p2mesh" => {
+            let m = p2mesh::mesh(&square(h_for(size)), &bench_options()).unwrap();
+            time(m, reps, |m| p2mesh::to_quadratic(m).unwrap().element_count())
+        }
+        "renumber-rcm/p2mesh" | "renumber-sloan/p2mesh" => {
+            // `size` counts nodes here: about 2 elements per node.
+            let m = p2mesh::mesh(&square(h_for(2 * size)), &bench_options()).unwrap();
+            let method =
+                if name.starts_with("renumber-rcm") { p2mesh::Method::Rcm } else { p2mesh::Method::Sloan };
+            time(m, reps, |m| {
+                p2mesh::renumber(m, method).unwrap();
+                m.node_count()
+            })
+        }
+        _ => panic!("unknown case {name}"),
+    };
+    serde_json::json!({
+        "platform": "native", "case": name, "size": size, "count": count, "times": times,
+        "median_s": median(times.clone()), "min_s": times.iter().cloned().fold(f64::INFINITY, f64::min),
+        "reps": reps, "peak_bytes": mem,
+    })
+    .to_string()
+}
+
+/// FNV-1a over the mesh's coordinates (bits) and elements: equal hashes = identical output.
+fn mesh_hash(m: &p2mesh::Mesh) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |x: u64| {
+        for b in x.to_le_bytes() {
+            h = (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3);
+        }
+    };
+    m.coords.iter().for_each(|c| eat(c.to_bits()));
+    m.elements.iter().for_each(|&e| eat(u64::from(e)));
+    h
+}
+
+/// Hashes of the generator's output on several domains (to check that a performance edit keeps
+/// the output byte for byte).
+fn hashes() {
+    use std::f64::consts::TAU;
+    let circle = |r: f64, h: f64, ccw: bool| Loop {
+        segments: vec![Segment {
+            curve: Curve::Arc {
+                center: [0.0, 0.0],
+                rx: r,
+                ry: r,
+                phi: 0.0,
+                theta0: 0.0,
+                dtheta: if ccw { TAU } else { -TAU },
+            },
+            marker: 1,
+            h_start: h,
+            h_end: h,
+        }],
+    };
+    let mut graded = square(0.05);
+    graded.sizes.push(p2mesh::SizePoint { at: [0.3, 0.6], h: 0.004 });
+    let annulus =
+        Domain { loops: vec![circle(1.0, 0.03, true), circle(0.4, 0.01, false)], ..Default::default() };
+    let disk = Domain { loops: vec![circle(1.0, 0.01, true)], ..Default::default() };
+    let cases = [
+        ("disk", disk),
+        ("square h=0.02", square(0.02)),
+        ("square h=0.004", square(0.004)),
+        ("graded square", graded),
+        ("annulus", annulus),
+    ];
+    for (name, d) in cases {
+        for opts in [Options::default(), bench_options()] {
+            match p2mesh::mesh(&d, &opts) {
+                Ok(m) => println!(
+                    "{name} smooth={}: {} elements, hash {:016x}",
+                    opts.smooth,
+                    m.element_count(),
+                    mesh_hash(&m)
+                ),
+                Err(e) => println!("{name}: error {e}"),
+            }
+        }
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    match args.get(1).map(String::as_str) {
+        Some("case") => {
+            let size = args[3].parse().unwrap();
+            let reps = args[4].parse().unwrap();
+            println!("{}", run_case(&args[2], size, reps));
+        }
+        Some("hash") => hashes(),
+        Some("all") => {
+            let out = args.get(2).cloned().unwrap_or_else(|| "native.json".into());
+            let only = args.get(3).cloned().unwrap_or_default();
+            let exe = std::env::current_exe().unwrap();
+            let reps = |n: usize| if n <= 10_000 { 15 } else { 9 };
+            let mut cases: Vec<(&str, usize, usize)> = Vec::new();
+            for n in [10_000, 100_000, 1_000_000] {
+                for c in ["delaunay/p2mesh", "delaunay/delaunator-rs", "delaunay/spade"] {
+                    cases.push((c, n, reps(n)));
+                }
+            }
+            for n in [10_000, 100_000, 1_000_000] {
+                let r = if n >= 1_000_000 { 3 } else { reps(n).min(7) };
+                cases.push(("mesh/p2mesh", n, r));
+                cases.push(("mesh/spade", n, r));
+            }
+            cases.push(("quadratic/p2mesh", 1_000_000, 7));
+            cases.push(("renumber-rcm/p2mesh", 1_000_000, 3));
+            cases.push(("renumber-sloan/p2mesh", 1_000_000, 3));
+            // Cases of one size run round-robin in ROUNDS children each, so that a change in the
+            // machine's load hits every tool alike; the median is over all runs of all rounds.
+            const ROUNDS: usize = 3;
+            let mut lines = Vec::new();
+            let mut k = 0;
+            while k < cases.len() {
+                let group: Vec<_> = cases[k..]
+                    .iter()
+                    .take_while(|c| {
+                        c.1 == cases[k].1 && c.0.split('/').next() == cases[k].0.split('/').next()
+                    })
+                    .cloned()
+                    .collect();
+                k += group.len();
+                let group: Vec<_> =
+                    group.into_iter().filter(|c| only.is_empty() || c.0.starts_with(&only)).collect();
+                let mut acc: Vec<Option<serde_json::Value>> = vec![None; group.len()];
+                for _ in 0..ROUNDS {
+                    for (j, &(c, n, r)) in group.iter().enumerate() {
+                        let per = r.div_ceil(ROUNDS).max(1);
+                        let o = Command::new(&exe)
+                            .args(["case", c, &n.to_string(), &per.to_string()])
+                            .output()
+                            .unwrap();
+                        let line = String::from_utf8_lossy(&o.stdout).trim().to_string();
+                        let Ok(v) = serde_json::from_str::<serde_json::Value>(&line) else {
+                            eprintln!("case {c} {n} failed: {}", String::from_utf8_lossy(&o.stderr));
+                            continue;
+                        };
+                        acc[j] = Some(match acc[j].take() {
+                            None => v,
+                            Some(mut a) => {
+                                let mut t: Vec<f64> = a["times"]
+                                    .as_array()
+                                    .unwrap()
+                                    .iter()
+                                    .filter_map(|x| x.as_f64())
+                                    .collect();
+                                t.extend(v["times"].as_array().unwrap().iter().filter_map(|x| x.as_f64()));
+                                a["peak_bytes"] =
+                                    a["peak_bytes"].as_u64().max(v["peak_bytes"].as_u64()).into();
+                                a["times"] = t.clone().into();
+                                a
+                            }
+                        });
+                    }
+                }
+                for mut a in acc.into_iter().flatten() {
+                    let t: Vec<f64> =
+                        a["times"].as_array().unwrap().iter().filter_map(|x| x.as_f64()).collect();
+                    a["median_s"] = median(t.clone()).into();
+                    a["min_s"] = t.iter().cloned().fold(f64::INFINITY, f64::min).into();
+                    a["reps"] = t.len().into();
+                    let line = a.to_string();
+                    eprintln!("{line}");
+                    lines.push(line);
+                }
+            }
+            std::fs::write(&out, format!("[\n{}\n]\n", lines.join(",\n"))).unwrap();
+        }
+        _ => eprintln!("usage: p2mesh-bench all OUT.json [CASE-PREFIX] | case NAME SIZE REPS"),
+    }
+}

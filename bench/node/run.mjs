@@ -1,0 +1,102 @@
+// Wasm side of the p2mesh benchmarks under Node (run through `bash scripts/bench.sh`).
+//
+//   node run.mjs all OUT.json [CASE-PREFIX]   every case, each in a fresh Node process
+//   node run.mjs case NAME SIZE REPS          one case: the cold first call, then REPS warm calls
+//
+// A fresh process per case makes the first call really cold (module compile, JIT, memory growth)
+// and keeps maxRSS per case. Times are CPU-time medians (process.cpuUsage, user + system): far
+// steadier than wall-clock time on a shared machine.
+import { createRequire } from 'node:module';
+import { execFileSync } from 'node:child_process';
+import { writeFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { points, hFor, spadeAreaFor } from './points.mjs';
+
+const require = createRequire(import.meta.url);
+const cpu = () => { const u = process.cpuUsage(); return (u.user + u.system) / 1e6; };
+const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
+
+async function runCase(name, n, reps) {
+  let f, input;
+  if (name.startsWith('delaunay/')) input = points(n);
+  if (name === 'delaunay/delaunator-js') {
+    const Delaunator = (await import('delaunator')).default;
+    f = (c) => new Delaunator(c).triangles.length / 3;
+  } else {
+    const w = require('./pkg/p2mesh_bench_wasm.js');
+    f = {
+      'delaunay/p2mesh-wasm': (c) => w.p2mesh_delaunay(c).triangles.length / 3,
+      'delaunay/spade-wasm': (c) => w.spade_delaunay(c),
+      'mesh/p2mesh-wasm': () => w.p2mesh_mesh_square(hFor(n)),
+      'mesh/spade-wasm': () => w.spade_refine_square(spadeAreaFor(n)),
+    }[name];
+    if (!f) throw new Error(`unknown case ${name}`);
+  }
+  const rss0 = process.resourceUsage().maxRSS * 1024;
+  let t = cpu();
+  const count = f(input);
+  const cold = cpu() - t;
+  const times = [];
+  for (let i = 0; i < reps; i++) {
+    t = cpu();
+    f(input);
+    times.push(cpu() - t);
+  }
+  const peak = process.resourceUsage().maxRSS * 1024 - rss0;
+  return { platform: 'wasm', case: name, size: n, count, cold_s: cold, times, median_s: median(times), min_s: Math.min(...times), reps, peak_bytes: peak };
+}
+
+const [mode, a, b, c] = process.argv.slice(2);
+if (mode === 'case') {
+  console.log(JSON.stringify(await runCase(a, Number(b), Number(c))));
+} else if (mode === 'all') {
+  const only = b ?? '';
+  const reps = (n) => (n <= 1e4 ? 15 : 9);
+  const cases = [];
+  for (const n of [1e4, 1e5, 1e6])
+    for (const k of ['delaunay/p2mesh-wasm', 'delaunay/delaunator-js', 'delaunay/spade-wasm']) cases.push([k, n, reps(n)]);
+  for (const n of [1e4, 1e5, 1e6])
+    for (const k of ['mesh/p2mesh-wasm', 'mesh/spade-wasm']) cases.push([k, n, n >= 1e6 ? 3 : Math.min(7, reps(n))]);
+  // Cases of one size run round-robin in ROUNDS fresh processes each, so that a change in the
+  // machine's load hits every tool alike; the median is over all warm runs, the cold time is the
+  // median of the rounds' first calls.
+  const ROUNDS = 3;
+  const out = [];
+  const self = fileURLToPath(import.meta.url);
+  const groups = [];
+  for (const c of cases) {
+    const g = groups.at(-1);
+    if (g && g[0][1] === c[1] && g[0][0].split('/')[0] === c[0].split('/')[0]) g.push(c);
+    else groups.push([c]);
+  }
+  for (const group of groups) {
+    const todo = group.filter(([k]) => k.startsWith(only));
+    const acc = new Map();
+    for (let round = 0; round < ROUNDS; round++) {
+      for (const [k, n, r] of todo) {
+        try {
+          const per = Math.max(1, Math.ceil(r / ROUNDS));
+          const line = execFileSync(process.execPath, ['--max-old-space-size=4096', self, 'case', k, String(n), String(per)], { encoding: 'utf8' }).trim();
+          const v = JSON.parse(line);
+          const a = acc.get(k);
+          if (!a) acc.set(k, { ...v, colds: [v.cold_s] });
+          else {
+            a.times.push(...v.times);
+            a.colds.push(v.cold_s);
+            a.peak_bytes = Math.max(a.peak_bytes, v.peak_bytes);
+          }
+        } catch (e) {
+          console.error(`case ${k} ${n} failed: ${e.message}`);
+        }
+      }
+    }
+    for (const a of acc.values()) {
+      Object.assign(a, { median_s: median(a.times), min_s: Math.min(...a.times), cold_s: median(a.colds), reps: a.times.length });
+      console.error(JSON.stringify(a));
+      out.push(a);
+    }
+  }
+  writeFileSync(a ?? 'wasm.json', JSON.stringify(out, null, 1) + '\n');
+} else {
+  console.error('usage: node run.mjs all OUT.json [PREFIX] | case NAME SIZE REPS');
+}
