@@ -137,7 +137,7 @@ fn mix(i: u64) -> u32 {
 
 /// Position of cell (x, y) of a 2^bits × 2^bits grid along the Hilbert curve.
 #[inline]
-fn hilbert_index(mut x: u32, mut y: u32, bits: u32) -> u32 {
+pub(crate) fn hilbert_index(mut x: u32, mut y: u32, bits: u32) -> u32 {
     let mut d = 0u32;
     let mut s = 1u32 << (bits - 1);
     while s > 0 {
@@ -161,7 +161,7 @@ fn hilbert_index(mut x: u32, mut y: u32, bits: u32) -> u32 {
 
 /// Stable LSD radix sort of the keys by their high 32 bits, of which only the low `key_bits` are
 /// used (16-bit digits); the low 32 bits (point ids, already increasing) break ties.
-fn radix_sort_high32(keys: &mut Vec<u64>, key_bits: u32) -> Result<()> {
+pub(crate) fn radix_sort_high32(keys: &mut Vec<u64>, key_bits: u32) -> Result<()> {
     let mut tmp: Vec<u64> = Vec::new();
     reserve(&mut tmp, keys.len())?;
     tmp.resize(keys.len(), 0);

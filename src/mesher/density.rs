@@ -31,6 +31,10 @@ use crate::triangulation::Located;
 /// the interpolated field is already smooth.
 pub const GRADING: f64 = 0.3;
 
+/// Generations of the density queue at least this long are processed in Hilbert order (shorter
+/// ones fit the caches as they are, and sorting them costs more than it saves).
+const SORTED_GENERATION: usize = 1 << 17;
+
 impl Generator<'_> {
     pub(super) fn density(&mut self) -> Result<()> {
         let alpha = self.options.alpha;
@@ -38,8 +42,51 @@ impl Generator<'_> {
             .filter(|&t| self.tri.alive(t) && self.tri.inside[t as usize])
             .collect();
         let mut head = 0usize;
+        // The queue is processed in generations (the elements pending when the previous one
+        // ended), each sorted along a Hilbert curve of the element centroids: consecutive
+        // insertions then touch neighbouring nodes and slots, which keeps the time per element
+        // flat as meshes grow past the caches (a plain FIFO sweeps the whole domain per
+        // generation and misses the cache on almost every access beyond ~10^5 elements).
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for p in &self.tri.pts[3..] {
+            for k in 0..2 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        let side = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+        let scale = if side > 0.0 { 65535.0 / side } else { 0.0 };
+        let mut generation_end = 0usize;
+        let mut keyed: Vec<u64> = Vec::new();
         // Each element is visited once per creation; the queue cannot outgrow the node cap.
         while head < queue.len() {
+            if head >= generation_end && queue.len() - head >= SORTED_GENERATION {
+                keyed.clear();
+                // About four grid cells per pending element: finer buys no locality.
+                let len = queue.len() - head;
+                let bits = ((usize::BITS - len.leading_zeros()) / 2 + 1).clamp(1, 16);
+                let cells = f64::from((1u32 << bits) - 1);
+                let scale = scale * cells / 65535.0;
+                for &t in &queue[head..] {
+                    let key = if self.tri.alive(t) {
+                        let [a, b, c] = self.tri.corners(t);
+                        let (pa, pb, pc) = (self.tri.p(a), self.tri.p(b), self.tri.p(c));
+                        let x = (((pa[0] + pb[0] + pc[0]) / 3.0 - lo[0]) * scale).clamp(0.0, cells) as u32;
+                        let y = (((pa[1] + pb[1] + pc[1]) / 3.0 - lo[1]) * scale).clamp(0.0, cells) as u32;
+                        crate::delaunay::hilbert_index(x, y, bits)
+                    } else {
+                        0
+                    };
+                    keyed.push((u64::from(key) << 32) | u64::from(t));
+                }
+                crate::delaunay::radix_sort_high32(&mut keyed, 2 * bits)?;
+                for (slot, &k) in queue[head..].iter_mut().zip(&keyed) {
+                    *slot = k as u32;
+                }
+            }
+            if head >= generation_end {
+                generation_end = queue.len();
+            }
             let t = queue[head];
             head += 1;
             if !self.tri.alive(t) || !self.tri.inside[t as usize] {
@@ -83,6 +130,7 @@ impl Generator<'_> {
             queue.extend_from_slice(&self.cav.created);
             if head > 1 << 16 && head * 2 > queue.len() {
                 queue.drain(..head);
+                generation_end -= head.min(generation_end);
                 head = 0;
             }
         }
