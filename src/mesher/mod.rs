@@ -243,7 +243,8 @@ impl Generator<'_> {
     }
 
     /// Refuses requests whose estimated node count exceeds the cap, before doing the work:
-    /// about area / (0.433 h²) nodes per triangle of the boundary triangulation.
+    /// about area / (0.433 h²) nodes per triangle of the boundary triangulation, with h no larger
+    /// than the area bound allows.
     fn check_budget_estimate(&self) -> Result<()> {
         let mut estimate = self.node_count() as f64;
         for t in 0..self.tri.slots() as u32 {
@@ -256,9 +257,11 @@ impl Generator<'_> {
                 (self.tri.p(a)[0] + self.tri.p(b)[0] + self.tri.p(c)[0]) / 3.0,
                 (self.tri.p(a)[1] + self.tri.p(b)[1] + self.tri.p(c)[1]) / 3.0,
             ];
+            // An area bound caps the element size like a spacing of √(maxArea / 0.433).
             let h = self.spacing_at(t, p);
-            if h > 0.0 && h.is_finite() {
-                estimate += area / (0.433 * h * h);
+            let h2 = self.options.max_area.map_or(h * h, |a| (h * h).min(a / 0.433));
+            if h2 > 0.0 && h2.is_finite() {
+                estimate += area / (0.433 * h2);
             }
         }
         let cap = self.options.max_nodes as f64;
