@@ -186,11 +186,10 @@ pub fn check_mesh(domain: &Domain, options: &Options, m: &Mesh) -> Result<(), St
         return Err("no elements".into());
     }
     if let Some(exact) = polygon_area(domain) {
-        let (lo, hi) = bbox(domain);
-        let scale = (hi[0] - lo[0]) * (hi[1] - lo[1]);
+        let tol = area_tolerance(domain);
         let got = m.linear_area();
-        if !((got - exact).abs() <= 1e-9 * scale) {
-            return Err(format!("area {got:e}, the polygons enclose {exact:e} (bbox area {scale:e})"));
+        if !((got - exact).abs() <= tol) {
+            return Err(format!("area {got:e}, the polygons enclose {exact:e} (tolerance {tol:e})"));
         }
     }
     match p2mesh::to_quadratic(m) {
@@ -199,6 +198,25 @@ pub fn check_mesh(domain: &Domain, options: &Options, m: &Mesh) -> Result<(), St
         Err(_) => {}
     }
     Ok(())
+}
+
+/// How far a correct mesh's area may be from the polygons': 1e-9 of the bounding box area, plus
+/// the rounding of boundary nodes placed on slanted sides (half an ulp of the largest coordinate,
+/// times the perimeter, a few times over). Far from the origin the second term dominates: at 1e12
+/// a node on a slanted side is up to 1e-4 off it.
+pub fn area_tolerance(domain: &Domain) -> f64 {
+    let (lo, hi) = bbox(domain);
+    let big = lo.iter().chain(&hi).fold(0.0f64, |m, v| m.max(v.abs()));
+    let perimeter: f64 = domain
+        .loops
+        .iter()
+        .flat_map(|l| &l.segments)
+        .map(|s| {
+            let (a, b) = (s.curve.start(), s.curve.end());
+            (b[0] - a[0]).hypot(b[1] - a[1])
+        })
+        .sum();
+    1e-9 * (hi[0] - lo[0]) * (hi[1] - lo[1]) + 4.0 * f64::EPSILON * big * perimeter
 }
 
 /// Bounding box of the curves' end points.
