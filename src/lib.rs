@@ -29,20 +29,30 @@
 mod domain;
 mod error;
 mod geometry;
+mod io;
 mod mesh;
 mod mesher;
+mod options;
+mod pipeline;
 mod quadratic;
+mod quality;
 pub mod renumber;
 pub mod solver;
 mod triangulation;
 
-pub use domain::{Curve, Domain, Loop, Segment, SizePoint};
+pub use domain::{discretize, Boundary, BoundaryNode, Curve, Domain, Loop, Segment, SizeGrid, SizePoint};
 pub use error::{Error, Result};
 pub use geometry::Point;
+pub use io::{read_msh, write, write_triangle, Format};
 pub use mesh::{CurveSpan, Mesh, Report, NONE};
-pub use mesher::{mesh, Options};
+pub use mesher::generate;
+pub use options::Options;
+pub use pipeline::mesh;
 pub use quadratic::{
     curved_element_ok, jacobian_bezier_coeffs, linearize, to_quadratic, to_quadratic_with_repairs,
     MIN_JACOBIAN_RATIO,
+};
+pub use quality::{
+    element_angle_range, element_quality, quality_stats, triangle_angles, triangle_quality, QualityStats,
 };
 pub use renumber::{renumber, Method, Metrics, Renumbering};
