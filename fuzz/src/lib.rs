@@ -22,9 +22,9 @@ pub const MAX_LOOPS: usize = 4;
 /// Node cap of the fuzzed options: small enough that each run takes milliseconds.
 pub const MAX_NODES: u32 = 20_000;
 
-/// A segment with the given curve (constructor kept in one place while `Segment` grows fields).
+/// A segment with the given curve.
 pub fn seg(curve: Curve, marker: i32, h_start: f64, h_end: f64) -> Segment {
-    Segment { curve, marker, h_start, h_end }
+    Segment::new(curve, marker, h_start, h_end)
 }
 
 struct Bytes<'a> {
