@@ -439,3 +439,41 @@ fn hostile_json_documents() {
         assert_eq!(r, Err(code), "{}", &text[..text.len().min(80)]);
     }
 }
+
+/// Fuzz input `mesh_domain/crash-346a8570…` (a false alarm that fixed the harness): a triangle
+/// at 1e12 with boundary smoothing on. Boundary nodes slid along its slanted sides cannot lie
+/// exactly on them at that magnitude (the coordinate grid there is 1.2e-4), so the mesh area is
+/// 7e-6 off 21; the check must allow the rounding (half an ulp of the largest coordinate times
+/// the perimeter), and no more.
+#[test]
+fn regression_fuzz_far_triangle_with_boundary_smoothing() {
+    let p = [[1e12 + 6.0, 1e12 + 2.0], [1e12 + 3.0, 1e12 + 8.0], [1e12, 1e12]];
+    let loop_ = Loop {
+        segments: (0..3)
+            .map(|i| seg(Curve::Line { a: p[i], b: p[(i + 1) % 3] }, 1, 2.0, 0.0078125))
+            .collect(),
+    };
+    let d = Domain { loops: vec![loop_], ..Default::default() };
+    let options =
+        Options { min_angle: 0.0, smooth: 1, smooth_boundary: true, max_nodes: 20_000, ..Options::default() };
+    let m = mesh(&d, &options).unwrap();
+    m.validate().unwrap();
+    let perimeter = 6f64.hypot(2.0) + 3f64.hypot(6.0) + 3f64.hypot(8.0);
+    let rounding = 4.0 * f64::EPSILON * (1e12 + 8.0) * perimeter;
+    assert!((m.linear_area() - 21.0).abs() <= rounding, "{}", m.linear_area());
+    // Without boundary smoothing the nodes are computed on the sides: the same bound holds.
+    let m = mesh(&d, &Options { smooth_boundary: false, ..options }).unwrap();
+    assert!((m.linear_area() - 21.0).abs() <= rounding, "{}", m.linear_area());
+}
+
+/// Fuzz input `json_domain/slow-unit-8cd29409…` (12 s under the sanitizer on a loaded machine,
+/// 50 ms natively): a 5e-8 edge collinear with a side of length 0.5 and h = 0.01. It must mesh,
+/// quickly, with its exact area.
+#[test]
+fn regression_fuzz_tiny_collinear_edge() {
+    let text =
+        r#"{"boundary": [{"points": [[0, 0], [1, 0], [1, 1], [0.50000005, 1], [0.50, 1]]}], "h": 0.01}"#;
+    let d = Domain::from_json(text).unwrap();
+    let m = check("5e-8 collinear edge", &d, &Options::default().with_max_nodes(20_000), &Valid).unwrap();
+    assert!(m.node_count() > 1000);
+}
