@@ -493,6 +493,50 @@ fn shuffled_six_node_grid_profiles_drop_fivefold() {
     }
 }
 
+/// Mesh-like graphs that are not structured: cells of an `nx × ny` grid split along random
+/// diagonals, about one cell in twelve removed (holes, ragged boundary).
+fn irregular_elements(rng: &mut Rng, nx: u32, ny: u32) -> Vec<u32> {
+    let id = |i: u32, j: u32| j * (nx + 1) + i;
+    let mut elements = Vec::new();
+    for j in 0..ny {
+        for i in 0..nx {
+            if rng.below(12) == 0 {
+                continue;
+            }
+            let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+            if rng.below(2) == 0 {
+                elements.extend([a, b, c, a, c, d]);
+            } else {
+                elements.extend([a, b, d, b, c, d]);
+            }
+        }
+    }
+    elements
+}
+
+#[test]
+fn sloan_beats_rcm_beats_forward_numbering_on_irregular_meshes() {
+    // REFERENCES.md: Sloan's envelope is 8–16 % below RCM's and its max wavefront 13–21 % below
+    // on 2D triangle meshes; reversing Cuthill–McKee saves 6–9 %. Summed over seeded meshes:
+    // Sloan ≥ 5 % below RCM (envelope and max wavefront), RCM ≥ 3 % below the paper's forward
+    // level-by-level numbering.
+    let mut rng = Rng(5);
+    let (mut sloan, mut rcm, mut paper) = (Metrics::default(), Metrics::default(), Metrics::default());
+    for _ in 0..10 {
+        let (nx, ny) = (20 + rng.below(30) as u32, 10 + rng.below(30) as u32);
+        let elements = irregular_elements(&mut rng, nx, ny);
+        let g = Graph::from_elements(&elements, 3, ((nx + 1) * (ny + 1)) as usize).unwrap();
+        for (m, acc) in [(Method::Sloan, &mut sloan), (Method::Rcm, &mut rcm), (Method::Paper, &mut paper)] {
+            let r = metrics(&g, &node_order(&g, m, None));
+            acc.envelope += r.envelope;
+            acc.max_wavefront += r.max_wavefront;
+        }
+    }
+    assert!(sloan.envelope * 100 <= rcm.envelope * 95, "sloan {sloan:?} rcm {rcm:?}");
+    assert!(sloan.max_wavefront * 100 <= rcm.max_wavefront * 95, "sloan {sloan:?} rcm {rcm:?}");
+    assert!(rcm.envelope * 100 <= paper.envelope * 97, "rcm {rcm:?} paper {paper:?}");
+}
+
 // ---------------------------------------------------------------- the permuted mesh
 
 fn check_renumbered(mesh: &Mesh, out: &Mesh) {
@@ -645,29 +689,38 @@ fn brute_force_agrees_on_mesh_graphs() {
 }
 
 #[test]
-#[ignore]
-fn print_numbers() {
-    let g = Graph::from_edges(10, &BOOST_EDGES).unwrap();
-    for m in METHODS {
-        let o = node_order(&g, m, None);
-        println!("boost {m}: {:?} {:?}", o, metrics(&g, &o));
-    }
-    let mut rng = Rng(2026);
-    for (order, nx, ny) in [(1u8, 30, 30), (2, 16, 12), (1, 60, 20)] {
-        let mesh = grid_mesh(nx, ny, order, false, Some(&mut rng));
+fn garbage_meshes_give_errors_not_panics() {
+    let mut rng = Rng(77);
+    let mut ok = 0;
+    for round in 0..400 {
+        let order = [0u8, 1, 2, 3][rng.below(4) as usize];
+        let n = rng.below(12) as usize;
+        let k = if order == 2 { 6 } else { 3 };
+        let ne = rng.below(6) as usize;
+        let id = |r: &mut Rng| if r.below(20) == 0 { NONE } else { r.below(n as u64 + 2) as u32 };
+        let mut mesh = Mesh {
+            coords: (0..2 * n + (rng.below(8) == 0) as usize).map(|i| i as f64).collect(),
+            order,
+            elements: (0..k * ne + (rng.below(8) == 0) as usize).map(|_| id(&mut rng)).collect(),
+            neighbors: (0..3 * ne)
+                .map(|_| if rng.below(2) == 0 { NONE } else { rng.below(ne as u64 + 1) as u32 })
+                .collect(),
+            node_markers: vec![0; n],
+            boundary_edges: (0..2 * rng.below(4) as usize).map(|_| id(&mut rng)).collect(),
+            ..Default::default()
+        };
+        if rng.below(4) == 0 {
+            mesh.neighbors.clear();
+            mesh.node_markers.clear();
+        }
         for m in METHODS {
-            let (_, r) = renumber(&mesh, m).unwrap();
-            println!(
-                "grid{nx}x{ny} o{order} {m}: B {}→{} E {}→{} maxwf {} rmswf {:.2} front {} {:.2}",
-                r.before.half_bandwidth,
-                r.after.half_bandwidth,
-                r.before.envelope,
-                r.after.envelope,
-                r.after.max_wavefront,
-                r.after.rms_wavefront,
-                r.max_front,
-                r.rms_front
-            );
+            if let Ok((out, r)) = renumber(&mesh, m) {
+                ok += 1;
+                assert_eq!(out.node_count(), mesh.node_count(), "round {round}");
+                assert_eq!(out.elements.len(), mesh.elements.len(), "round {round}");
+                assert_ne!(r.method, Method::Best);
+            }
         }
     }
+    assert!(ok > 0);
 }

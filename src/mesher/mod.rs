@@ -70,6 +70,8 @@ impl<'a> Generator<'a> {
             vcurve: vec![NONE; 3],
             vt: vec![0.0; 3],
             vmark: vec![0; 3],
+            sharp: vec![false; 3],
+            unit: 2f64.powi(radius.log2().floor() as i32),
             shift,
             curves: &boundary.curves,
             markers: &boundary.markers,
@@ -80,10 +82,14 @@ impl<'a> Generator<'a> {
             output_edges: Vec::new(),
         };
         g.build(boundary, sizes)?;
+        g.check_stage("boundary triangulation")?;
         g.check_budget_estimate()?;
         g.density()?;
+        g.check_stage("density insertion")?;
         g.refine()?;
+        g.check_stage("refinement")?;
         g.smooth();
+        g.check_stage("smoothing")?;
         Ok(g)
     }
 }
@@ -98,6 +104,11 @@ pub(crate) struct Generator<'a> {
     pub vt: Vec<f64>,
     /// Per vertex: boundary marker (0 inside).
     pub vmark: Vec<i32>,
+    /// Per vertex: an input corner whose interior angle is below 60°.
+    pub sharp: Vec<bool>,
+    /// A power of two near the domain's size: the radii of the concentric shells on which
+    /// segments at sharp corners are split are this unit times powers of two.
+    pub unit: f64,
     /// Subtracted from user coordinates while meshing.
     pub shift: Point,
     pub curves: &'a [crate::domain::Curve],
@@ -150,6 +161,16 @@ impl Generator<'_> {
             }
         }
         h
+    }
+
+    /// In debug builds (tests, fuzzing), checks the triangulation's invariants after a stage.
+    fn check_stage(&self, stage: &str) -> Result<()> {
+        if cfg!(debug_assertions) {
+            self.tri
+                .sanity_check()
+                .map_err(|m| Error::Internal { message: format!("after {stage}: {m}") })?;
+        }
+        Ok(())
     }
 
     /// Refuses requests whose estimated node count exceeds the cap, before doing the work:

@@ -1,0 +1,383 @@
+// Page tests of the demo (www/) in real headless Chromium, against the real wasm build.
+//
+//   node --test tests/e2e/            (needs www/pkg/ or pkg/ from `wasm-pack build --target web`)
+//
+// P2MESH_E2E_MOCK=1 runs the same tests against tests/e2e/mock/ (page development only).
+// Screenshots and downloaded files go to tests/out/ (gitignored).
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { existsSync, mkdirSync, readFileSync } from "node:fs";
+import { fileURLToPath } from "node:url";
+import { join, resolve } from "node:path";
+import { chromium } from "playwright-core";
+import { serve } from "./server.mjs";
+
+const repo = resolve(fileURLToPath(new URL("../..", import.meta.url)));
+const out = join(repo, "tests", "out");
+mkdirSync(out, { recursive: true });
+const MOCK = process.env.P2MESH_E2E_MOCK === "1";
+const PRESETS = ["cylinder", "graded", "plate", "annulus", "airfoil", "gear", "lshape", "disk"];
+const METHODS = ["none", "rcm", "sloan", "paper"]; // paper last: its view is the screenshot
+const MESH_TIMEOUT = 60_000;
+
+let server, browser, context, page;
+const problems = []; // console errors and page errors, checked at the end
+
+before(async () => {
+  if (!MOCK) {
+    const built = ["www/pkg/p2mesh.js", "pkg/p2mesh.js"].some((p) => existsSync(join(repo, p)));
+    assert.ok(built, "no wasm build: run `wasm-pack build --target web` (pkg/) first, or scripts/demo.sh");
+  }
+  server = await serve({ mock: MOCK });
+  browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
+    headless: true,
+    args: [
+      "--headless",
+      "--no-sandbox",
+      "--disable-gpu",
+      "--disable-dev-shm-usage",
+      "--disable-background-networking",
+      "--disable-component-update",
+      "--disable-sync",
+      "--no-first-run",
+      "--disable-quic",
+    ],
+  });
+  context = await browser.newContext({ acceptDownloads: true, viewport: { width: 1280, height: 900 } });
+  page = await context.newPage();
+  watch(page);
+  await page.goto(server.url + (MOCK ? "?pkg=/mock/p2mesh.js" : ""));
+  await waitMeshed(page, 0);
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+function watch(p) {
+  p.on("console", (m) => {
+    if (m.type() === "error") problems.push(`console: ${m.text()}`);
+  });
+  p.on("pageerror", (e) => problems.push(`page error: ${e.message}`));
+  p.on("crash", () => problems.push("page crashed"));
+}
+
+const meshes = (p) => p.evaluate(() => Number(document.body.dataset.meshes || 0));
+
+/** Waits until more than `count` meshes were drawn, or fails with the page's error text. */
+async function waitMeshed(p, count) {
+  const handle = await p.waitForFunction(
+    (n) => Number(document.body.dataset.meshes || 0) > n || (document.body.dataset.status === "error" && document.getElementById("error").textContent),
+    count,
+    { timeout: MESH_TIMEOUT },
+  );
+  const v = await handle.jsonValue();
+  if (typeof v === "string") assert.fail(`the page shows an error instead of a mesh: ${v}`);
+}
+
+async function act(p, action) {
+  const n = await meshes(p);
+  await action();
+  await waitMeshed(p, n);
+}
+
+/** Fraction of canvas pixels that differ from the background (`bg`, default the top-left pixel),
+ * and the number of colours (up to 64). */
+function canvasFacts(p, id = "mesh-canvas", bg = null) {
+  return p.evaluate(([id, bg]) => {
+    const c = document.getElementById(id);
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    const [r, g, b] = bg || [d[0], d[1], d[2]];
+    let differ = 0;
+    const colours = new Set();
+    for (let i = 0; i < d.length; i += 4) {
+      if (d[i] !== r || d[i + 1] !== g || d[i + 2] !== b) differ++;
+      if (colours.size < 64) colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+    }
+    return { width: c.width, height: c.height, fraction: differ / (d.length / 4), colours: colours.size };
+  }, [id, bg]);
+}
+
+const stat = (p, name) => p.locator(`#stats dd[data-stat="${name}"]`).textContent();
+
+async function selectPreset(p, key) {
+  if ((await p.inputValue("#preset")) === key) return;
+  await act(p, () => p.selectOption("#preset", key));
+}
+
+async function setOrder(p, order) {
+  const radio = p.locator(`input[name="order"][value="${order}"]`);
+  if (await radio.isChecked()) return;
+  await act(p, () => radio.check());
+}
+
+test("every preset meshes, draws and shows its stats", async () => {
+  for (const key of PRESETS) {
+    await selectPreset(page, key);
+    const f = await canvasFacts(page);
+    assert.ok(f.width > 100 && f.height > 100, `${key}: canvas ${f.width}×${f.height}`);
+    assert.ok(f.fraction > 0.05, `${key}: only ${(f.fraction * 100).toFixed(2)} % of the canvas is drawn`);
+    assert.ok(f.colours >= 3, `${key}: ${f.colours} colours`);
+    const nodes = Number(await stat(page, "nodes"));
+    const elements = Number(await stat(page, "elements"));
+    assert.ok(nodes >= 3 && elements >= 1, `${key}: ${nodes} nodes, ${elements} elements`);
+    await page.locator("#stage").screenshot({ path: join(out, `preset-${key}.png`) });
+    if (key === "airfoil") await page.screenshot({ path: join(out, "view-mesh.png") });
+  }
+});
+
+test("6-node elements: curved sides, more nodes", async () => {
+  await selectPreset(page, "plate");
+  const n3 = Number(await stat(page, "nodes"));
+  try {
+    await setOrder(page, 2);
+    assert.equal(await stat(page, "element"), "6-node", "the page asked for order 2 but got 3-node elements");
+    const n6 = Number(await stat(page, "nodes"));
+    assert.ok(n6 > 2 * n3, `6-node mesh has ${n6} nodes, the 3-node one ${n3}`);
+    await page.locator("#stage").screenshot({ path: join(out, "plate-6node.png") });
+    // A coarse annulus shows the curved sides: mid-nodes on the circles, sides drawn through them.
+    await selectPreset(page, "annulus");
+    await act(page, () => page.fill("#h", String(Math.log10(0.35))));
+    await page.check("#show-nodes");
+    await page.waitForTimeout(300);
+    assert.equal(await stat(page, "element"), "6-node");
+    await page.locator("#stage").screenshot({ path: join(out, "annulus-6node-coarse.png") });
+    await page.uncheck("#show-nodes");
+  } finally {
+    await setOrder(page, 1);
+  }
+});
+
+test("every renumbering method: sparsity images and figures", async () => {
+  await selectPreset(page, "plate");
+  const n = Number(await stat(page, "nodes"));
+  const figure = async (key) => Number(await page.locator(`#figures td[data-figure="${key}"]`).textContent());
+  await page.click("#tab-sparsity"); // the generator-order pattern is computed while this tab shows
+  try {
+    for (const method of METHODS) {
+      if ((await page.inputValue("#renumber")) !== method) await act(page, () => page.selectOption("#renumber", method));
+      assert.equal(Number(await stat(page, "nodes")), n, `${method}: renumbering keeps the node count`);
+      const bw = await figure("bandwidth");
+      const profile = await figure("profile");
+      assert.ok(bw > 0 && bw < n, `${method}: bandwidth ${bw}`);
+      assert.ok(profile >= n, `${method}: profile ${profile}`);
+      // "before" is the generator's order: renumbering must shrink the envelope, "none" keeps it.
+      const before = Number(await page.locator("#figures tbody tr:nth-child(2) td:nth-child(2)").textContent());
+      const after = await figure("envelope");
+      if (method === "none") assert.equal(after, before, "none: envelope unchanged");
+      else assert.ok(after < before, `${method}: envelope ${after} not below the generator's ${before}`);
+      const sp = await canvasFacts(page, "sp-after", [255, 255, 255]);
+      assert.ok(sp.fraction > 0.001 && sp.fraction < 0.9, `${method}: sparsity image fill ${sp.fraction}`);
+    }
+    await page.screenshot({ path: join(out, "view-sparsity.png"), fullPage: true });
+    await page.click("#tab-charts");
+    await page.screenshot({ path: join(out, "view-quality.png"), fullPage: true });
+  } finally {
+    await page.click("#tab-mesh");
+  }
+});
+
+test("overlays, zoom and pan redraw the view", async () => {
+  await selectPreset(page, "lshape");
+  await page.check("#show-node-numbers");
+  await page.check("#show-element-numbers");
+  await page.check("#show-nodes");
+  const overlay = await page.evaluate(() => {
+    const c = document.getElementById("overlay-canvas");
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 3; i < d.length; i += 4) if (d[i]) n++;
+    return n;
+  });
+  assert.ok(overlay > 100, `numbers overlay draws ${overlay} pixels`);
+  const before = await page.evaluate(() => Number(document.body.dataset.rendered));
+  await page.focus("#stage");
+  await page.keyboard.press("+");
+  await page.keyboard.press("ArrowLeft");
+  await page.waitForFunction((n) => Number(document.body.dataset.rendered) > n, before);
+  const zoom = await page.evaluate(() => window.p2demo.state.view.zoom);
+  assert.ok(zoom > 1, `zoom ${zoom}`);
+  await page.locator("#stage").screenshot({ path: join(out, "lshape-numbers.png") });
+  await page.click("#zoom-fit");
+  for (const id of ["#show-node-numbers", "#show-element-numbers", "#show-nodes"]) await page.uncheck(id);
+});
+
+test("a self-intersecting path shows a clear error, and the page recovers", async () => {
+  await page.click("#custom-shape summary");
+  await page.fill("#shape-text", "M 0 0 L 1 1 L 1 0 L 0 1 Z");
+  await page.click("#shape-apply");
+  await page.waitForFunction(() => document.body.dataset.status === "error", null, { timeout: MESH_TIMEOUT });
+  const text = await page.locator("#error").textContent();
+  assert.match(text, /SELF_INTERSECTION/);
+  assert.match(text, /cross/i);
+  await page.locator("#stage").screenshot({ path: join(out, "error-self-intersection.png") });
+  await selectPreset(page, "cylinder");
+  assert.equal(await page.locator("#error").isHidden(), true);
+});
+
+test("drawing a polygon and adding a density point mesh the new shape", async () => {
+  await selectPreset(page, "cylinder");
+  await page.check('input[name="mode"][value="draw"]');
+  const box = await page.locator("#stage").boundingBox();
+  const at = (fx, fy) => [box.x + fx * box.width, box.y + fy * box.height];
+  for (const [fx, fy] of [[0.3, 0.7], [0.7, 0.7], [0.7, 0.3], [0.45, 0.45], [0.3, 0.3]]) await page.mouse.click(...at(fx, fy));
+  await act(page, () => page.keyboard.press("Enter"));
+  assert.equal(await page.inputValue("#preset"), "custom");
+  assert.match(await page.inputValue("#shape-text"), /^M [-\d.e]+ [-\d.e]+( L [-\d.e]+ [-\d.e]+){4} Z$/);
+  const before = Number(await stat(page, "nodes"));
+  await page.check('input[name="mode"][value="density"]');
+  await act(page, () => page.mouse.click(...at(0.5, 0.62)));
+  assert.equal(await page.locator("#density-list li").count(), 1);
+  assert.ok(Number(await stat(page, "nodes")) > before, "a density point refines the mesh");
+  await page.locator("#stage").screenshot({ path: join(out, "drawn-polygon.png") });
+  await page.check('input[name="mode"][value="pan"]');
+});
+
+test("a long run shows progress and can be cancelled; the page keeps working", async () => {
+  await selectPreset(page, "plate");
+  await page.fill("#h", String(Math.log10(0.003))); // about a million elements: seconds of work
+  await page.waitForFunction(() => !document.getElementById("cancel").disabled, null, { timeout: 10_000 });
+  assert.match(await page.locator("#busy-text").textContent(), /…/);
+  await page.click("#cancel");
+  await page.waitForFunction(() => document.getElementById("progress").textContent.includes("Cancelled"), null, { timeout: 10_000 });
+  assert.equal(await page.locator("#cancel").isDisabled(), true);
+  assert.equal(await page.locator("#error").isHidden(), true);
+  const f = await canvasFacts(page);
+  assert.ok(f.fraction > 0.05, "the previous mesh stays on screen");
+  await selectPreset(page, "cylinder");
+  assert.ok(Number(await stat(page, "nodes")) > 3);
+});
+
+test("exports download files that parse", async () => {
+  await selectPreset(page, "annulus");
+  const nodes = Number(await stat(page, "nodes"));
+  const elements = Number(await stat(page, "elements"));
+  const missing = [];
+  for (const format of ["msh", "vtu", "svg", "json", "png"]) {
+    if (await page.locator(`[data-export="${format}"]`).isDisabled()) {
+      missing.push(format);
+      continue;
+    }
+    const [download] = await Promise.all([page.waitForEvent("download"), page.click(`[data-export="${format}"]`)]);
+    const file = join(out, `export.${format}`);
+    await download.saveAs(file);
+    const bytes = readFileSync(file);
+    assert.ok(bytes.length > 0, `${format}: empty file`);
+    const text = bytes.toString("utf8");
+    if (format === "msh") {
+      assert.match(text, /^\$MeshFormat/m);
+      const m = text.match(/\$Nodes\s*\n([^\n]*)\n/);
+      assert.ok(m, "msh: no $Nodes section");
+      const header = m[1].trim().split(/\s+/).map(Number);
+      // MSH 2.2: "<count>"; MSH 4.1: "<blocks> <count> <min> <max>".
+      const count = header.length === 1 ? header[0] : header[1];
+      assert.equal(count, nodes, "msh node count");
+      assert.match(text, /\$Elements[\s\S]*\$EndElements/);
+    } else if (format === "vtu" || format === "svg") {
+      const facts = await page.evaluate(
+        ([t, type]) => {
+          const doc = new DOMParser().parseFromString(t, type);
+          const bad = doc.querySelector("parsererror");
+          const piece = doc.querySelector("Piece");
+          return {
+            error: bad ? bad.textContent : null,
+            root: doc.documentElement.nodeName,
+            points: piece ? Number(piece.getAttribute("NumberOfPoints")) : null,
+            cells: piece ? Number(piece.getAttribute("NumberOfCells")) : null,
+            paths: doc.querySelectorAll("path, polygon, line, polyline").length,
+          };
+        },
+        [text, format === "svg" ? "image/svg+xml" : "application/xml"],
+      );
+      assert.equal(facts.error, null, `${format} does not parse`);
+      if (format === "vtu") {
+        assert.equal(facts.root, "VTKFile");
+        assert.equal(facts.points, nodes);
+        assert.equal(facts.cells, elements);
+      } else {
+        assert.equal(facts.root, "svg");
+        assert.ok(facts.paths > 0, "svg draws nothing");
+      }
+    } else if (format === "json") {
+      const j = JSON.parse(text);
+      assert.ok(j && typeof j === "object", "json is not an object");
+      const coords = j.coords || j.nodes || (j.mesh && j.mesh.coords);
+      if (Array.isArray(coords)) assert.ok(coords.length === 2 * nodes || coords.length === nodes, "json coords length");
+    } else if (format === "png") {
+      assert.deepEqual([...bytes.subarray(0, 8)], [137, 80, 78, 71, 13, 10, 26, 10], "png signature");
+      assert.ok(bytes.readUInt32BE(16) > 100 && bytes.readUInt32BE(20) > 100, "png size");
+    }
+  }
+  assert.deepEqual(missing, [], `exports not available in this build: ${missing.join(", ")}`);
+});
+
+test("torsion on the unit disk gives J = π/2 (or says it is not available)", async () => {
+  await selectPreset(page, "disk");
+  await page.click("#tab-torsion");
+  const available = await page.evaluate(() => window.p2demo.state.features.torsion);
+  if (!available) {
+    assert.ok(await page.locator("#torsion-unavailable").isVisible());
+    assert.match(await page.locator("#torsion-unavailable").textContent(), /not available in this build/);
+    test.diagnostic?.("torsion: not available in this build");
+    await page.click("#tab-mesh");
+    return;
+  }
+  await setOrder(page, 2);
+  await page.click("#torsion-run");
+  await page.waitForFunction(() => document.querySelectorAll('#torsion-table td[data-torsion="j"]').length === 3, null, { timeout: 120_000 });
+  const js = await page.locator('#torsion-table td[data-torsion="j"]').allTextContents();
+  const j = Number(js[js.length - 1]);
+  assert.ok(Math.abs(j - Math.PI / 2) < 1e-4, `J = ${j}`);
+  await page.screenshot({ path: join(out, "view-torsion.png"), fullPage: true });
+  await page.click("#tab-mesh");
+});
+
+test("the embeddable torsion widget", async () => {
+  const p = await context.newPage();
+  watch(p);
+  await p.goto(server.url + "embed.html" + (MOCK ? "?pkg=/mock/p2mesh.js" : ""));
+  const frame = p.frameLocator("iframe");
+  await frame.locator("#shape").selectOption("square");
+  await frame.locator("#h").fill("0.05");
+  // Wait for the worker to report its features, then solve (or see that it cannot).
+  await p.waitForTimeout(500);
+  await frame.locator("#solve").click();
+  const result = frame.locator("#result");
+  await result.filter({ hasText: /J =|not available|ERROR|[A-Z_]{4,}:/ }).waitFor({ timeout: 60_000 });
+  const text = await result.textContent();
+  if (/not available/.test(text)) {
+    test.diagnostic?.("torsion widget: not available in this build");
+  } else {
+    const j = Number(await result.getAttribute("data-j"));
+    assert.ok(Math.abs(j - 0.14057701496) < 1e-4, `square J = ${j} (${text})`);
+  }
+  await p.screenshot({ path: join(out, "widget.png") });
+  await p.close();
+});
+
+test("phone width, HiDPI and keyboard access", async () => {
+  const phone = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+  const p = await phone.newPage();
+  watch(p);
+  await p.goto(server.url + (MOCK ? "?pkg=/mock/p2mesh.js" : ""));
+  await waitMeshed(p, 0);
+  const f = await canvasFacts(p);
+  const css = await p.evaluate(() => document.getElementById("mesh-canvas").getBoundingClientRect().width);
+  assert.ok(Math.abs(f.width - 2 * css) <= 2, `HiDPI canvas ${f.width} px for ${css} CSS px`);
+  assert.ok(f.fraction > 0.05, "phone canvas drawn");
+  const overflow = await p.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+  assert.ok(overflow <= 1, `page is ${overflow} px wider than the phone`);
+  await p.screenshot({ path: join(out, "phone.png"), fullPage: false });
+  // Keyboard: Tab reaches the preset select and changing it with the keyboard meshes again.
+  const n = await meshes(p);
+  await p.focus("#preset");
+  await p.keyboard.press("ArrowDown");
+  await waitMeshed(p, n);
+  await phone.close();
+});
+
+test("no console errors", () => {
+  assert.deepEqual(problems, []);
+});
