@@ -479,13 +479,11 @@ fn regression_fuzz_tiny_collinear_edge() {
 }
 
 /// Fuzz input `svg_path/crash-2fe1f1e8…`: the path `M 0 05 L 4 0 L 2 2 Z`, a triangle with a 5°
-/// corner at (0, 5), default options. Refinement keeps splitting the two sides at that corner
-/// until nodes sit 1e-15 from it; translated back to the user's frame the coordinates of three
-/// such nodes round to the same y, and the returned mesh has zero-area elements that
-/// `Mesh::validate` rejects ("element … is not counter-clockwise"). With `minAngle: 0` it
-/// meshes.
+/// corner at (0, 5), default options. Refinement used to split the two sides at that corner
+/// until nodes sat 1e-15 from it; translated back to the user's frame three such nodes rounded to
+/// the same y, and the mesh had zero-area elements that `Mesh::validate` rejected. Fixed on main
+/// by the concentric-shell splits (29917b4).
 #[test]
-#[ignore = "finding: refinement cascades into a 5° corner down to 1e-15 and output rounding flattens elements (src/mesher/refine.rs, output.rs)"]
 fn regression_fuzz_five_degree_corner_gives_flat_elements() {
     let d = Domain::from_json(r#"{"boundary": ["M 0 05 L 4 0 L 2 2 Z"]}"#).unwrap();
     check("5° corner, defaults", &d, &Options::default(), &Valid);
