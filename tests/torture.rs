@@ -495,3 +495,27 @@ fn five_degree_corner_without_refinement_meshes() {
     let d = Domain::from_json(r#"{"boundary": ["M 0 05 L 4 0 L 2 2 Z"]}"#).unwrap();
     check("5° corner, minAngle 0", &d, &Options::default().with_min_angle(0.0), &Valid);
 }
+
+/// Fuzz input `mesh_domain/crash-7d572061…`: a 0.01-wide loop (line, cubic whose last control
+/// point equals its end, line) at 1e9 from the origin, spacing graded 0.016 → 6.25e-5, minAngle
+/// 34. At the origin the same loop meshes, but refinement leaves edges of 8e-13 by the sharp
+/// corner; at 1e9 (coordinate grid 1.2e-7) the output rounds such elements flat, and the mesh
+/// is returned with an element that is not counter-clockwise. minAngle 25 meshes it.
+#[test]
+#[ignore = "finding: refinement makes edges far below the coordinates' ulp; output rounding flattens them (src/mesher/refine.rs, output.rs)"]
+fn regression_fuzz_far_cusp_at_34_degrees_gives_flat_elements() {
+    let o = 1e9;
+    let a = [o + 0.009, o + 0.002];
+    let c = [[o + 0.01, o + 0.01], [o + 0.009, o + 0.003], [o, o], [o, o]];
+    let segments = vec![
+        seg(Curve::Line { a, b: c[0] }, 1, 0.016, 6.25e-5),
+        seg(Curve::Cubic { p: c }, 1, 0.016, 6.25e-5),
+        seg(Curve::Line { a: c[3], b: a }, 1, 0.016, 6.25e-5),
+    ];
+    let d = Domain { loops: vec![Loop { segments }], ..Default::default() };
+    for min_angle in [25.0, 34.0] {
+        let options = Options { min_angle, smooth: 0, max_nodes: 20_000, ..Options::default() };
+        let m = mesh(&d, &options).unwrap();
+        m.validate().unwrap_or_else(|e| panic!("minAngle {min_angle}: {e}"));
+    }
+}
