@@ -369,6 +369,13 @@ fn tiny_spacing_is_too_large_and_quick() {
 fn regression_boundary_insertion_quadratic_before_estimate() {
     let d = Domain::from_json(&fixture("huge-interior-count")).unwrap();
     check("h = 1e-4 on a unit square", &d, &Options::default(), &Code("TOO_LARGE"));
+    // Fuzz input `json_domain/timeout-7ae2bbce…`: 18 500 boundary nodes under a cap of 20 000;
+    // the stack of the hang is open_cavity ← insert_free ← build.
+    let d = Domain::from_json(r#"{"boundary": [{"points": [[924, 1], [2, 1], [0, 4], [0, 0]]}], "h": 0.1}"#)
+        .unwrap();
+    let start = Instant::now();
+    check("long thin quadrilateral", &d, &Options::default().with_max_nodes(20_000), &Code("TOO_LARGE"));
+    assert!(start.elapsed() < Duration::from_secs(2), "{:?}", start.elapsed());
 }
 
 #[test]
