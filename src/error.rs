@@ -33,6 +33,10 @@ pub enum Error {
     BadSpacing { message: String },
     /// The request would exceed a configured or hard limit (node cap, memory).
     TooLarge { requested: u64, limit: u64, what: &'static str },
+    /// Elements near `at` would be too small for the precision of coordinates that far from the
+    /// origin (a few hundred units in the last place); the mesh is refused rather than returned
+    /// with flattened elements.
+    PrecisionLoss { at: [f64; 2] },
     /// A mesh file (MSH, …) that cannot be read.
     InvalidMesh { line: usize, message: String },
     /// A violated invariant of p2mesh itself; always a bug, reported instead of panicking.
@@ -54,6 +58,7 @@ impl Error {
             Error::SelfIntersection { .. } => "SELF_INTERSECTION",
             Error::BadSpacing { .. } => "BAD_SPACING",
             Error::TooLarge { .. } => "TOO_LARGE",
+            Error::PrecisionLoss { .. } => "PRECISION_LOSS",
             Error::InvalidMesh { .. } => "INVALID_MESH",
             Error::Internal { .. } => "INTERNAL",
         }
@@ -97,6 +102,12 @@ impl fmt::Display for Error {
             Error::TooLarge { requested, limit, what } => {
                 write!(f, "too large: {what} would need {requested}, the limit is {limit}")
             }
+            Error::PrecisionLoss { at } => write!(
+                f,
+                "elements near ({}, {}) would be too small for the precision of coordinates this far from \
+                 the origin; move the shape nearer the origin or use a coarser spacing",
+                at[0], at[1]
+            ),
             Error::InvalidMesh { line, message } => write!(f, "mesh file, line {line}: {message}"),
             Error::Internal { message } => write!(f, "internal error (please report): {message}"),
         }

@@ -318,7 +318,6 @@ fn regression_hole_tangent_to_a_side_between_nodes() {
 /// DEGENERATE_LOOP, because the exact predicates' products underflow. Either OUT_OF_RANGE or
 /// (after rescaling) a valid mesh is right; a wrong code is not.
 #[test]
-#[ignore = "finding: tiny domains get SELF_INTERSECTION instead of OUT_OF_RANGE (src/domain/mod.rs)"]
 fn regression_tiny_domain_is_out_of_range_not_self_intersection() {
     for s in [1e-80, 1e-120, 1e-200, 1e-300] {
         let d = Domain { loops: vec![polygon(&square(0.0, 0.0, s), 0.1 * s)], ..Default::default() };
@@ -365,7 +364,6 @@ fn tiny_spacing_is_too_large_and_quick() {
 /// estimated nodes against the default cap of 1e7) takes minutes to say `TOO_LARGE`, and a
 /// boundary near the cap (1e6 nodes) effectively hangs.
 #[test]
-#[ignore = "finding: boundary insertion is quadratic (src/mesher/build.rs), reported to the lead"]
 fn regression_boundary_insertion_quadratic_before_estimate() {
     let d = Domain::from_json(&fixture("huge-interior-count")).unwrap();
     check("h = 1e-4 on a unit square", &d, &Options::default(), &Code("TOO_LARGE"));
@@ -509,7 +507,6 @@ fn five_degree_corner_without_refinement_meshes() {
 /// corner; at 1e9 (coordinate grid 1.2e-7) the output rounds such elements flat, and the mesh
 /// is returned with an element that is not counter-clockwise. minAngle 25 meshes it.
 #[test]
-#[ignore = "finding: refinement makes edges far below the coordinates' ulp; output rounding flattens them (src/mesher/refine.rs, output.rs)"]
 fn regression_fuzz_far_cusp_at_34_degrees_gives_flat_elements() {
     let o = 1e9;
     let a = [o + 0.009, o + 0.002];
@@ -522,7 +519,11 @@ fn regression_fuzz_far_cusp_at_34_degrees_gives_flat_elements() {
     let d = Domain { loops: vec![Loop { segments }], ..Default::default() };
     for min_angle in [25.0, 34.0] {
         let options = Options { min_angle, smooth: 0, max_nodes: 20_000, ..Options::default() };
-        let m = mesh(&d, &options).unwrap();
-        m.validate().unwrap_or_else(|e| panic!("minAngle {min_angle}: {e}"));
+        // Refinement stops at the coordinates' precision; a mesh that would still round flat is
+        // refused with PRECISION_LOSS, never returned.
+        match mesh(&d, &options) {
+            Ok(m) => m.validate().unwrap_or_else(|e| panic!("minAngle {min_angle}: {e}")),
+            Err(e) => assert_eq!(e.code(), "PRECISION_LOSS", "minAngle {min_angle}: {e}"),
+        }
     }
 }

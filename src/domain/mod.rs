@@ -150,6 +150,9 @@ impl SizeGrid {
     }
 }
 
+/// Smallest extent of a domain's bounding box the exact predicates can mesh.
+pub const MIN_EXTENT: f64 = 1e-40;
+
 /// A domain: loops, interior density points and an optional size field.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Domain {
@@ -221,6 +224,14 @@ impl Domain {
     pub fn validate(&self) -> Result<()> {
         if self.loops.is_empty() {
             return Err(Error::InvalidDomain { message: "the domain has no boundary loop".into() });
+        }
+        // Finite coordinates first (their own error), then the extent: below MIN_EXTENT the exact
+        // predicates' products underflow, so a tiny domain is out of range, not degenerate.
+        if let Some([x0, y0, x1, y1]) = self.bbox() {
+            let extent = (x1 - x0).max(y1 - y0);
+            if extent.is_finite() && extent > 0.0 && extent < MIN_EXTENT {
+                return Err(Error::OutOfRange { value: extent });
+            }
         }
         for (li, lp) in self.loops.iter().enumerate() {
             validate_loop(lp, li, &self.loop_corners(li))?;

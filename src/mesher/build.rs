@@ -12,24 +12,33 @@ impl Generator<'_> {
     /// Inserts the boundary nodes, the density points and the boundary edges.
     pub(super) fn build(&mut self, boundary: &Boundary, sizes: &[SizePoint]) -> Result<()> {
         let total: usize = boundary.loops.iter().map(|l| l.len()).sum();
-        let mut loop_vertices: Vec<Vec<u32>> = Vec::with_capacity(boundary.loops.len());
-        let mut hint = 0u32;
+        // Coarse to fine: node k of a loop goes in with the nodes of its level (the number of
+        // trailing zero bits of k), every 2^j-th node before the ones between them. Inserted
+        // one after another along a side, each node would fall in the circumcircles of the
+        // whole fan built on the previous nodes, which is quadratic.
+        let mut order: Vec<(u32, u32, u32)> = Vec::with_capacity(total);
         for (li, nodes) in boundary.loops.iter().enumerate() {
-            let mut ids = Vec::with_capacity(nodes.len());
-            for node in nodes {
-                let p = [node.point[0] - self.shift[0], node.point[1] - self.shift[1]];
-                let v = self.insert_free(p, &mut hint).ok_or(Error::SelfIntersection {
-                    loop_a: li,
-                    loop_b: li,
-                    at: node.point,
-                })?;
-                self.vcurve[v as usize] = node.curve;
-                self.vt[v as usize] = node.t;
-                self.h[v as usize] = node.h;
-                self.vmark[v as usize] = boundary.markers.get(node.curve as usize).copied().unwrap_or(0);
-                ids.push(v);
+            for k in 0..nodes.len() as u32 {
+                order.push((u32::MAX - k.trailing_zeros(), li as u32, k));
             }
-            loop_vertices.push(ids);
+        }
+        order.sort_unstable();
+        let mut loop_vertices: Vec<Vec<u32>> = boundary.loops.iter().map(|l| vec![NONE; l.len()]).collect();
+        let mut hint = 0u32;
+        for &(_, li, k) in &order {
+            let (li, k) = (li as usize, k as usize);
+            let node = &boundary.loops[li][k];
+            let p = [node.point[0] - self.shift[0], node.point[1] - self.shift[1]];
+            let v = self.insert_free(p, &mut hint).ok_or(Error::SelfIntersection {
+                loop_a: li,
+                loop_b: li,
+                at: node.point,
+            })?;
+            self.vcurve[v as usize] = node.curve;
+            self.vt[v as usize] = node.t;
+            self.h[v as usize] = node.h;
+            self.vmark[v as usize] = boundary.markers.get(node.curve as usize).copied().unwrap_or(0);
+            loop_vertices[li][k] = v;
         }
         self.report.boundary_nodes = total as u32;
         // Boundary edges as fixed subsegments.

@@ -64,6 +64,10 @@ impl<'a> Generator<'a> {
         if !(radius > 0.0 && radius.is_finite()) {
             return Err(Error::InvalidDomain { message: "the boundary encloses no area".into() });
         }
+        if radius < 1e-40 {
+            // Below this the exact predicates' products underflow.
+            return Err(Error::OutOfRange { value: radius });
+        }
         let mut g = Generator {
             tri: build::enclosing(radius),
             h: vec![f64::INFINITY; 3],
@@ -72,6 +76,7 @@ impl<'a> Generator<'a> {
             vmark: vec![0; 3],
             sharp: vec![false; 3],
             unit: 2f64.powi(radius.log2().floor() as i32),
+            min_edge: 1024.0 * f64::EPSILON * (shift[0].abs().max(shift[1].abs()) + radius),
             shift,
             curves: &boundary.curves,
             markers: &boundary.markers,
@@ -109,6 +114,9 @@ pub(crate) struct Generator<'a> {
     /// A power of two near the domain's size: the radii of the concentric shells on which
     /// segments at sharp corners are split are this unit times powers of two.
     pub unit: f64,
+    /// Shortest edge refinement may create: about a thousand units in the last place of the
+    /// user's coordinates, so that elements survive the translation back.
+    pub min_edge: f64,
     /// Subtracted from user coordinates while meshing.
     pub shift: Point,
     pub curves: &'a [crate::domain::Curve],

@@ -79,6 +79,13 @@ impl Generator<'_> {
                 }
             }
         }
+        // Translated back, every element must still turn counter-clockwise (exactly).
+        for e in elements.chunks_exact(3) {
+            let p = |v: u32| [coords[2 * v as usize], coords[2 * v as usize + 1]];
+            if crate::geometry::orient(p(e[0]), p(e[1]), p(e[2])) != crate::geometry::Orientation::Ccw {
+                return Err(Error::PrecisionLoss { at: p(e[0]) });
+            }
+        }
         self.output_edges = edge_halfedges;
         Ok(Mesh {
             coords,

@@ -211,6 +211,10 @@ impl Generator<'_> {
         } else {
             (2, lc)
         };
+        // Elements at the precision limit of the user's coordinates are left as they are.
+        if short < self.min_edge * self.min_edge {
+            return true;
+        }
         let e_out = 3 * t + k as u32; // leaves the small-angle vertex
         let e_in = prev(e_out);
         if self.tri.seg[e_out as usize] != NONE && self.tri.seg[e_in as usize] != NONE {
@@ -301,6 +305,9 @@ impl Generator<'_> {
     pub(super) fn split_segment(&mut self, e: u32) -> Result<bool> {
         let s = self.tri.seg[e as usize];
         let Subsegment { a, b, curve, ta, tb } = self.tri.subsegs[s as usize];
+        if dist2(self.tri.p(a), self.tri.p(b)) < 4.0 * self.min_edge * self.min_edge {
+            return Ok(false);
+        }
         let tm = self.split_parameter(a, b, ta, tb);
         if !(tm > ta && tm < tb) {
             return Ok(false);
