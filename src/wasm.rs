@@ -214,8 +214,13 @@ fn get_bool(name: &str, v: &JsValue) -> Result<bool, Error> {
     v.as_bool().ok_or_else(|| bad_option(name, "must be true or false"))
 }
 
+/// The node cap when `maxNodes` is not given: a 3-node mesh needs about 390 bytes per node while
+/// it is made (more for 6-node elements), so 4 million nodes stay well inside wasm32's 4 GiB and
+/// a larger request is a `TOO_LARGE` error rather than a trapped instance.
+const WASM_DEFAULT_MAX_NODES: u32 = 4_000_000;
+
 fn read_options(v: &JsValue) -> Result<Options, Error> {
-    let mut o = Options::default();
+    let mut o = Options { max_nodes: WASM_DEFAULT_MAX_NODES, ..Options::default() };
     for (key, value) in option_entries(v, "options")? {
         if value.is_undefined() {
             if OPTION_KEYS.contains(&key.as_str()) {
@@ -589,7 +594,7 @@ fn report_stage(progress: &Option<Function>, stage: &str) {
 /// marker } | { points, h, marker }], h, sizes: [{ at: [x, y], h }], sizeField }`. `options`
 /// may set `minAngle` (degrees, default 25, 0–34), `maxArea`, `alpha` (space test, default √2),
 /// `smooth` (sweeps, default 3), `smoothBoundary` (default false), `maxNodes` (default
-/// 10 000 000), `order` (1 or 2, default 1) and `renumber` (`"paper"`, `"rcm"`, `"sloan"`,
+/// 4 000 000 in wasm), `order` (1 or 2, default 1) and `renumber` (`"paper"`, `"rcm"`, `"sloan"`,
 /// `"best"` (default: the smallest profile) or `"none"`). `progress`, if given, is called with
 /// `{ stage }` as each stage starts: `"domain"`, `"mesh"` (generation and 6-node elements),
 /// `"renumber"`, `"done"`.
@@ -680,7 +685,7 @@ export interface MeshOptions {
   smooth?: number;
   /** Let boundary nodes slide along their curve while smoothing. Default false. */
   smoothBoundary?: boolean;
-  /** Cap on the number of nodes; a request that would pass it throws `TOO_LARGE`. Default 1e7. */
+  /** Cap on the number of nodes; a request that would pass it throws `TOO_LARGE`. Default 4e6 (wasm32 memory). */
   maxNodes?: number;
   /** 1: 3-node elements; 2: curved 6-node elements. Default 1. */
   order?: 1 | 2;
