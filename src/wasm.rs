@@ -70,6 +70,7 @@ pub fn js_error(e: &Error) -> JsValue {
             set("at", point(*at));
         }
         Error::InvalidMesh { line, .. } => set("line", (*line as f64).into()),
+        Error::PrecisionLoss { at } => set("at", point(*at)),
         _ => {}
     }
     err.into()
