@@ -3,6 +3,17 @@ mod common;
 use common::{circle, polygon};
 use p2mesh::{mesh, Domain, Options};
 
+/// A 4 × 4 plate with a circular hole of radius 1, finer on the hole.
+fn plate() -> Domain {
+    Domain {
+        loops: vec![
+            polygon(&[[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]], 0.2, 1),
+            circle([2.0, 2.0], 1.0, 0.05, 7),
+        ],
+        ..Default::default()
+    }
+}
+
 #[test]
 fn square_meshes_and_validates() {
     let d = Domain {
@@ -17,13 +28,7 @@ fn square_meshes_and_validates() {
 
 #[test]
 fn plate_with_hole() {
-    let d = Domain {
-        loops: vec![
-            polygon(&[[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]], 0.2, 1),
-            circle([2.0, 2.0], 1.0, 0.05, 7),
-        ],
-        ..Default::default()
-    };
+    let d = plate();
     let m = mesh(&d, &Options::default()).unwrap();
     m.validate().unwrap();
     eprintln!("plate: {} nodes {} elements, report {:?}", m.node_count(), m.element_count(), m.report);
@@ -33,51 +38,11 @@ fn plate_with_hole() {
 
 #[test]
 fn quality_bound_met_on_plate() {
-    let d = Domain {
-        loops: vec![
-            polygon(&[[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]], 0.2, 1),
-            circle([2.0, 2.0], 1.0, 0.05, 7),
-        ],
-        ..Default::default()
-    };
+    let d = plate();
     let m = mesh(&d, &Options::default().with_smooth(0)).unwrap();
-    let mut worst = 180.0f64;
-    for e in 0..m.element_count() {
-        let v = m.element(e);
-        let p: Vec<[f64; 2]> = v.iter().map(|&i| m.point(i)).collect();
-        for k in 0..3 {
-            let (a, b, c) = (p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
-            let u = [b[0] - a[0], b[1] - a[1]];
-            let w = [c[0] - a[0], c[1] - a[1]];
-            let ang = ((u[0] * w[0] + u[1] * w[1])
-                / ((u[0] * u[0] + u[1] * u[1]).sqrt() * (w[0] * w[0] + w[1] * w[1]).sqrt()))
-            .acos()
-            .to_degrees();
-            if ang < 20.0 {
-                eprintln!("bad elem {e} angle {ang} at {:?}", p);
-            }
-            worst = worst.min(ang);
-        }
-    }
+    let worst = min_angle(&m);
     eprintln!("worst {worst} unresolved {}", m.report.unresolved.len());
     assert!(worst >= 25.0 - 1e-9);
-}
-
-fn min_angle(m: &p2mesh::Mesh) -> f64 {
-    let mut worst = 180.0f64;
-    for e in 0..m.element_count() {
-        let v = m.element(e);
-        let p: Vec<[f64; 2]> = v.iter().map(|&i| m.point(i)).collect();
-        for k in 0..3 {
-            let (a, b, c) = (p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
-            let u = [b[0] - a[0], b[1] - a[1]];
-            let w = [c[0] - a[0], c[1] - a[1]];
-            let cs = (u[0] * w[0] + u[1] * w[1])
-                / ((u[0] * u[0] + u[1] * u[1]).sqrt() * (w[0] * w[0] + w[1] * w[1]).sqrt());
-            worst = worst.min(cs.clamp(-1.0, 1.0).acos().to_degrees());
-        }
-    }
-    worst
 }
 
 #[test]
@@ -203,17 +168,16 @@ fn edges_near_a_density_point_follow_its_spacing() {
 
 #[test]
 fn identical_input_gives_identical_bytes() {
-    let d = Domain {
-        loops: vec![
-            polygon(&[[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]], 0.2, 1),
-            circle([2.0, 2.0], 1.0, 0.05, 7),
-        ],
-        ..Default::default()
-    };
+    let d = plate();
     let a = mesh(&d, &Options::default()).unwrap();
     let b = mesh(&d, &Options::default()).unwrap();
     let bits = |m: &p2mesh::Mesh| m.coords.iter().map(|c| c.to_bits()).collect::<Vec<_>>();
     assert_eq!(bits(&a), bits(&b));
     assert_eq!(a.elements, b.elements);
     assert_eq!(a.neighbors, b.neighbors);
+}
+
+/// Smallest angle of the mesh in degrees.
+fn min_angle(m: &p2mesh::Mesh) -> f64 {
+    p2mesh::quality_stats(m).min_angle
 }
