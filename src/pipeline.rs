@@ -5,7 +5,7 @@ use crate::error::Result;
 use crate::mesh::Mesh;
 use crate::mesher::Generator;
 use crate::options::Options;
-use crate::quadratic::to_quadratic_with_repairs;
+use crate::quadratic::to_quadratic_of_generated;
 use crate::renumber::{renumber, Method};
 
 /// Rounds of "split the boundary edges whose curved elements failed, then rebuild" before the
@@ -27,7 +27,7 @@ pub fn mesh(domain: &Domain, options: &Options) -> Result<Mesh> {
     if options.order == 2 {
         let mut splits = 0;
         for round in 0.. {
-            let (q, failed) = to_quadratic_with_repairs(&m)?;
+            let (q, failed) = to_quadratic_of_generated(&m)?;
             let split = if failed.is_empty() || round >= CURVED_REPAIR_ROUNDS {
                 0
             } else {

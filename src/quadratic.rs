@@ -58,6 +58,25 @@ pub fn to_quadratic_with_repairs(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
         return Err(invalid(format!("to_quadratic needs a 3-node mesh, this one has order {}", mesh.order)));
     }
     check_input(mesh)?;
+    let (out, repaired) = convert(mesh)?;
+    out.validate()?;
+    Ok((out, repaired))
+}
+
+/// [`to_quadratic_with_repairs`] for a mesh the generator has just made (valid by construction):
+/// the full structural checks on input and output, an edge sort that costs more than the
+/// conversion itself, run only in debug builds.
+pub(crate) fn to_quadratic_of_generated(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
+    if cfg!(debug_assertions) {
+        return to_quadratic_with_repairs(mesh);
+    }
+    if mesh.order != 1 {
+        return Err(invalid(format!("to_quadratic needs a 3-node mesh, this one has order {}", mesh.order)));
+    }
+    convert(mesh)
+}
+
+fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     let n0 = mesh.node_count();
     let ne = mesh.element_count();
     let nb = mesh.boundary_edges.len() / 2;
@@ -220,7 +239,6 @@ pub fn to_quadratic_with_repairs(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
         curves: mesh.curves.clone(),
         report,
     };
-    out.validate()?;
     Ok((out, repaired))
 }
 

@@ -182,7 +182,9 @@ impl Generator<'_> {
     }
 
     /// Refuses requests whose estimated node count exceeds the cap, before doing the work:
-    /// about area / (0.433 h²) nodes per triangle of the boundary triangulation, with h no larger
+    /// about area / (0.75 h²) nodes per triangle of the boundary triangulation (an equilateral
+    /// element of side h covers 0.433 h², there are two elements per node, and the generator's
+    /// edges average about 0.93 h), with h no larger
     /// than the area bound allows.
     fn check_budget_estimate(&mut self) -> Result<()> {
         let mut estimate = self.node_count() as f64;
@@ -200,7 +202,7 @@ impl Generator<'_> {
             let h = self.spacing_at(t, p);
             let h2 = self.options.max_area.map_or(h * h, |a| (h * h).min(a / 0.433));
             if h2 > 0.0 && h2.is_finite() {
-                estimate += area / (0.433 * h2);
+                estimate += area / (0.75 * h2);
             }
         }
         let cap = self.options.max_nodes as f64;
