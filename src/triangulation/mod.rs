@@ -193,8 +193,11 @@ impl Triangulation {
         if start == NONE {
             return None;
         }
+        // Both walks are bounded by the number of triangles, so a corrupted adjacency (a bug)
+        // ends as "not found" instead of a hang.
+        let limit = self.slots() + 1;
         let mut e = start;
-        loop {
+        for _ in 0..limit {
             if self.tri[next(e) as usize] == b {
                 return Some(e);
             }
@@ -205,7 +208,7 @@ impl Triangulation {
         }
         // The vertex may be on the hull: walk clockwise too.
         let mut e = start;
-        loop {
+        for _ in 0..limit {
             let tw = self.twin[e as usize];
             if tw == NONE {
                 return None;
@@ -218,6 +221,7 @@ impl Triangulation {
                 return Some(e);
             }
         }
+        None
     }
 
     /// The halfedges leaving interior vertex `v` in counter-clockwise order, or `None` when the
