@@ -182,10 +182,9 @@ impl Generator<'_> {
     }
 
     /// Refuses requests whose estimated node count exceeds the cap, before doing the work:
-    /// about area / (0.75 h²) nodes per triangle of the boundary triangulation (an equilateral
-    /// element of side h covers 0.433 h², there are two elements per node, and the generator's
-    /// edges average about 0.93 h), with h no larger
-    /// than the area bound allows.
+    /// about area / (0.75 h²) nodes per triangle of the boundary triangulation, h capped by the
+    /// area bound (an equilateral element of side h covers 0.433 h², there are two elements per
+    /// node, and the generator's edges average about 0.93 h).
     fn check_budget_estimate(&mut self) -> Result<()> {
         let mut estimate = self.node_count() as f64;
         for t in 0..self.tri.slots() as u32 {

@@ -38,7 +38,6 @@ impl Generator<'_> {
             .filter(|&t| self.tri.alive(t) && self.tri.inside[t as usize])
             .collect();
         let mut head = 0usize;
-        let mut unresolved: Vec<u32> = Vec::new();
         loop {
             // Encroached subsegments first.
             while let Some(e) = segq.pop() {
@@ -67,8 +66,8 @@ impl Generator<'_> {
             if !self.tri.alive(t) || !self.tri.inside[t as usize] || !self.is_bad(t, cos2) {
                 continue;
             }
+            // What stays bad is collected into the report at the end.
             if self.unimprovable(t) {
-                unresolved.push(t);
                 continue;
             }
             let [a, b, c] = self.tri.corners(t);
@@ -78,16 +77,13 @@ impl Generator<'_> {
                     if self.split_segment(e)? {
                         self.queue_created(&mut segq, &mut triq);
                         triq.push(t);
-                    } else {
-                        unresolved.push(t);
                     }
                 }
-                Located::Lost => unresolved.push(t),
+                Located::Lost => {}
                 Located::In(home) => {
                     if !self.tri.inside[home as usize]
                         || !self.tri.open_cavity(cc, &[home], NONE, &mut self.cav)
                     {
-                        unresolved.push(t);
                         continue;
                     }
                     // A circumcentre that encroaches a subsegment is not inserted: split it instead.
@@ -111,8 +107,6 @@ impl Generator<'_> {
                         }
                         if split_any {
                             triq.push(t);
-                        } else {
-                            unresolved.push(t);
                         }
                         continue;
                     }
@@ -142,7 +136,6 @@ impl Generator<'_> {
                 }
             }
         }
-        let _ = unresolved;
         self.report.unresolved = left;
         Ok(())
     }
@@ -223,16 +216,14 @@ impl Generator<'_> {
         // Shortest side joining two boundary curves that meet at a sharp corner c, its ends at
         // the same distance from c: no split can do better than the wedge (Shewchuk's rule for
         // small input angles, with concentric-shell splitting).
-        let _ = short;
         let v = self.tri.corners(t);
-        let (apex, x, y) = (v[k], v[(k + 1) % 3], v[(k + 2) % 3]);
+        let (x, y) = (v[(k + 1) % 3], v[(k + 2) % 3]);
         let (cx, cy) = (self.vcurve[x as usize], self.vcurve[y as usize]);
         if cx == NONE || cy == NONE || cx == cy {
             return false;
         }
         let Some(c) = self.shared_corner(cx, cy) else { return false };
         let (px, py) = (self.tri.p(x), self.tri.p(y));
-        let _ = apex;
         let (rx, ry) = (dist2(c, px).sqrt(), dist2(c, py).sqrt());
         // Shell splitting puts the nodes of both sides at the same radii; a shortest side
         // between two such nodes spans the wedge itself.

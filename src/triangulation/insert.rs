@@ -224,9 +224,9 @@ impl Triangulation {
     }
 
     /// Fills an opened (and validated) cavity with the fan around new vertex `v`. New triangles
-    /// inherit the region of the cavity triangle that owned their boundary edge. Returns one new
-    /// triangle.
-    pub fn commit_cavity(&mut self, v: u32, cav: &mut Cavity) -> u32 {
+    /// inherit the region of the cavity triangle that owned their boundary edge; they are listed
+    /// in `cav.created`.
+    pub fn commit_cavity(&mut self, v: u32, cav: &mut Cavity) {
         // Record each boundary edge before overwriting the slots.
         let mut edges = std::mem::take(&mut cav.edges);
         edges.clear();
@@ -243,13 +243,9 @@ impl Triangulation {
             self.free.push(t);
         }
         let g = self.generation;
-        let mut first = NONE;
         cav.created.clear();
         for &(a, b, outer, s, ins) in &edges {
             let t = self.alloc_triangle();
-            if first == NONE {
-                first = t;
-            }
             cav.created.push(t);
             let i = 3 * t;
             self.tri[i as usize] = a;
@@ -278,7 +274,6 @@ impl Triangulation {
             self.twin[f as usize] = e;
         }
         cav.edges = edges;
-        first
     }
 
     /// Inserts `p` as a new vertex if its cavity (from `seeds`) is valid; returns the vertex id.

@@ -76,7 +76,7 @@ impl Triangulation {
     /// (vertices 0, 1, 2).
     pub fn with_super_triangle(span: f64) -> Triangulation {
         let s = span;
-        let mut t = Triangulation {
+        Triangulation {
             pts: vec![[-3.0 * s, -3.0 * s], [3.0 * s, -3.0 * s], [0.0, 3.0 * s]],
             tri: vec![0, 1, 2],
             twin: vec![NONE; 3],
@@ -90,9 +90,7 @@ impl Triangulation {
             fan_of: vec![NONE; 3],
             fan_stamp: vec![0; 3],
             walk_seed: 0x9E37_79B9,
-        };
-        t.inside[0] = false;
-        t
+        }
     }
 
     /// Reserves room for `extra` more vertices (about two triangles each).
