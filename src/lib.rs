@@ -56,6 +56,7 @@ mod quality;
 pub mod render;
 pub mod renumber;
 pub mod solver;
+mod trace;
 mod triangulation;
 
 pub use delaunay::{delaunay, Delaunay};
@@ -76,6 +77,7 @@ pub use quality::{
 };
 pub use render::{render_rgba, render_sparsity, RenderStyle};
 pub use renumber::{renumber, Method, Metrics, Renumbering};
+pub use trace::{trace, Reason, Replay, Stage, Step, Trace, Tri, TRACE_MAX_NODES};
 
 /// The JavaScript binding (wasm-bindgen); public so that browser tests can call it from Rust.
 #[cfg(target_arch = "wasm32")]

@@ -6,7 +6,8 @@ use crate::mesh::Mesh;
 use crate::mesher::Generator;
 use crate::options::Options;
 use crate::quadratic::to_quadratic_of_generated;
-use crate::renumber::{renumber, Method};
+use crate::renumber::{renumber_with_orders, Method};
+use crate::trace::{Recorder, Stage};
 
 /// Rounds of "split the boundary edges whose curved elements failed, then rebuild" before the
 /// remaining ones keep straight sides.
@@ -20,9 +21,19 @@ const CURVED_REPAIR_ROUNDS: usize = 4;
 /// (refining near the curve) and the mesh rebuilt; what could still not be curved is reported in
 /// [`crate::Report::curved_repairs`].
 pub fn mesh(domain: &Domain, options: &Options) -> Result<Mesh> {
+    run(domain, options, None).map(|(m, _)| m)
+}
+
+/// [`mesh`], with the learning-mode recorder when one is given (see [`crate::trace`]).
+pub(crate) fn run(
+    domain: &Domain,
+    options: &Options,
+    trace: Option<Box<Recorder>>,
+) -> Result<(Mesh, Option<Box<Recorder>>)> {
     options.check()?;
     let boundary = discretize(domain, options.max_nodes)?;
-    let mut generator = Generator::start(&boundary, &domain.sizes, domain.size_field.as_ref(), options)?;
+    let mut generator =
+        Generator::start(&boundary, &domain.sizes, domain.size_field.as_ref(), options, trace)?;
     let mut m = generator.output()?;
     if options.order == 2 {
         let mut splits = 0;
@@ -31,9 +42,16 @@ pub fn mesh(domain: &Domain, options: &Options) -> Result<Mesh> {
             let split = if failed.is_empty() || round >= CURVED_REPAIR_ROUNDS {
                 0
             } else {
+                if let Some(r) = generator.trace.as_deref_mut() {
+                    r.stage = Stage::CurveRepair;
+                }
                 generator.split_output_edges(&failed)?
             };
             if split == 0 {
+                if let Some(r) = generator.trace.as_deref_mut() {
+                    r.sync(&generator.tri);
+                    r.mid_nodes(&q);
+                }
                 m = q;
                 break;
             }
@@ -42,8 +60,14 @@ pub fn mesh(domain: &Domain, options: &Options) -> Result<Mesh> {
         }
         m.report.curved_splits = splits;
     }
+    let mut trace = generator.trace.take();
     if options.renumber != Method::None {
-        m = renumber(&m, options.renumber)?.0;
+        let (renumbered, r, node_old_to_new, element_new_to_old) =
+            renumber_with_orders(&m, options.renumber)?;
+        if let Some(t) = trace.as_deref_mut() {
+            t.renumbering(&r, node_old_to_new, element_new_to_old);
+        }
+        m = renumbered;
     }
-    Ok(m)
+    Ok((m, trace))
 }

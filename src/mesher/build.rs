@@ -41,6 +41,9 @@ impl Generator<'_> {
             loop_vertices[li][k] = v;
         }
         self.report.boundary_nodes = total as u32;
+        if let Some(r) = self.trace.as_deref_mut() {
+            r.boundary_nodes(self.shift, &loop_vertices, boundary, &self.tri)?;
+        }
         // Boundary edges as fixed subsegments.
         for (li, nodes) in boundary.loops.iter().enumerate() {
             let ids = &loop_vertices[li];

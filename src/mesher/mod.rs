@@ -17,6 +17,7 @@ use crate::error::{Error, Result};
 use crate::geometry::Point;
 use crate::mesh::{Mesh, Report, NONE};
 use crate::options::Options;
+use crate::trace::{Recorder, Stage};
 use crate::triangulation::{Cavity, Triangulation};
 
 /// Meshes an already discretised boundary (see [`crate::domain::discretize`]) with 3-node
@@ -27,17 +28,19 @@ pub fn generate(
     size_field: Option<&SizeGrid>,
     options: &Options,
 ) -> Result<Mesh> {
-    let mut g = Generator::start(boundary, sizes, size_field, options)?;
+    let mut g = Generator::start(boundary, sizes, size_field, options, None)?;
     g.output()
 }
 
 impl<'a> Generator<'a> {
-    /// Runs the stages up to smoothing; [`Generator::output`] then gives the mesh.
+    /// Runs the stages up to smoothing; [`Generator::output`] then gives the mesh. `trace`
+    /// records the steps for learning mode.
     pub(crate) fn start(
         boundary: &'a Boundary,
         sizes: &[SizePoint],
         size_field: Option<&'a SizeGrid>,
         options: &'a Options,
+        trace: Option<Box<Recorder>>,
     ) -> Result<Generator<'a>> {
         options.check()?;
         let total: usize = boundary.loops.iter().map(|l| l.len()).sum();
@@ -85,16 +88,21 @@ impl<'a> Generator<'a> {
             report: Report { refinement_complete: true, ..Report::default() },
             cav: Cavity::new(),
             output_edges: Vec::new(),
+            trace,
         };
         g.build(boundary, sizes)?;
         g.check_stage("boundary triangulation")?;
+        g.record_stage(Stage::Density);
         g.check_budget_estimate()?;
         g.density()?;
         g.check_stage("density insertion")?;
+        g.record_stage(Stage::Refinement);
         g.refine()?;
         g.check_stage("refinement")?;
+        g.record_stage(Stage::Smoothing);
         g.smooth();
         g.check_stage("smoothing")?;
+        g.record_stage(Stage::Smoothing);
         Ok(g)
     }
 }
@@ -127,6 +135,8 @@ pub(crate) struct Generator<'a> {
     pub cav: Cavity,
     /// Per boundary edge of the last output: its halfedge.
     pub output_edges: Vec<u32>,
+    /// Learning mode's recorder (None: nothing is recorded).
+    pub trace: Option<Box<Recorder>>,
 }
 
 impl Generator<'_> {
@@ -169,6 +179,19 @@ impl Generator<'_> {
             }
         }
         h
+    }
+
+    /// For learning mode: records what changed since the last step (the boundary triangulation
+    /// the first time), then labels what follows with `next`.
+    fn record_stage(&mut self, next: Stage) {
+        if let Some(r) = self.trace.as_deref_mut() {
+            if r.stage == Stage::BoundaryNodes {
+                r.boundary_triangulation(&self.tri);
+            } else {
+                r.sync(&self.tri);
+            }
+            r.stage = next;
+        }
     }
 
     /// In debug builds (tests, fuzzing), checks the triangulation's invariants after a stage.
@@ -233,6 +256,9 @@ impl Generator<'_> {
         }
         let v = self.tri.push_point(p);
         self.tri.commit_cavity(v, &mut self.cav);
+        if let Some(r) = self.trace.as_deref_mut() {
+            r.insertion(&self.tri, &self.cav, v, curve != NONE)?;
+        }
         self.grow_vertex_arrays();
         self.h[v as usize] = h;
         self.vcurve[v as usize] = curve;

@@ -38,6 +38,9 @@ impl Generator<'_> {
                     moved += 1;
                 }
             }
+            if let Some(r) = self.trace.as_deref_mut() {
+                r.sweep(&self.tri, self.report.smoothing_sweeps);
+            }
             self.report.smoothing_sweeps += 1;
             self.report.smoothing_moves += moved;
             if moved == 0 {

@@ -177,6 +177,14 @@ fn invalid(message: String) -> Error {
 /// `neighbors` and `node_markers` may be empty (they stay empty). Errors: arrays whose lengths
 /// disagree or ids out of range ([`Error::InvalidMesh`], with `line` 0).
 pub fn renumber(mesh: &Mesh, method: Method) -> Result<(Mesh, Renumbering)> {
+    renumber_with_orders(mesh, method).map(|(m, r, _, _)| (m, r))
+}
+
+/// [`renumber`], also returning the node map old-to-new and the element order new-to-old.
+pub(crate) fn renumber_with_orders(
+    mesh: &Mesh,
+    method: Method,
+) -> Result<(Mesh, Renumbering, Vec<u32>, Vec<u32>)> {
     let k = mesh.nodes_per_element();
     let n = mesh.node_count();
     if mesh.coords.len() % 2 != 0 {
@@ -258,7 +266,7 @@ pub fn renumber(mesh: &Mesh, method: Method) -> Result<(Mesh, Renumbering)> {
 
     let front = element_front(&out.elements, k, n, &(0..ne as u32).collect::<Vec<_>>());
     let report = Renumbering { method: used, before, after, max_front: front.max, rms_front: front.rms };
-    Ok((out, report))
+    Ok((out, report, node_old_to_new, elem_new_to_old))
 }
 
 #[cfg(test)]
