@@ -75,7 +75,7 @@ pub use quadratic::{
 pub use quality::{
     element_angle_range, element_quality, quality_stats, triangle_angles, triangle_quality, QualityStats,
 };
-pub use render::{render_rgba, render_sparsity, RenderStyle};
+pub use render::{render_rgba, render_sparsity, render_step, RenderStyle};
 pub use renumber::{renumber, Method, Metrics, Renumbering};
 pub use trace::{trace, Reason, Replay, Stage, Step, Trace, Tri, TRACE_MAX_NODES};
 

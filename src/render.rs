@@ -12,6 +12,10 @@
 //! - 6-node sides are drawn as the quadratic Bézier through their mid-node `m`: control point
 //!   `2 m − (a + b) / 2`, which is the curve of the element's isoparametric map along that side.
 
+mod learn;
+
+pub use learn::render_step;
+
 use std::collections::BTreeMap;
 
 use serde::{Deserialize, Deserializer};

@@ -341,3 +341,27 @@ fn a_mesh_past_the_trace_limit_is_a_typed_error() {
     let d = domain(r#"{ "boundary": ["M 0 0 H 100 V 1 H 0 Z"], "h": 0.02 }"#);
     assert_eq!(p2mesh::trace(&d, &Options::default()).unwrap_err().code(), "TOO_LARGE");
 }
+
+#[test]
+fn every_stage_draws_and_consecutive_steps_differ() {
+    let (_, d, o) = cases().swap_remove(1);
+    let trace = p2mesh::trace(&d, &o).unwrap();
+    let (w, h) = (160, 120);
+    let draw = |i: usize| p2mesh::render_step(&trace, i, w, h, 1.0).unwrap();
+    for stage in Stage::ALL {
+        let Some(i) = trace.first_step_of(stage) else {
+            // Refinement and the curve repair only run when some element needs them.
+            assert!(matches!(stage, Stage::Refinement | Stage::CurveRepair), "{stage:?} is missing");
+            continue;
+        };
+        let img = draw(i);
+        assert_eq!(img.len(), (w * h * 4) as usize);
+        let ink = img.chunks(4).filter(|p| p[..3] != [255, 255, 255]).count();
+        assert!(ink > (w * h / 20) as usize, "{stage:?}: only {ink} pixels drawn");
+        if i + 1 < trace.steps.len() {
+            assert_ne!(img, draw(i + 1), "{stage:?}: step {i} and the next look the same");
+        }
+    }
+    let e = p2mesh::render_step(&trace, trace.steps.len(), w, h, 1.0).unwrap_err();
+    assert_eq!(e.code(), "BAD_OPTION");
+}
