@@ -651,6 +651,144 @@ pub fn from_msh(text: &str) -> Result<JsMesh, JsValue> {
     crate::read_msh(text).map(JsMesh::from).map_err(|e| js_error(&e))
 }
 
+// ---------------------------------------------------------------------------------------------
+// Learning mode
+
+/// The record of one run of the generator, step by step (see `trace()`). Release its memory with
+/// `free()`, or let the garbage collector do it.
+#[wasm_bindgen(js_name = Trace)]
+pub struct JsTrace {
+    trace: crate::Trace,
+}
+
+#[wasm_bindgen(js_class = Trace)]
+impl JsTrace {
+    /// Number of steps.
+    #[wasm_bindgen(getter, js_name = stepCount)]
+    pub fn step_count(&self) -> u32 {
+        self.trace.steps.len() as u32
+    }
+
+    /// One plain object per step (see `TraceStep`), points in user coordinates.
+    #[wasm_bindgen(getter, unchecked_return_type = "TraceStep[]")]
+    pub fn steps(&self) -> JsValue {
+        to_js(&steps_json(&self.trace))
+    }
+
+    /// RGBA pixels (`width × height × 4`, rows from the top) of step `step` drawn by tiny-skia:
+    /// the cavity, the fan and the new node of an insertion, the moves of a smoothing sweep, the
+    /// curved mid-node mesh, the sparsity patterns before and after renumbering.
+    pub fn render(
+        &self,
+        step: f64,
+        width: f64,
+        height: f64,
+        #[wasm_bindgen(js_name = pixelRatio)] pixel_ratio: Option<f64>,
+    ) -> Result<Uint8ClampedArray, JsValue> {
+        (|| {
+            if step.fract() != 0.0 || !(0.0..self.trace.steps.len() as f64).contains(&step) {
+                return Err(bad_option("step", &format!("must be a whole number below {}", self.trace.steps.len())));
+            }
+            let (w, h) = (pixels("width", width)?, pixels("height", height)?);
+            crate::render_step(&self.trace, step as usize, w, h, pixel_ratio.unwrap_or(1.0) as f32)
+        })()
+        .map(|rgba| Uint8ClampedArray::from(&rgba[..]))
+        .map_err(|e| js_error(&e))
+    }
+
+    /// The mesh the traced run produced (the same as `mesh()` gives for the same input).
+    #[wasm_bindgen(getter)]
+    pub fn mesh(&self) -> JsMesh {
+        JsMesh::from(self.trace.mesh.clone())
+    }
+}
+
+fn steps_json(trace: &crate::Trace) -> Value {
+    use crate::Step;
+    let user = |p: [f64; 2]| serde_json::json!([p[0] + trace.shift[0], p[1] + trace.shift[1]]);
+    let inside = |ts: &[crate::Tri]| ts.iter().filter(|t| t.inside).count();
+    let steps = trace.steps.iter().map(|step| {
+        let stage = step.stage();
+        let mut o = serde_json::json!({
+            "stage": stage.as_str(),
+            "title": stage.title(),
+            "section": stage.section(),
+            "caption": stage.caption(),
+        });
+        let extra = match step {
+            Step::BoundaryNodes { loop_index, nodes, .. } => {
+                serde_json::json!({ "kind": "boundaryNodes", "loop": loop_index, "nodes": nodes.len() })
+            }
+            Step::BoundaryTriangulation { points, triangles, density_points } => serde_json::json!({
+                "kind": "boundaryTriangulation",
+                "nodes": points.len() - 3,
+                "elements": inside(triangles),
+                "densityPoints": density_points.len(),
+            }),
+            Step::Insertion { reason, node, point, cavity, fan, .. } => serde_json::json!({
+                "kind": "insertion",
+                "reason": reason.as_str(),
+                "node": node - 3,
+                "point": user(*point),
+                "cavity": cavity.len(),
+                "fan": fan.len(),
+                "cavityInside": inside(cavity),
+                "fanInside": inside(fan),
+            }),
+            Step::Smoothing { sweep, moved } => {
+                serde_json::json!({ "kind": "smoothing", "sweep": sweep, "moved": moved.len() })
+            }
+            Step::Flips { removed, .. } => serde_json::json!({ "kind": "flips", "flips": removed.len() / 2 }),
+            Step::MidNodes { mesh, boundary_mid_nodes } => serde_json::json!({
+                "kind": "midNodes",
+                "nodes": mesh.node_count(),
+                "elements": mesh.element_count(),
+                "boundaryMidNodes": boundary_mid_nodes.len(),
+            }),
+            Step::Renumbering { method, node_old_to_new, before, after, .. } => serde_json::json!({
+                "kind": "renumbering",
+                "method": method.as_str(),
+                "nodeOldToNew": node_old_to_new,
+                "before": metrics_json(before),
+                "after": metrics_json(after),
+            }),
+        };
+        if let (Value::Object(o), Value::Object(extra)) = (&mut o, extra) {
+            o.extend(extra);
+        }
+        o
+    });
+    Value::Array(steps.collect())
+}
+
+/// Meshes `domain` exactly like `mesh()` while recording every step of the generator, for
+/// learning mode: boundary nodes per loop, the boundary triangulation, each interior insertion
+/// with its Bowyer–Watson cavity and fan, smoothing sweeps, flips, mid-nodes, renumbering.
+/// Same arguments and errors as `mesh()`; past 4000 nodes it throws `TOO_LARGE` (traces are for
+/// small meshes).
+#[wasm_bindgen]
+pub fn trace(
+    #[wasm_bindgen(unchecked_param_type = "Domain | string")] domain: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "MeshOptions")] options: JsValue,
+) -> Result<JsTrace, JsValue> {
+    panic_hook();
+    (|| {
+        let options = read_options(&options)?;
+        let domain = read_domain(&domain)?;
+        Ok(JsTrace { trace: crate::trace(&domain, &options)? })
+    })()
+    .map_err(|e: Error| js_error(&e))
+}
+
+/// The steps of `trace(domain, options)` as plain objects (without the pictures).
+#[wasm_bindgen(unchecked_return_type = "TraceStep[]")]
+pub fn steps(
+    #[wasm_bindgen(unchecked_param_type = "Domain | string")] domain: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "MeshOptions")] options: JsValue,
+) -> Result<JsValue, JsValue> {
+    trace(domain, options).map(|t| t.steps())
+}
+
 #[wasm_bindgen(typescript_custom_section)]
 const TS_TYPES: &'static str = r##"
 /** One boundary loop: SVG path data, or an object with its own spacing and markers. */
@@ -784,6 +922,45 @@ export interface RenderStyle {
   padding?: number;
   /** Device pixel ratio: scales widths, radii and padding. Default 1. */
   pixelRatio?: number;
+}
+
+/** Generator stages in the paper's order (see `Trace.steps`). */
+export type TraceStage =
+  | "boundary-nodes" | "boundary-triangulation" | "density" | "refinement" | "smoothing"
+  | "curve-repair" | "mid-nodes" | "renumbering";
+
+/** One step of a `Trace`; which fields are present depends on `kind`. */
+export interface TraceStep {
+  stage: TraceStage;
+  /** Stage title, the paper's section, and one sentence on the stage. */
+  title: string;
+  section: string;
+  caption: string;
+  kind: "boundaryNodes" | "boundaryTriangulation" | "insertion" | "smoothing" | "flips" | "midNodes" | "renumbering";
+  /** boundaryNodes: the loop and its node count; boundaryTriangulation / midNodes: counts. */
+  loop?: number;
+  nodes?: number;
+  elements?: number;
+  densityPoints?: number;
+  /** insertion: why, the node (creation order, boundary nodes first), where, and the triangles of
+   * its Bowyer–Watson cavity and new fan (all, and those inside the domain). */
+  reason?: "density" | "circumcentre" | "boundary-split";
+  node?: number;
+  point?: [number, number];
+  cavity?: number;
+  fan?: number;
+  cavityInside?: number;
+  fanInside?: number;
+  /** smoothing: the sweep (from 0) and how many nodes it moved; flips: how many edges flipped. */
+  sweep?: number;
+  moved?: number;
+  flips?: number;
+  boundaryMidNodes?: number;
+  /** renumbering: the method, node v's new number `nodeOldToNew[v]`, metrics before and after. */
+  method?: Exclude<RenumberMethod, "best">;
+  nodeOldToNew?: number[];
+  before?: ProfileMetrics;
+  after?: ProfileMetrics;
 }
 
 /** Error codes carried by every `Error` p2mesh throws (`err.code`). */

@@ -166,6 +166,7 @@ async function runMesh() {
     state.mesh.seconds = r.seconds;
     state.lastGood = { domain, options };
     clearError();
+    if (!$("panel-learn").hidden && state.features && state.features.learn) loadLearn();
     showStats();
     drawCharts();
     drawSparsity();
@@ -1024,30 +1025,196 @@ function drawTorsionField(canvas, { coords, elements, order, phi }) {
   ctx.stroke();
 }
 
-let learnSteps = null;
-let learnIndex = 0;
+// Learning mode: the generator's own record of a run (trace() in the binding), one step at a
+// time, each step drawn by tiny-skia in the worker.
+const learn = { steps: null, index: 0, key: null, playing: 0, rendering: false, wanted: -1 };
+const LEARN_STAGES = [
+  ["boundary-nodes", "Boundary nodes"],
+  ["boundary-triangulation", "Triangulation"],
+  ["density", "Density insertion"],
+  ["refinement", "Refinement"],
+  ["smoothing", "Smoothing"],
+  ["curve-repair", "Curve repair"],
+  ["mid-nodes", "Mid-nodes"],
+  ["renumbering", "Renumbering"],
+];
+// Learning mode always shows 6-node elements, so that the mid-node step is there.
+const learnRequest = () => ({ domain: scaledDomain(), options: { ...meshOptions(), order: 2 } });
+
 async function loadLearn() {
+  const req = learnRequest();
+  const key = JSON.stringify(req);
+  if (learn.key === key && learn.steps) return drawLearn();
+  stopLearnPlay();
+  learn.key = key;
+  learn.steps = null;
+  $("learn-message").hidden = true;
+  $("learn-caption").textContent = "Recording the generator…";
   try {
-    const r = await request({ type: "learn", domain: scaledDomain(), options: meshOptions() });
-    learnSteps = Array.isArray(r.steps) ? r.steps : r.steps && r.steps.steps;
-    learnIndex = 0;
+    await workerReady;
+    const r = await request({ type: "learn", ...req });
+    if (learn.key !== key) return;
+    learn.steps = r.steps;
+    learn.index = 0;
+    const slider = $("learn-slider");
+    slider.max = String(r.steps.length - 1);
+    slider.value = "0";
+    for (const b of document.querySelectorAll("[data-learn-stage]")) {
+      const first = r.steps.findIndex((s) => s.stage === b.dataset.learnStage);
+      b.disabled = first < 0;
+      b.dataset.first = String(first);
+      b.title = first < 0 ? "this run has no such step" : `step ${first + 1}`;
+    }
     drawLearn();
   } catch (e) {
-    showError(e, null);
+    if (learn.key !== key) return;
+    learn.key = null;
+    const box = $("learn-message");
+    box.hidden = false;
+    box.textContent =
+      e && e.code === "TOO_LARGE"
+        ? "Learning mode records small meshes only (at most 4000 nodes): make the spacing h larger."
+        : `${(e && e.code) || "ERROR"}: ${capitalise((e && e.message) || String(e))}`;
+    $("learn-caption").textContent = "";
+    $("learn-title").textContent = "";
+    const { ctx, w, h } = prepareCanvas($("learn-canvas"));
+    ctx.fillStyle = "#fff";
+    ctx.fillRect(0, 0, w, h);
+  }
+}
+
+// One sentence on what this step did.
+function stepDetail(s) {
+  switch (s.kind) {
+    case "boundaryNodes":
+      return `Loop ${s.loop + 1}: ${s.nodes} nodes on its curves.`;
+    case "boundaryTriangulation":
+      return `${s.nodes} nodes, ${s.elements} triangles inside the domain${s.densityPoints ? `, ${s.densityPoints} density point${s.densityPoints > 1 ? "s" : ""} (violet)` : ""}.`;
+    case "insertion": {
+      const why = { density: "passed the location, space and shape tests", circumcentre: "circumcentre of an element below the angle bound", "boundary-split": "splits a boundary edge on its curve" }[s.reason];
+      return `Node ${s.node} (${why}): its cavity of ${s.cavity} triangle${s.cavity > 1 ? "s" : ""} (orange) becomes a fan of ${s.fan} around it (blue).`;
+    }
+    case "smoothing":
+      return `Sweep ${s.sweep + 1} moved ${s.moved} node${s.moved === 1 ? "" : "s"} (green: old → new position).`;
+    case "flips":
+      return `${s.flips} edge flip${s.flips === 1 ? "" : "s"} restore the Delaunay property (new triangles outlined).`;
+    case "midNodes":
+      return `${s.nodes} nodes, ${s.elements} elements; ${s.boundaryMidNodes} mid-nodes lie on the boundary curves.`;
+    case "renumbering": {
+      const b = s.before, a = s.after;
+      return `Method ${s.method}: bandwidth ${b.halfBandwidth} → ${a.halfBandwidth}, profile ${b.totalProfile} → ${a.totalProfile}, max wavefront ${b.maxWavefront} → ${a.maxWavefront} (sparsity before | after).`;
+    }
+    default:
+      return "";
   }
 }
 
 function drawLearn() {
-  if (!learnSteps || !learnSteps.length) return;
-  const step = learnSteps[learnIndex];
-  $("learn-title").textContent = `${learnIndex + 1}/${learnSteps.length}: ${step.title || step.stage || ""}`;
-  const c = $("learn-canvas");
-  const ctx = c.getContext("2d");
-  ctx.fillStyle = "#fff";
-  ctx.fillRect(0, 0, c.width, c.height);
-  if (step.pixels && step.width) {
-    ctx.putImageData(new ImageData(new Uint8ClampedArray(step.pixels), step.width, step.height), 0, 0);
+  const steps = learn.steps;
+  if (!steps || !steps.length) return;
+  const s = steps[learn.index];
+  $("learn-slider").value = String(learn.index);
+  $("learn-slider").setAttribute("aria-valuetext", `step ${learn.index + 1} of ${steps.length}: ${s.title}`);
+  $("learn-title").textContent = `Step ${learn.index + 1} / ${steps.length}`;
+  const cap = $("learn-caption");
+  cap.replaceChildren();
+  const head = document.createElement("strong");
+  head.textContent = `${s.title} (${s.section})`;
+  cap.append(head, ` ${s.caption} `, stepDetail(s));
+  cap.dataset.stage = s.stage;
+  $("learn-prev").disabled = learn.index === 0;
+  $("learn-next").disabled = learn.index === steps.length - 1;
+  for (const b of document.querySelectorAll("[data-learn-stage]")) b.setAttribute("aria-current", String(b.dataset.learnStage === s.stage));
+  renderLearn(learn.index);
+}
+
+// Renders the wanted step; while one render is in flight only the latest wish is kept.
+async function renderLearn(index) {
+  learn.wanted = index;
+  if (learn.rendering) return;
+  learn.rendering = true;
+  try {
+    while (learn.wanted >= 0) {
+      const i = learn.wanted;
+      learn.wanted = -1;
+      const canvas = $("learn-canvas");
+      const { ctx, w, h, dpr } = prepareCanvas(canvas);
+      let r;
+      try {
+        r = await request({ type: "learn-render", step: i, width: w, height: h, pixelRatio: dpr });
+      } catch (e) {
+        if (e && e.code === "NO_TRACE") {
+          // The worker was restarted (a newer mesh request): record again.
+          learn.key = null;
+          learn.rendering = false;
+          return loadLearn();
+        }
+        throw e;
+      }
+      if (canvas.width === r.width && canvas.height === r.height) {
+        ctx.putImageData(new ImageData(r.pixels, r.width, r.height), 0, 0);
+        canvas.dataset.step = String(i);
+      }
+    }
+  } catch (e) {
+    showError(e, null);
+  } finally {
+    learn.rendering = false;
   }
+}
+
+function learnGo(i) {
+  if (!learn.steps) return;
+  learn.index = Math.max(0, Math.min(learn.steps.length - 1, i));
+  drawLearn();
+}
+
+function stopLearnPlay() {
+  clearInterval(learn.playing);
+  learn.playing = 0;
+  $("learn-play").textContent = "▶ Play";
+  $("learn-play").setAttribute("aria-pressed", "false");
+}
+
+function toggleLearnPlay() {
+  if (learn.playing) return stopLearnPlay();
+  if (!learn.steps) return;
+  if (learn.index >= learn.steps.length - 1) learnGo(0);
+  $("learn-play").textContent = "⏸ Pause";
+  $("learn-play").setAttribute("aria-pressed", "true");
+  learn.playing = setInterval(() => {
+    if (learn.index >= learn.steps.length - 1) return stopLearnPlay();
+    learnGo(learn.index + 1);
+  }, 350);
+}
+
+function setupLearn() {
+  const bar = $("learn-stages");
+  for (const [stage, label] of LEARN_STAGES) {
+    const b = document.createElement("button");
+    b.type = "button";
+    b.textContent = label;
+    b.dataset.learnStage = stage;
+    b.disabled = true;
+    b.addEventListener("click", () => learnGo(Number(b.dataset.first)));
+    bar.append(b);
+  }
+  $("learn-next").addEventListener("click", () => learnGo(learn.index + 1));
+  $("learn-prev").addEventListener("click", () => learnGo(learn.index - 1));
+  $("learn-play").addEventListener("click", toggleLearnPlay);
+  $("learn-slider").addEventListener("input", () => learnGo(Number($("learn-slider").value)));
+  $("learn-canvas").addEventListener("keydown", (ev) => {
+    const moves = { ArrowRight: 1, ArrowDown: 1, ArrowLeft: -1, ArrowUp: -1, PageDown: 10, PageUp: -10 };
+    if (ev.key in moves) learnGo(learn.index + moves[ev.key]);
+    else if (ev.key === "Home") learnGo(0);
+    else if (ev.key === "End") learnGo(Infinity);
+    else if (ev.key === " ") toggleLearnPlay();
+    else return;
+    ev.preventDefault();
+  });
+  new ResizeObserver(() => {
+    if (!$("panel-learn").hidden && learn.steps) renderLearn(learn.index);
+  }).observe($("learn-canvas"));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1183,14 +1350,7 @@ function setupControls() {
   });
   for (const b of document.querySelectorAll("[data-export]")) b.addEventListener("click", () => exportAs(b.dataset.export));
   $("torsion-run").addEventListener("click", runTorsion);
-  $("learn-next").addEventListener("click", () => {
-    if (learnSteps) learnIndex = Math.min(learnSteps.length - 1, learnIndex + 1);
-    drawLearn();
-  });
-  $("learn-prev").addEventListener("click", () => {
-    learnIndex = Math.max(0, learnIndex - 1);
-    drawLearn();
-  });
+  setupLearn();
   setupTabs();
 }
 
@@ -1205,7 +1365,8 @@ function setupTabs() {
     }
     if (tab.id === "tab-mesh") renderView();
     if (tab.id === "tab-sparsity") ensureBefore();
-    if (tab.id === "tab-learn" && state.features && state.features.learn && !learnSteps) loadLearn();
+    if (tab.id === "tab-learn" && state.features && state.features.learn) loadLearn();
+    else stopLearnPlay();
   };
   tabs.forEach((tab, i) => {
     tab.addEventListener("click", () => select(tab));
@@ -1241,7 +1402,7 @@ function applyFeatures(f) {
 async function main() {
   setupControls();
   setupStage();
-  window.p2demo = { state, exportAs, runTorsion };
+  window.p2demo = { state, exportAs, runTorsion, learn };
   try {
     const info = await startWorker();
     applyFeatures(info.features);

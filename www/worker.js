@@ -5,7 +5,8 @@
 //               { id, type: "render", width, height, style }   → RGBA pixels of the mesh view
 //               { id, type: "export", format }                  → file text
 //               { id, type: "torsion", domain, options, hs }    → J for each h (if available)
-//               { id, type: "learn", domain, options }          → generator steps (if available)
+//               { id, type: "learn", domain, options }          → the generator's steps (trace())
+//               { id, type: "learn-render", step, width, height, pixelRatio } → RGBA of one step
 // Messages out: { id, type: "progress", stage } … then { id, type: "result", … } or
 //               { id, type: "error", error: { code, message, at } }.
 
@@ -14,6 +15,7 @@ const pkgUrl = params.get("pkg") || "./pkg/p2mesh.js";
 
 let lib = null; // the wasm module's exports
 let current = null; // { m, before } : the current mesh and, when renumbered, the generator order
+let currentTrace = null; // learning mode: the last trace()
 const ready = import(pkgUrl)
   .then(async (mod) => {
     await mod.default();
@@ -33,7 +35,7 @@ function features() {
     sparsity: has("sparsity") || typeof lib.sparsity === "function",
     exports: { msh: has("toMsh"), vtu: has("toVtu"), svg: has("toSvg"), json: has("toJSON") || has("toJson") },
     torsion: typeof lib.torsion === "function" || has("torsion"),
-    learn: typeof lib.steps === "function" || typeof lib.learn === "function",
+    learn: typeof lib.trace === "function" && !!(lib.Trace && lib.Trace.prototype && lib.Trace.prototype.render),
     methods: Array.isArray(lib.RENUMBER_METHODS) ? lib.RENUMBER_METHODS : ["paper", "rcm", "sloan", "none"],
   };
 }
@@ -300,9 +302,16 @@ async function handle(msg) {
     return;
   }
   if (type === "learn") {
-    const fn = lib.steps || lib.learn;
-    const steps = fn(msg.domain, msg.options);
-    postMessage({ id, type: "result", steps: JSON.parse(JSON.stringify(steps)) });
+    const t = lib.trace(msg.domain, msg.options);
+    currentTrace?.free?.();
+    currentTrace = t;
+    postMessage({ id, type: "result", steps: t.steps });
+    return;
+  }
+  if (type === "learn-render") {
+    if (!currentTrace) throw { code: "NO_TRACE", message: "there is no recorded run yet" };
+    const pixels = new Uint8ClampedArray(currentTrace.render(msg.step, msg.width, msg.height, msg.pixelRatio));
+    postMessage({ id, type: "result", pixels, width: msg.width, height: msg.height }, [pixels.buffer]);
     return;
   }
   throw { code: "INTERNAL", message: `unknown request ${type}` };

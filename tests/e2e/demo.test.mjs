@@ -3,7 +3,8 @@
 //   node --test tests/e2e/            (needs www/pkg/ or pkg/ from `wasm-pack build --target web`)
 //
 // P2MESH_E2E_MOCK=1 runs the same tests against tests/e2e/mock/ (page development only).
-// Screenshots and downloaded files go to tests/out/ (gitignored).
+// Screenshots and downloaded files go to tests/out/ (gitignored); one screenshot per view goes to
+// docs/screenshots/ (committed, shown in the README) when testing the real build.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { existsSync, mkdirSync, readFileSync } from "node:fs";
@@ -16,6 +17,10 @@ const repo = resolve(fileURLToPath(new URL("../..", import.meta.url)));
 const out = join(repo, "tests", "out");
 mkdirSync(out, { recursive: true });
 const MOCK = process.env.P2MESH_E2E_MOCK === "1";
+const shots = MOCK ? out : join(repo, "docs", "screenshots");
+mkdirSync(shots, { recursive: true });
+/** Saves the README screenshot of a view. */
+const shot = (target, name, options = {}) => target.screenshot({ path: join(shots, `${name}.png`), ...options });
 const PRESETS = ["cylinder", "graded", "plate", "annulus", "airfoil", "gear", "lshape", "disk"];
 const METHODS = ["none", "rcm", "sloan", "paper"]; // paper last: its view is the screenshot
 const MESH_TIMEOUT = 60_000;
@@ -124,7 +129,7 @@ test("every preset meshes, draws and shows its stats", async () => {
     const elements = Number(await stat(page, "elements"));
     assert.ok(nodes >= 3 && elements >= 1, `${key}: ${nodes} nodes, ${elements} elements`);
     await page.locator("#stage").screenshot({ path: join(out, `preset-${key}.png`) });
-    if (key === "airfoil") await page.screenshot({ path: join(out, "view-mesh.png") });
+    if (key === "airfoil") await shot(page.locator("#viewer"), "mesh");
   }
 });
 
@@ -144,6 +149,7 @@ test("6-node elements: curved sides, more nodes", async () => {
     await page.waitForTimeout(300);
     assert.equal(await stat(page, "element"), "6-node");
     await page.locator("#stage").screenshot({ path: join(out, "annulus-6node-coarse.png") });
+    await shot(page.locator("#stage"), "curved-6node");
     await page.uncheck("#show-nodes");
   } finally {
     await setOrder(page, 1);
@@ -171,9 +177,9 @@ test("every renumbering method: sparsity images and figures", async () => {
       const sp = await canvasFacts(page, "sp-after", [255, 255, 255]);
       assert.ok(sp.fraction > 0.001 && sp.fraction < 0.9, `${method}: sparsity image fill ${sp.fraction}`);
     }
-    await page.screenshot({ path: join(out, "view-sparsity.png"), fullPage: true });
+    await shot(page.locator("#viewer"), "sparsity");
     await page.click("#tab-charts");
-    await page.screenshot({ path: join(out, "view-quality.png"), fullPage: true });
+    await shot(page.locator("#viewer"), "quality");
   } finally {
     await page.click("#tab-mesh");
   }
@@ -199,7 +205,7 @@ test("overlays, zoom and pan redraw the view", async () => {
   await page.waitForFunction((n) => Number(document.body.dataset.rendered) > n, before);
   const zoom = await page.evaluate(() => window.p2demo.state.view.zoom);
   assert.ok(zoom > 1, `zoom ${zoom}`);
-  await page.locator("#stage").screenshot({ path: join(out, "lshape-numbers.png") });
+  await shot(page.locator("#stage"), "numbers");
   await page.click("#zoom-fit");
   for (const id of ["#show-node-numbers", "#show-element-numbers", "#show-nodes"]) await page.uncheck(id);
 });
@@ -212,7 +218,7 @@ test("a self-intersecting path shows a clear error, and the page recovers", asyn
   const text = await page.locator("#error").textContent();
   assert.match(text, /SELF_INTERSECTION/);
   assert.match(text, /cross/i);
-  await page.locator("#stage").screenshot({ path: join(out, "error-self-intersection.png") });
+  await shot(page.locator("#viewer"), "error-self-intersection");
   await selectPreset(page, "cylinder");
   assert.equal(await page.locator("#error").isHidden(), true);
 });
@@ -330,7 +336,7 @@ test("torsion on the unit disk gives J = π/2 (or says it is not available)", as
   const js = await page.locator('#torsion-table td[data-torsion="j"]').allTextContents();
   const j = Number(js[js.length - 1]);
   assert.ok(Math.abs(j - Math.PI / 2) < 1e-4, `J = ${j}`);
-  await page.screenshot({ path: join(out, "view-torsion.png"), fullPage: true });
+  await shot(page.locator("#viewer"), "torsion");
   await page.click("#tab-mesh");
 });
 
@@ -357,6 +363,104 @@ test("the embeddable torsion widget", async () => {
   await p.close();
 });
 
+test("boundary markers: marker fill and legend", async () => {
+  await selectPreset(page, "cylinder");
+  await page.selectOption("#fill", "marker");
+  try {
+    await page.waitForFunction(() => /marker/i.test(document.getElementById("legend").textContent), null, { timeout: 10_000 });
+    await page.waitForTimeout(300);
+    const f = await canvasFacts(page);
+    assert.ok(f.colours >= 4, `marker fill shows ${f.colours} colours`);
+    await shot(page.locator("#panel-mesh"), "boundary-markers");
+  } finally {
+    await page.selectOption("#fill", "quality");
+  }
+});
+
+/** A hash of the learning-mode canvas pixels. */
+const learnPixels = (p) =>
+  p.evaluate(() => {
+    const c = document.getElementById("learn-canvas");
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    let h = 2166136261;
+    for (let i = 0; i < d.length; i += 7) h = Math.imul(h ^ d[i], 16777619) >>> 0;
+    return h;
+  });
+const learnStep = (p) => p.evaluate(() => Number(document.getElementById("learn-canvas").dataset.step ?? -1));
+const waitLearnStep = (p, i) =>
+  p.waitForFunction((i) => Number(document.getElementById("learn-canvas").dataset.step ?? -1) === i, i, { timeout: 30_000 });
+
+test("learning mode steps through the generator in the paper's order", async () => {
+  await selectPreset(page, "cylinder");
+  await page.click("#tab-learn");
+  try {
+    assert.ok(await page.evaluate(() => window.p2demo.state.features.learn), "the binding has trace()");
+    assert.ok(await page.locator("#learn-ui").isVisible());
+    await waitLearnStep(page, 0);
+    const steps = await page.evaluate(() => window.p2demo.learn.steps);
+    assert.ok(steps.length > 20, `${steps.length} steps`);
+    assert.match(await page.locator("#learn-caption").textContent(), /Boundary nodes \(§2\)/);
+    // Next, the keyboard and the slider each move one step and redraw.
+    let hash = await learnPixels(page);
+    await page.click("#learn-next");
+    await waitLearnStep(page, 1);
+    await page.focus("#learn-canvas");
+    await page.keyboard.press("ArrowRight");
+    await waitLearnStep(page, 2);
+    assert.notEqual(await learnPixels(page), hash, "the canvas changes between steps");
+    await page.keyboard.press("ArrowLeft");
+    await waitLearnStep(page, 1);
+    // Jump to every stage: captions in the paper's order, a new picture each time.
+    const order = [];
+    const seen = new Set([hash]);
+    for (const b of await page.locator("[data-learn-stage]").all()) {
+      if (await b.isDisabled()) continue;
+      const stage = await b.getAttribute("data-learn-stage");
+      const first = Number(await b.getAttribute("data-first"));
+      await b.click();
+      await waitLearnStep(page, first);
+      const caption = page.locator("#learn-caption");
+      assert.equal(await caption.getAttribute("data-stage"), stage);
+      assert.match(await caption.textContent(), /\(§\d/, `${stage}: the caption names the paper's section`);
+      assert.equal(steps[first].stage, stage);
+      order.push(first);
+      hash = await learnPixels(page);
+      assert.ok(!seen.has(hash), `${stage}: the canvas looks like an earlier stage`);
+      seen.add(hash);
+    }
+    const stages = order.map((i) => steps[i].stage);
+    for (const s of ["boundary-nodes", "boundary-triangulation", "density", "smoothing", "mid-nodes", "renumbering"]) {
+      assert.ok(stages.includes(s), `stage ${s} is missing (${stages.join(", ")})`);
+    }
+    assert.deepEqual(order, [...order].sort((a, b) => a - b), `stages out of order: ${stages.join(", ")}`);
+    // Every step's stage is at or after the previous one's.
+    const rank = (s) => ["boundary-nodes", "boundary-triangulation", "density", "refinement", "smoothing", "curve-repair", "mid-nodes", "renumbering"].indexOf(s);
+    assert.ok(steps.every((s, i) => i === 0 || rank(steps[i - 1].stage) <= rank(s.stage)), "steps out of the paper's order");
+    // Play advances on its own; pause stops it.
+    await page.locator('[data-learn-stage="density"]').click();
+    const start = Number(await page.locator('[data-learn-stage="density"]').getAttribute("data-first"));
+    await page.click("#learn-play");
+    await page.waitForFunction((s) => Number(document.getElementById("learn-canvas").dataset.step) >= s + 3, start, { timeout: 20_000 });
+    await page.click("#learn-play");
+    assert.equal(await page.getAttribute("#learn-play", "aria-pressed"), "false");
+    // The screenshot: a density insertion with a cavity of several triangles.
+    const cavity = steps.findLastIndex((s) => s.kind === "insertion" && s.reason === "density" && s.cavity >= 4);
+    assert.ok(cavity > 0, "an insertion with a cavity of 4 or more triangles");
+    await page.fill("#learn-slider", String(cavity));
+    await waitLearnStep(page, cavity);
+    await page.waitForTimeout(100);
+    assert.match(await page.locator("#learn-caption").textContent(), /cavity of \d+ triangles/);
+    await shot(page.locator("#viewer"), "learning-mode");
+    // Too large a mesh for a trace: a clear message, no blank page.
+    await page.fill("#h", String(Math.log10(0.01)));
+    await page.locator("#learn-message").filter({ hasText: "small meshes only" }).waitFor({ timeout: 60_000 });
+  } finally {
+    await page.click("#tab-mesh");
+  }
+  await selectPreset(page, "annulus");
+  await selectPreset(page, "cylinder");
+});
+
 test("phone width, HiDPI and keyboard access", async () => {
   const phone = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
   const p = await phone.newPage();
@@ -369,7 +473,16 @@ test("phone width, HiDPI and keyboard access", async () => {
   assert.ok(f.fraction > 0.05, "phone canvas drawn");
   const overflow = await p.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
   assert.ok(overflow <= 1, `page is ${overflow} px wider than the phone`);
-  await p.screenshot({ path: join(out, "phone.png"), fullPage: false });
+  await shot(p, "phone");
+  // Learning mode fits the phone too.
+  await p.click("#tab-learn");
+  await p.waitForFunction(() => document.getElementById("learn-canvas").dataset.step === "0", null, { timeout: 30_000 });
+  const learnOverflow = await p.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+  assert.ok(learnOverflow <= 1, `learning mode is ${learnOverflow} px wider than the phone`);
+  await p.click("#learn-next");
+  await p.waitForFunction(() => document.getElementById("learn-canvas").dataset.step === "1", null, { timeout: 30_000 });
+  await p.screenshot({ path: join(out, "phone-learn.png") });
+  await p.click("#tab-mesh");
   // Keyboard: Tab reaches the preset select and changing it with the keyboard meshes again.
   const n = await meshes(p);
   await p.focus("#preset");
