@@ -180,6 +180,9 @@ async function runMesh() {
     setBusy(false);
     if (e && e.code === "CANCELLED") return;
     state.mesh = null;
+    // No stale figures of the previous shape under the error.
+    $("stats").replaceChildren();
+    updateLegend();
     showError(e, domain);
   }
 }

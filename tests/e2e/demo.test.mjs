@@ -218,7 +218,8 @@ test("a self-intersecting path shows a clear error, and the page recovers", asyn
   const text = await page.locator("#error").textContent();
   assert.match(text, /SELF_INTERSECTION/);
   assert.match(text, /cross/i);
-  await shot(page.locator("#viewer"), "error-self-intersection");
+  assert.equal(await page.locator("#stats dd").count(), 0, "no stale stats under the error");
+  await shot(page, "error-self-intersection");
   await selectPreset(page, "cylinder");
   assert.equal(await page.locator("#error").isHidden(), true);
 });
@@ -412,7 +413,7 @@ test("learning mode steps through the generator in the paper's order", async () 
     await waitLearnStep(page, 1);
     // Jump to every stage: captions in the paper's order, a new picture each time.
     const order = [];
-    const seen = new Set([hash]);
+    const seen = new Set();
     for (const b of await page.locator("[data-learn-stage]").all()) {
       if (await b.isDisabled()) continue;
       const stage = await b.getAttribute("data-learn-stage");

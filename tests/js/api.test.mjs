@@ -156,3 +156,36 @@ test("free() releases the mesh; using it afterwards throws instead of reading ga
   m.free();
   assert.throws(() => m.coords);
 });
+
+test("trace() records the generator's steps in the paper's order and meshes like mesh()", () => {
+  const options = { order: 2, renumber: "paper" };
+  const t = p2.trace(SQUARE, options);
+  try {
+    const steps = t.steps;
+    assert.equal(steps.length, t.stepCount);
+    const order = ["boundary-nodes", "boundary-triangulation", "density", "refinement", "smoothing", "curve-repair", "mid-nodes", "renumbering"];
+    const ranks = steps.map((s) => order.indexOf(s.stage));
+    assert.ok(ranks.every((r, i) => r >= 0 && (i === 0 || ranks[i - 1] <= r)), "stages out of order");
+    for (const s of steps) assert.match(s.section, /^§\d/, `${s.stage}: section`);
+    const ins = steps.filter((s) => s.kind === "insertion");
+    assert.ok(ins.length > 0 && ins.every((s) => s.cavity >= 1 && s.fan === s.cavity + 2), "fan = cavity + 2 triangles");
+    const last = steps[steps.length - 1];
+    assert.equal(last.kind, "renumbering");
+    const m = p2.mesh(SQUARE, options);
+    const tm = t.mesh;
+    assert.deepEqual(Array.from(tm.coords), Array.from(m.coords), "tracing does not change the mesh");
+    assert.deepEqual(Array.from(tm.elements), Array.from(m.elements));
+    assert.equal(last.nodeOldToNew.length, m.nodeCount);
+    const px = t.render(ins[0] ? steps.indexOf(ins[0]) : 0, 120, 80, 2);
+    assert.equal(px.length, 120 * 80 * 4);
+    assert.ok(px.some((v, i) => i % 4 !== 3 && v !== 255), "the step is drawn");
+    throwsCode(() => t.render(steps.length, 10, 10), "BAD_OPTION");
+    tm.free();
+    m.free();
+  } finally {
+    t.free();
+  }
+  throwsCode(() => p2.trace({ boundary: ["M0 0 H1 V1 H0 Z"], h: 0.01 }), "TOO_LARGE");
+  throwsCode(() => p2.steps(SQUARE, { minAngel: 3 }), "UNKNOWN_OPTION");
+  assert.ok(p2.steps(SQUARE).length > 3, "steps() gives the summaries");
+});
