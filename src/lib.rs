@@ -19,6 +19,7 @@
 //! MSH · VTK · VTU · Triangle · JSON · SVG · pixels            io, render
 //!
 //! FE check: skyline LDLᵀ, P1 / P2 Poisson, torsion J          solver
+//! Learning mode: the steps above as the generator took them   trace (drawn by render_step)
 //! ```
 //!
 //! One entry point does it all:

@@ -677,20 +677,29 @@ impl JsTrace {
 
     /// RGBA pixels (`width × height × 4`, rows from the top) of step `step` drawn by tiny-skia:
     /// the cavity, the fan and the new node of an insertion, the moves of a smoothing sweep, the
-    /// curved mid-node mesh, the sparsity patterns before and after renumbering.
+    /// curved mid-node mesh, the sparsity patterns before and after renumbering. `pixelRatio`
+    /// (default 1) scales line widths; `focus` (default false) zooms an insertion in on its cavity.
     pub fn render(
         &self,
         step: f64,
         width: f64,
         height: f64,
         #[wasm_bindgen(js_name = pixelRatio)] pixel_ratio: Option<f64>,
+        focus: Option<bool>,
     ) -> Result<Uint8ClampedArray, JsValue> {
         (|| {
             if step.fract() != 0.0 || !(0.0..self.trace.steps.len() as f64).contains(&step) {
-                return Err(bad_option("step", &format!("must be a whole number below {}", self.trace.steps.len())));
+                return Err(bad_option(
+                    "step",
+                    &format!("must be a whole number below {}", self.trace.steps.len()),
+                ));
             }
             let (w, h) = (pixels("width", width)?, pixels("height", height)?);
-            crate::render_step(&self.trace, step as usize, w, h, pixel_ratio.unwrap_or(1.0) as f32)
+            let ratio = pixel_ratio.unwrap_or(1.0);
+            if !(ratio > 0.0 && ratio <= 8.0) {
+                return Err(bad_option("pixelRatio", "must be above 0 and at most 8"));
+            }
+            crate::render_step(&self.trace, step as usize, w, h, ratio as f32, focus.unwrap_or(false))
         })()
         .map(|rgba| Uint8ClampedArray::from(&rgba[..]))
         .map_err(|e| js_error(&e))

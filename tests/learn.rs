@@ -347,7 +347,7 @@ fn every_stage_draws_and_consecutive_steps_differ() {
     let (_, d, o) = cases().swap_remove(1);
     let trace = p2mesh::trace(&d, &o).unwrap();
     let (w, h) = (160, 120);
-    let draw = |i: usize| p2mesh::render_step(&trace, i, w, h, 1.0).unwrap();
+    let draw = |i: usize| p2mesh::render_step(&trace, i, w, h, 1.0, false).unwrap();
     for stage in Stage::ALL {
         let Some(i) = trace.first_step_of(stage) else {
             // Refinement and the curve repair only run when some element needs them.
@@ -362,6 +362,13 @@ fn every_stage_draws_and_consecutive_steps_differ() {
             assert_ne!(img, draw(i + 1), "{stage:?}: step {i} and the next look the same");
         }
     }
-    let e = p2mesh::render_step(&trace, trace.steps.len(), w, h, 1.0).unwrap_err();
+    // Focused on a cavity, an insertion fills more of the view with the cavity's colour.
+    let orange = |img: &[u8]| {
+        img.chunks(4).filter(|p| p[0] > 220 && p[0] as i32 - p[2] as i32 > 60 && p[1] > 140).count()
+    };
+    let i = trace.steps.iter().rposition(|s| matches!(s, Step::Insertion { .. })).unwrap();
+    let focused = p2mesh::render_step(&trace, i, w, h, 1.0, true).unwrap();
+    assert!(orange(&focused) > 4 * orange(&draw(i)).max(1), "focus zooms in on the cavity");
+    let e = p2mesh::render_step(&trace, trace.steps.len(), w, h, 1.0, false).unwrap_err();
     assert_eq!(e.code(), "BAD_OPTION");
 }

@@ -1030,7 +1030,7 @@ function drawTorsionField(canvas, { coords, elements, order, phi }) {
 
 // Learning mode: the generator's own record of a run (trace() in the binding), one step at a
 // time, each step drawn by tiny-skia in the worker.
-const learn = { steps: null, index: 0, key: null, playing: 0, rendering: false, wanted: -1 };
+const learn = { steps: null, index: 0, key: null, playing: 0, rendering: false, wanted: -1, renders: 0 };
 const LEARN_STAGES = [
   ["boundary-nodes", "Boundary nodes"],
   ["boundary-triangulation", "Triangulation"],
@@ -1144,7 +1144,7 @@ async function renderLearn(index) {
       const { ctx, w, h, dpr } = prepareCanvas(canvas);
       let r;
       try {
-        r = await request({ type: "learn-render", step: i, width: w, height: h, pixelRatio: dpr });
+        r = await request({ type: "learn-render", step: i, width: w, height: h, pixelRatio: dpr, focus: $("learn-focus").checked });
       } catch (e) {
         if (e && e.code === "NO_TRACE") {
           // The worker was restarted (a newer mesh request): record again.
@@ -1157,6 +1157,7 @@ async function renderLearn(index) {
       if (canvas.width === r.width && canvas.height === r.height) {
         ctx.putImageData(new ImageData(r.pixels, r.width, r.height), 0, 0);
         canvas.dataset.step = String(i);
+        learn.renders++;
       }
     }
   } catch (e) {
@@ -1206,6 +1207,7 @@ function setupLearn() {
   $("learn-prev").addEventListener("click", () => learnGo(learn.index - 1));
   $("learn-play").addEventListener("click", toggleLearnPlay);
   $("learn-slider").addEventListener("input", () => learnGo(Number($("learn-slider").value)));
+  $("learn-focus").addEventListener("change", () => learn.steps && renderLearn(learn.index));
   $("learn-canvas").addEventListener("keydown", (ev) => {
     const moves = { ArrowRight: 1, ArrowDown: 1, ArrowLeft: -1, ArrowUp: -1, PageDown: 10, PageUp: -10 };
     if (ev.key in moves) learnGo(learn.index + moves[ev.key]);

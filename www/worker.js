@@ -6,7 +6,7 @@
 //               { id, type: "export", format }                  → file text
 //               { id, type: "torsion", domain, options, hs }    → J for each h (if available)
 //               { id, type: "learn", domain, options }          → the generator's steps (trace())
-//               { id, type: "learn-render", step, width, height, pixelRatio } → RGBA of one step
+//               { id, type: "learn-render", step, width, height, pixelRatio, focus } → RGBA of one step
 // Messages out: { id, type: "progress", stage } … then { id, type: "result", … } or
 //               { id, type: "error", error: { code, message, at } }.
 
@@ -310,7 +310,7 @@ async function handle(msg) {
   }
   if (type === "learn-render") {
     if (!currentTrace) throw { code: "NO_TRACE", message: "there is no recorded run yet" };
-    const pixels = new Uint8ClampedArray(currentTrace.render(msg.step, msg.width, msg.height, msg.pixelRatio));
+    const pixels = new Uint8ClampedArray(currentTrace.render(msg.step, msg.width, msg.height, msg.pixelRatio, !!msg.focus));
     postMessage({ id, type: "result", pixels, width: msg.width, height: msg.height }, [pixels.buffer]);
     return;
   }

@@ -30,7 +30,8 @@ const DENSITY_POINT: Rgba = Rgba([0x7c, 0x3a, 0xed, 255]);
 const CURRENT_LOOP: Rgba = Rgba([0x25, 0x63, 0xeb, 255]);
 
 /// Draws step `index` of `trace` into a `width × height` image (unpremultiplied RGBA, rows from
-/// the top); lengths scale with `pixel_ratio`. Errors: a step index out of range, a side of 0 or
+/// the top); lengths scale with `pixel_ratio`. With `focus`, an insertion is shown zoomed in on
+/// its cavity instead of the whole domain. Errors: a step index out of range, a side of 0 or
 /// above [`super::MAX_SIDE`].
 pub fn render_step(
     trace: &Trace,
@@ -38,6 +39,7 @@ pub fn render_step(
     width: u32,
     height: u32,
     pixel_ratio: f32,
+    focus: bool,
 ) -> Result<Vec<u8>> {
     check_size("width", width)?;
     check_size("height", height)?;
@@ -81,7 +83,10 @@ pub fn render_step(
     })?;
     let b = BACKGROUND.0;
     pixmap.fill(Color::from_rgba8(b[0], b[1], b[2], b[3]));
-    let view = View::fit(trace, width, height, pixel_ratio);
+    let mut view = View::fit(trace, width, height, pixel_ratio);
+    if let (true, Step::Insertion { cavity, fan, .. }) = (focus, step) {
+        view.focus(&replay, cavity.iter().chain(fan.iter()), width, height);
+    }
     let r = pixel_ratio;
 
     if let Step::BoundaryNodes { loop_index, .. } = step {
@@ -193,6 +198,28 @@ impl View {
         }
         let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
         View { s, sx: 0.5 * w - s * cx, sy: 0.5 * h + s * cy }
+    }
+
+    /// Zooms in on the given triangles (enclosing corners ignored) so that their box spans about
+    /// a sixth of the view, never zooming out.
+    fn focus<'a>(&mut self, replay: &Replay, tris: impl Iterator<Item = &'a Tri>, width: u32, height: u32) {
+        let (mut x0, mut y0, mut x1, mut y1) =
+            (f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
+        for &v in tris.flat_map(|t| t.nodes.iter()).filter(|&&v| v >= 3) {
+            let p = replay.points[v as usize];
+            x0 = x0.min(p[0]);
+            x1 = x1.max(p[0]);
+            y0 = y0.min(p[1]);
+            y1 = y1.max(p[1]);
+        }
+        let extent = (x1 - x0).max(y1 - y0);
+        if !(extent > 0.0 && extent.is_finite()) {
+            return;
+        }
+        let (w, h) = (f64::from(width), f64::from(height));
+        let s = (w.min(h) / (2.5 * extent)).max(self.s);
+        let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+        *self = View { s, sx: 0.5 * w - s * cx, sy: 0.5 * h + s * cy };
     }
 
     fn px(&self, p: Point) -> (f32, f32) {

@@ -452,6 +452,17 @@ test("learning mode steps through the generator in the paper's order", async () 
     await page.waitForTimeout(100);
     assert.match(await page.locator("#learn-caption").textContent(), /cavity of \d+ triangles/);
     await shot(page.locator("#viewer"), "learning-mode");
+    // Zoomed in on the cavity, the picture changes; zoomed out again, it is the same as before.
+    const whole = await learnPixels(page);
+    const rendered = () => page.evaluate(() => window.p2demo.learn.renders);
+    let r0 = await rendered();
+    await page.check("#learn-focus");
+    await page.waitForFunction((n) => window.p2demo.learn.renders > n, r0);
+    assert.notEqual(await learnPixels(page), whole, "focus zooms in");
+    r0 = await rendered();
+    await page.uncheck("#learn-focus");
+    await page.waitForFunction((n) => window.p2demo.learn.renders > n, r0);
+    assert.equal(await learnPixels(page), whole, "unfocused again");
     // Too large a mesh for a trace: a clear message, no blank page.
     await page.fill("#h", String(Math.log10(0.01)));
     await page.locator("#learn-message").filter({ hasText: "small meshes only" }).waitFor({ timeout: 60_000 });
