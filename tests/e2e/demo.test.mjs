@@ -19,8 +19,10 @@ mkdirSync(out, { recursive: true });
 const MOCK = process.env.P2MESH_E2E_MOCK === "1";
 const shots = MOCK ? out : join(repo, "docs", "screenshots");
 mkdirSync(shots, { recursive: true });
-/** Saves the README screenshot of a view. */
-const shot = (target, name, options = {}) => target.screenshot({ path: join(shots, `${name}.png`), ...options });
+/** Saves the README screenshot of a view (without the timings, so that reruns give the same
+ * picture). */
+const UNTIMED = '#stats div:has(> dd[data-stat="time"]), #stats div:has(> dd[data-stat="draw"]) { display: none; }';
+const shot = (target, name, options = {}) => target.screenshot({ path: join(shots, `${name}.png`), style: UNTIMED, ...options });
 const PRESETS = ["cylinder", "graded", "plate", "annulus", "airfoil", "gear", "lshape", "disk"];
 const METHODS = ["none", "rcm", "sloan", "paper"]; // paper last: its view is the screenshot
 const MESH_TIMEOUT = 60_000;
