@@ -33,6 +33,9 @@ pub enum Error {
     BadSpacing { message: String },
     /// The request would exceed a configured or hard limit (node cap, memory).
     TooLarge { requested: u64, limit: u64, what: &'static str },
+    /// The generator did more than [`crate::Options::max_work`] units of work (walk steps,
+    /// cavity triangles, flips): a deterministic stop, the same natively and in wasm.
+    WorkBudget { used: u64, limit: u64 },
     /// Elements near `at` would be too small for the precision of coordinates that far from the
     /// origin (a few hundred units in the last place); the mesh is refused rather than returned
     /// with flattened elements.
@@ -58,6 +61,7 @@ impl Error {
             Error::SelfIntersection { .. } => "SELF_INTERSECTION",
             Error::BadSpacing { .. } => "BAD_SPACING",
             Error::TooLarge { .. } => "TOO_LARGE",
+            Error::WorkBudget { .. } => "WORK_BUDGET",
             Error::PrecisionLoss { .. } => "PRECISION_LOSS",
             Error::InvalidMesh { .. } => "INVALID_MESH",
             Error::Internal { .. } => "INTERNAL",
@@ -102,6 +106,11 @@ impl fmt::Display for Error {
             Error::TooLarge { requested, limit, what } => {
                 write!(f, "too large: {what} would need {requested}, the limit is {limit}")
             }
+            Error::WorkBudget { used, limit } => write!(
+                f,
+                "the mesh needs more work than allowed ({used} operations, the limit is {limit}); \
+                 raise maxWork or use a coarser spacing"
+            ),
             Error::PrecisionLoss { at } => write!(
                 f,
                 "elements near ({}, {}) would be too small for the precision of coordinates this far from \

@@ -75,6 +75,8 @@ pub struct Report {
     /// Boundary edges split because a curved 6-node element on them would have inverted or been
     /// badly distorted (refinement near the curve).
     pub curved_splits: u32,
+    /// Work the generator did, in the operations [`crate::Options::max_work`] counts.
+    pub work: u64,
     /// 6-node elements that still had to keep a straight side after those splits (see `quadratic`).
     pub curved_repairs: u32,
 }

@@ -3,6 +3,9 @@
 use crate::error::{Error, Result};
 use crate::renumber::Method;
 
+/// The default [`Options::max_work`]: 1000 operations per node of the default node cap.
+pub const DEFAULT_MAX_WORK: u64 = 10_000_000_000;
+
 /// Meshing options. Every field has a documented default ([`Options::default`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Options {
@@ -21,6 +24,11 @@ pub struct Options {
     pub smooth_boundary: bool,
     /// Cap on the number of nodes (a request that would pass it is an error). Default 10 million.
     pub max_nodes: u32,
+    /// Cap on the generator's work, counted in operations (walk steps, cavity triangles, edge
+    /// flips), not time: wasm has no clock and the count is deterministic. Passing it is a
+    /// [`crate::Error::WorkBudget`] error. Default [`DEFAULT_MAX_WORK`], far above what any mesh
+    /// under the default node cap needs (about 20–40 per node).
+    pub max_work: u64,
     /// Element order: 1 for 3-node, 2 for 6-node elements with boundary mid-nodes on the exact
     /// curves. Default 1.
     pub order: u8,
@@ -38,6 +46,7 @@ impl Default for Options {
             smooth: 3,
             smooth_boundary: false,
             max_nodes: 10_000_000,
+            max_work: DEFAULT_MAX_WORK,
             order: 1,
             renumber: Method::Best,
         }
@@ -78,6 +87,12 @@ impl Options {
     /// Sets [`Options::max_nodes`].
     pub fn with_max_nodes(mut self, cap: u32) -> Self {
         self.max_nodes = cap;
+        self
+    }
+
+    /// Sets [`Options::max_work`].
+    pub fn with_max_work(mut self, operations: u64) -> Self {
+        self.max_work = operations;
         self
     }
 

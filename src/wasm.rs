@@ -71,6 +71,10 @@ pub fn js_error(e: &Error) -> JsValue {
         }
         Error::InvalidMesh { line, .. } => set("line", (*line as f64).into()),
         Error::PrecisionLoss { at } => set("at", point(*at)),
+        Error::WorkBudget { used, limit } => {
+            set("used", (*used as f64).into());
+            set("limit", (*limit as f64).into());
+        }
         _ => {}
     }
     err.into()
@@ -178,8 +182,8 @@ fn read_domain(domain: &JsValue) -> Result<Domain, Error> {
 // Options
 
 /// The option keys [`mesh`] accepts, in the order the docs list them.
-const OPTION_KEYS: [&str; 8] =
-    ["minAngle", "maxArea", "alpha", "smooth", "smoothBoundary", "maxNodes", "order", "renumber"];
+const OPTION_KEYS: [&str; 9] =
+    ["minAngle", "maxArea", "alpha", "smooth", "smoothBoundary", "maxNodes", "maxWork", "order", "renumber"];
 
 /// Iterates the own enumerable string keys of a plain options object; `undefined`/`null` is `{}`.
 fn option_entries(v: &JsValue, what: &str) -> Result<Vec<(String, JsValue)>, Error> {
@@ -211,6 +215,15 @@ fn get_int(name: &str, v: &JsValue, lo: u32, hi: u32) -> Result<u32, Error> {
     Ok(x as u32)
 }
 
+/// A whole number from 0 to 2^53 (the largest a JS number holds exactly).
+fn get_whole(name: &str, v: &JsValue) -> Result<u64, Error> {
+    let x = get_f64(name, v)?;
+    if x.fract() != 0.0 || !(0.0..=9_007_199_254_740_992.0).contains(&x) {
+        return Err(bad_option(name, "must be a whole number from 0 to 2^53"));
+    }
+    Ok(x as u64)
+}
+
 fn get_bool(name: &str, v: &JsValue) -> Result<bool, Error> {
     v.as_bool().ok_or_else(|| bad_option(name, "must be true or false"))
 }
@@ -236,6 +249,7 @@ fn read_options(v: &JsValue) -> Result<Options, Error> {
             "smooth" => o.smooth = get_int(&key, &value, 0, 1000)?,
             "smoothBoundary" => o.smooth_boundary = get_bool(&key, &value)?,
             "maxNodes" => o.max_nodes = get_int(&key, &value, 3, u32::MAX)?,
+            "maxWork" => o.max_work = get_whole(&key, &value)?,
             "order" => o.order = get_int(&key, &value, 1, 2)? as u8,
             "renumber" => {
                 o.renumber = if value.is_null() { Method::None } else { read_method("renumber", &value)? }
@@ -572,6 +586,7 @@ fn report_json(m: &Mesh) -> Value {
         "smoothingMoves": r.smoothing_moves,
         "smoothingFlips": r.smoothing_flips,
         "curvedRepairs": r.curved_repairs,
+        "work": r.work,
     })
 }
 
@@ -688,6 +703,8 @@ export interface MeshOptions {
   smoothBoundary?: boolean;
   /** Cap on the number of nodes; a request that would pass it throws `TOO_LARGE`. Default 4e6 (wasm32 memory). */
   maxNodes?: number;
+  /** Cap on the generator's work in operations (walk steps, cavity triangles, flips), not time; passing it throws `WORK_BUDGET`. Default 1e10. */
+  maxWork?: number;
   /** 1: 3-node elements; 2: curved 6-node elements. Default 1. */
   order?: 1 | 2;
   /** Node renumbering applied to the result. Default "best" (the smallest profile). */
@@ -709,6 +726,8 @@ export interface MeshReport {
   smoothingMoves: number;
   smoothingFlips: number;
   curvedRepairs: number;
+  /** Operations counted against `maxWork`. */
+  work: number;
 }
 
 /** Profile metrics of a node numbering (definitions in the README). */
@@ -790,7 +809,7 @@ export interface RenderStyle {
 export type ErrorCode =
   | "INVALID_PATH" | "INVALID_DOMAIN" | "UNKNOWN_OPTION" | "BAD_OPTION" | "NON_FINITE"
   | "OUT_OF_RANGE" | "DEGENERATE_LOOP" | "ZERO_LENGTH" | "SELF_INTERSECTION" | "BAD_SPACING"
-  | "TOO_LARGE" | "INVALID_MESH" | "INTERNAL";
+  | "TOO_LARGE" | "WORK_BUDGET" | "PRECISION_LOSS" | "INVALID_MESH" | "INTERNAL";
 
 /** The `Error` p2mesh throws: `message` is a sentence a user can read. */
 export interface P2meshError extends Error {
@@ -798,6 +817,9 @@ export interface P2meshError extends Error {
   loopIndex?: number;
   segment?: number;
   offset?: number;
+  /** WORK_BUDGET: operations counted and the limit. */
+  used?: number;
+  limit?: number;
   loops?: [number, number];
   at?: [number, number];
   key?: string;

@@ -100,6 +100,15 @@ fn every_fixture_meshes_validly_with_area_and_angles() {
             let worst = min_angle_away_from_sharp_corners(&m, &sharp_corners(name));
             assert!(worst >= 25.0 - 1e-6, "{name}: min angle {worst}");
             assert!(m.report.refinement_complete, "{name}: refinement incomplete");
+            // The work budget's default leaves 1000 operations per node of the node cap; these
+            // meshes need about 6 to 12.
+            let per_node = m.report.work as f64 / m.node_count() as f64;
+            assert!(
+                m.report.work > 0 && per_node < 50.0 && m.report.work < p2mesh::DEFAULT_MAX_WORK / 1000,
+                "{name}: work {} for {} nodes",
+                m.report.work,
+                m.node_count()
+            );
         }
     }
 }

@@ -527,3 +527,32 @@ fn regression_fuzz_far_cusp_at_34_degrees_gives_flat_elements() {
         }
     }
 }
+
+/// The work budget counts operations, so it stops at the same point every run: a budget of
+/// half the work a mesh needs is WORK_BUDGET (naming the count and the limit), the exact work is
+/// enough, and the default is far above it.
+#[test]
+fn work_budget_is_a_deterministic_typed_error() {
+    let d = Domain { loops: vec![polygon(&square(0.0, 0.0, 1.0), 0.02)], ..Default::default() };
+    let full = mesh(&d, &Options::default()).unwrap();
+    let work = full.report.work;
+    assert!(work > full.node_count() as u64, "work {work} for {} nodes", full.node_count());
+    assert!(work < p2mesh::DEFAULT_MAX_WORK / 10_000);
+    let exact = mesh(&d, &Options::default().with_max_work(work)).unwrap();
+    assert_eq!(exact.coords, full.coords);
+    for budget in [0, 10, work / 2, work - 1] {
+        match mesh(&d, &Options::default().with_max_work(budget)) {
+            Err(Error::WorkBudget { used, limit }) => {
+                assert_eq!(limit, budget);
+                assert!(used > budget && used <= work, "used {used}, budget {budget}, full {work}");
+            }
+            other => panic!("budget {budget}: expected WORK_BUDGET, got {:?}", other.map(|m| m.node_count())),
+        }
+    }
+    // 6-node meshes count the curved repairs' insertions too.
+    let disk = Domain::from_json(r#"{"boundary": ["M 1 0 A 1 1 0 1 1 -1 0 A 1 1 0 1 1 1 0 Z"], "h": 0.05}"#)
+        .unwrap();
+    let q = mesh(&disk, &Options::default().with_order(2)).unwrap();
+    let err = mesh(&disk, &Options::default().with_order(2).with_max_work(q.report.work / 3)).unwrap_err();
+    assert_eq!(err.code(), "WORK_BUDGET", "{err}");
+}

@@ -149,6 +149,9 @@ fn hostile_options_throw_their_code() {
         ("{ smoth: 2 }", "UNKNOWN_OPTION"),
         ("{ maxArea: 1e-30 }", "TOO_LARGE"),
         ("{ maxNodes: 10 }", "TOO_LARGE"),
+        ("{ maxWork: 10 }", "WORK_BUDGET"),
+        ("{ maxWork: -1 }", "BAD_OPTION"),
+        ("{ maxWork: 1e300 }", "BAD_OPTION"),
     ] {
         match mesh_from_js(&domain, &js(expr), &JsValue::UNDEFINED) {
             Ok(n) => panic!("{expr}: expected {want}, got a mesh of {n} nodes"),

@@ -172,11 +172,21 @@ impl Generator<'_> {
     }
 
     /// In debug builds (tests, fuzzing), checks the triangulation's invariants after a stage.
-    fn check_stage(&self, stage: &str) -> Result<()> {
+    fn check_stage(&mut self, stage: &str) -> Result<()> {
+        self.check_work()?;
         if cfg!(debug_assertions) {
             self.tri
                 .sanity_check()
                 .map_err(|m| Error::Internal { message: format!("after {stage}: {m}") })?;
+        }
+        Ok(())
+    }
+
+    /// Fails once the work counted by the triangulation passes [`Options::max_work`].
+    fn check_work(&mut self) -> Result<()> {
+        self.report.work = self.tri.work;
+        if self.tri.work > self.options.max_work {
+            return Err(Error::WorkBudget { used: self.tri.work, limit: self.options.max_work });
         }
         Ok(())
     }
@@ -224,6 +234,7 @@ impl Generator<'_> {
 
     /// Inserts a vertex through the current cavity and records its data.
     pub fn commit(&mut self, p: Point, h: f64, curve: u32, t: f64) -> Result<u32> {
+        self.check_work()?;
         if self.node_count() + 1 >= self.options.max_nodes as usize {
             return Err(Error::TooLarge {
                 requested: self.node_count() as u64 + 1,

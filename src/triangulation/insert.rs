@@ -52,6 +52,7 @@ impl Triangulation {
         let mut t = from;
         let limit = self.slots() + 64;
         for _ in 0..limit {
+            self.work += 1;
             // Find an edge of t that separates t from p and that the path o→p crosses.
             let mut exit = NONE;
             let mut outside_any = false;
@@ -95,6 +96,7 @@ impl Triangulation {
         let mut t = from;
         let limit = 4 * self.slots() + 64;
         for _ in 0..limit {
+            self.work += 1;
             self.walk_seed = self.walk_seed.wrapping_mul(1_103_515_245).wrapping_add(12_345);
             let r = (self.walk_seed >> 16) % 3;
             let mut moved = false;
@@ -170,6 +172,7 @@ impl Triangulation {
                 }
             }
         }
+        self.work += cav.triangles.len() as u64;
         // Drop boundary entries whose twin triangle joined the cavity later; a fixed edge inside
         // the cavity would be lost, so such a cavity is refused.
         let mut j = 0;

@@ -69,6 +69,8 @@ pub struct Triangulation {
     fan_of: Vec<u32>,
     fan_stamp: Vec<u32>,
     walk_seed: u32,
+    /// Deterministic work done so far (walk steps, cavity triangles, flips), for the work budget.
+    pub work: u64,
 }
 
 impl Triangulation {
@@ -90,6 +92,7 @@ impl Triangulation {
             fan_of: vec![NONE; 3],
             fan_stamp: vec![0; 3],
             walk_seed: 0x9E37_79B9,
+            work: 0,
         }
     }
 
@@ -250,6 +253,7 @@ impl Triangulation {
     /// `e = a→b`, apexes `c` of `e` and `d` of its twin) gets the diagonal `c d`. Returns the
     /// halfedge `d→c`. The caller checks that the quad is strictly convex.
     pub fn flip(&mut self, e: u32) -> u32 {
+        self.work += 1;
         let f = self.twin[e as usize];
         let t = e / 3;
         let t2 = f / 3;

@@ -46,6 +46,8 @@ test("option values out of range or of the wrong type are BAD_OPTION naming the 
     [{ smooth: -1 }, "smooth"],
     [{ smoothBoundary: 1 }, "smoothBoundary"],
     [{ maxNodes: 2 }, "maxNodes"],
+    [{ maxWork: 0.5 }, "maxWork"],
+    [{ maxWork: 2 ** 60 }, "maxWork"],
     [{ order: 3 }, "order"],
     [{ renumber: "fast" }, "renumber"],
     [5, "options"],
@@ -109,16 +111,29 @@ test("after every kind of error the module keeps working", () => {
     [{ boundary: ["M0 0 L1 1 L1 0 L0 1 Z"], h: 0.1 }, "SELF_INTERSECTION"],
     [{ boundary: ["M0 0 H1 V1 H0 Z"], h: -1 }, "BAD_SPACING"],
     [{ boundary: ["M0 0 H1 V1 H0 Z"], h: 1e-4 }, "TOO_LARGE", { maxNodes: 1000 }],
+    [{ boundary: ["M0 0 H1 V1 H0 Z"], h: 0.1 }, "WORK_BUDGET", { maxWork: 100 }],
     [{ boundary: ["M0 0 H1 V1 H0 Z"], h: 0.1, colour: 1 }, "UNKNOWN_OPTION"],
     [{ boundary: ["M0 0 H1 V1 H0 Z", "M 0.5 0.5 X"], h: 0.1 }, "INVALID_PATH"],
   ];
   for (const [domain, code, options] of bad) {
     const e = throwsCode(() => p2.mesh(domain, options), code);
     if (code === "SELF_INTERSECTION") assert.equal(e.at.length, 2);
+    if (code === "WORK_BUDGET") assert.ok(e.used > e.limit && e.limit === 100, `${e.used} / ${e.limit}`);
     const m = p2.mesh(SQUARE);
     checkLayout(assert, m);
     m.free();
   }
+});
+
+test("maxWork counts operations: the report's work passes exactly when the budget is below it", () => {
+  const m = p2.mesh(SQUARE);
+  const work = m.report.work;
+  m.free();
+  assert.ok(Number.isInteger(work) && work > 0, `work ${work}`);
+  const again = p2.mesh(SQUARE, { maxWork: work });
+  assert.equal(again.report.work, work);
+  again.free();
+  throwsCode(() => p2.mesh(SQUARE, { maxWork: Math.floor(work / 2) }), "WORK_BUDGET");
 });
 
 test("a JSON string is accepted as the domain", () => {
