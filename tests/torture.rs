@@ -287,6 +287,11 @@ fn touching_and_overlapping_curved_loops_are_self_intersection() {
 }
 
 fn circle(c: [f64; 2], r: f64, h: f64) -> Loop {
+    circle_from(c, r, h, 0.0)
+}
+
+/// A circle of two half arcs, starting at angle `theta0` (radians).
+fn circle_from(c: [f64; 2], r: f64, h: f64, theta0: f64) -> Loop {
     let half = |th: f64| {
         seg(
             Curve::Arc { center: c, rx: r, ry: r, phi: 0.0, theta0: th, dtheta: std::f64::consts::PI },
@@ -295,22 +300,93 @@ fn circle(c: [f64; 2], r: f64, h: f64) -> Loop {
             h,
         )
     };
-    Loop { segments: vec![half(0.0), half(std::f64::consts::PI)] }
+    Loop { segments: vec![half(theta0), half(theta0 + std::f64::consts::PI)] }
+}
+
+/// A touching domain must be SELF_INTERSECTION near `at`, and the same domain pulled apart by a
+/// small gap a valid mesh (so the check is about contact, not closeness).
+fn touching_and_apart(what: &str, touching: &Domain, at: [f64; 2], apart: &Domain) {
+    match mesh(touching, &Options::default()) {
+        Err(Error::SelfIntersection { at: p, .. }) => {
+            assert!((p[0] - at[0]).hypot(p[1] - at[1]) < 0.1, "{what}: reported at {p:?}, touches at {at:?}")
+        }
+        other => panic!("{what}: expected SELF_INTERSECTION, got {:?}", other.map(|m| m.node_count())),
+    }
+    let m = check(&format!("{what}, pulled apart"), apart, &Options::default(), &Valid).unwrap();
+    assert!((m.linear_area() - apart.area()).abs() < 0.01 * apart.area(), "{what}: area");
 }
 
 /// Finding: a circular hole tangent to a straight side at a point where no boundary node falls
-/// (here the bottom of the circle, mid-way along its second half-arc, which gets an odd number of
-/// chords) is not detected: the chords stay 6e-4 away from the side, so the contact check never
-/// looks, and the chordal domain is meshed as if the curves were apart. The 6-node elements in
-/// the gap then have a mid-node on the curve that touches the side.
+/// was meshed as if it were apart (the chords are apart: the circle's chords cut inside it).
 #[test]
-#[ignore = "finding: curve tangent to a line between nodes is not detected (src/domain/discretize.rs)"]
 fn regression_hole_tangent_to_a_side_between_nodes() {
-    let d = Domain {
-        loops: vec![polygon(&square(0.0, 0.0, 4.0), 0.2), circle([2.0, 0.5], 0.5, 0.05)],
+    let with_hole = |cy: f64| Domain {
+        loops: vec![polygon(&square(0.0, 0.0, 4.0), 0.2), circle([2.0, cy], 0.5, 0.05)],
         ..Default::default()
     };
-    check("hole tangent to the outer side", &d, &Options::default(), &Code("SELF_INTERSECTION"));
+    check("hole tangent to the outer side", &with_hole(0.5), &Options::default(), &Code("SELF_INTERSECTION"));
+    touching_and_apart("hole tangent to a side", &with_hole(0.5), [2.0, 0.0], &with_hole(0.53));
+}
+
+/// An arc that dips across a straight side between two nodes of each: no chord crosses (the
+/// circle's nodes sit at 22.5° + k·45°, its chord above the side), the exact curves do.
+#[test]
+fn arc_crossing_a_line_between_nodes_is_self_intersection() {
+    let with_hole = |cy: f64| Domain {
+        loops: vec![
+            polygon(&square(0.0, 0.0, 4.0), 1.0),
+            circle_from([1.5, cy], 0.35, 1.0, std::f64::consts::PI / 8.0),
+        ],
+        ..Default::default()
+    };
+    let b = p2mesh::discretize(
+        &Domain { loops: vec![with_hole(0.34).loops[1].clone()], ..Default::default() },
+        100,
+    )
+    .unwrap();
+    assert!(b.loops[0].iter().all(|n| n.point[1] > 0.0), "the circle's nodes and chords stay above y = 0");
+    touching_and_apart("arc dipping 0.01 across a side", &with_hole(0.34), [1.5, 0.0], &with_hole(0.37));
+}
+
+/// Two quadratic Béziers of one loop that touch tangentially at (2, 1), between nodes.
+#[test]
+fn two_beziers_touching_is_self_intersection() {
+    let lens = |cy: f64| {
+        Domain::from_json(&format!(r#"{{"boundary": ["M0 0 Q 2 2 4 0 L 4 3 Q 2 {cy} 0 3 Z"], "h": 0.3}}"#))
+            .unwrap()
+    };
+    touching_and_apart("two Béziers touching", &lens(-1.0), [2.0, 1.0], &lens(-0.9));
+}
+
+/// Holes tangent to a curved outer boundary, where neither curve has a node: inside a circle
+/// (whose chords cut across the hole, so the chord repair finds it), and below an arc that bulges
+/// into the domain (whose chords lie outside it: only the exact curves meet).
+#[test]
+fn hole_tangent_to_a_curved_outer_boundary_is_self_intersection() {
+    let d = |r: f64| Domain {
+        loops: vec![
+            circle_from([0.0, 0.0], 2.0, 0.2, 10f64.to_radians()),
+            circle_from([1.0, 0.0], r, 0.1, 100f64.to_radians()),
+        ],
+        ..Default::default()
+    };
+    touching_and_apart("hole tangent inside a circle", &d(1.0), [2.0, 0.0], &d(0.96));
+    // The arc from (4, 4) to (0, 4) about (2, 5.5) dips to (2, 3); the hole's top is (2, 2.5 + r).
+    let (c, s) = (30f64.to_radians().cos(), 30f64.to_radians().sin());
+    let d = |r: f64| {
+        let (x0, y0, x1, y1) = (2.0 + r * c, 2.5 + r * s, 2.0 - r * c, 2.5 - r * s);
+        Domain::from_json(&format!(
+            r#"{{"boundary": [{{"path": "M0 0 H4 V4 A 2.5 2.5 0 0 0 0 4 Z", "h": 0.2}},
+                {{"path": "M{x0} {y0} A {r} {r} 0 1 1 {x1} {y1} A {r} {r} 0 1 1 {x0} {y0} Z", "h": 0.05}}]}}"#
+        ))
+        .unwrap()
+    };
+    assert!(
+        (d(0.5).area() - (16.0 - 2.7956 - std::f64::consts::PI * 0.25)).abs() < 1e-3,
+        "{}",
+        d(0.5).area()
+    );
+    touching_and_apart("hole tangent below an inward arc", &d(0.5), [2.0, 3.0], &d(0.47));
 }
 
 /// Finding: nothing refuses coordinates below the range the error text names (1e-40): a unit

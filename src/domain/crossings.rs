@@ -114,19 +114,7 @@ pub(crate) fn find_contacts(loops: &[Vec<Point>], limit: usize) -> Vec<Contact> 
         }
     }
     let ch = Chords { loops, ids };
-    let m = ch.ids.len();
     let mut out = Vec::new();
-    if m == 0 {
-        return out;
-    }
-    let boxes: Vec<[f64; 4]> = ch
-        .ids
-        .iter()
-        .map(|&c| {
-            let (a, b) = ch.ends(c);
-            bbox(a, b)
-        })
-        .collect();
     // Zero-length chords touch everything around them.
     for &c in &ch.ids {
         let (a, b) = ch.ends(c);
@@ -136,6 +124,30 @@ pub(crate) fn find_contacts(loops: &[Vec<Point>], limit: usize) -> Vec<Contact> 
                 return out;
             }
         }
+    }
+    let boxes: Vec<[f64; 4]> = ch
+        .ids
+        .iter()
+        .map(|&c| {
+            let (a, b) = ch.ends(c);
+            bbox(a, b)
+        })
+        .collect();
+    overlapping_boxes(&boxes, |i, j| {
+        if let Some(at) = pair_contact(&ch, ch.ids[i], ch.ids[j]) {
+            out.push(Contact { a: ch.ids[i], b: ch.ids[j], at });
+        }
+        out.len() < limit
+    });
+    out
+}
+
+/// Calls `visit(i, j)` (`i < j` in registration order, each pair once, in a deterministic order)
+/// for every pair of closed boxes `[x0, y0, x1, y1]` that overlap, until it returns false.
+pub(crate) fn overlapping_boxes(boxes: &[[f64; 4]], mut visit: impl FnMut(usize, usize) -> bool) {
+    let m = boxes.len();
+    if m == 0 {
+        return;
     }
     let all =
         boxes.iter().fold([f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY], |u, b| {
@@ -192,17 +204,13 @@ pub(crate) fn find_contacts(loops: &[Vec<Point>], limit: usize) -> Vec<Contact> 
                 if cell(bi[0].max(bj[0]), all[0], gxx) != ix || cell(bi[1].max(bj[1]), all[1], gy) != iy {
                     continue;
                 }
-                if let Some(at) = pair_contact(&ch, ch.ids[i], ch.ids[j]) {
-                    out.push(Contact { a: ch.ids[i], b: ch.ids[j], at });
-                    if out.len() >= limit {
-                        return out;
-                    }
+                if !visit(i, j) {
+                    return;
                 }
             }
         }
         s = e;
     }
-    out
 }
 
 #[cfg(test)]

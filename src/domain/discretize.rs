@@ -8,9 +8,12 @@
 //! circle has at least 8 chords). Then the chords of all loops are checked for contacts with exact
 //! predicates; chords that meet only because the discretisation is coarse are split at their
 //! parameter midpoint until they do not, or until they are 1e-9 of the domain's size, when the
-//! exact curves are taken to meet and the result is [`Error::SelfIntersection`].
+//! exact curves are taken to meet and the result is [`Error::SelfIntersection`]. Finally the exact
+//! curves between the nodes are checked for touching or crossing other pieces ([`super::gaps`]),
+//! which chords alone miss (a circle tangent to a side between two nodes).
 
 use super::crossings::find_contacts;
+use super::gaps::curve_contact;
 use super::{Curve, Domain, Segment, SizeGrid};
 use crate::error::{Error, Result};
 use crate::geometry::{dist, Point};
@@ -328,6 +331,13 @@ pub fn discretize(domain: &Domain, max_nodes: u32) -> Result<Boundary> {
         b.loops.push(nodes);
     }
     repair_contacts(&mut b, 1e-9 * diag, &mut used, limit)?;
+    // The chords are now a valid straight-line boundary; the exact curves between the nodes may
+    // still touch or cross (a circle tangent to a side). Closer than 1e-9 of the domain's size
+    // counts as touching, as for the chords. (Far from the origin, rounding may hide a contact
+    // of this size; a larger tolerance there would flag the pieces by a sharp corner instead.)
+    if let Some((loop_a, loop_b, at)) = curve_contact(&b, 1e-9 * diag) {
+        return Err(Error::SelfIntersection { loop_a, loop_b, at });
+    }
     Ok(b)
 }
 

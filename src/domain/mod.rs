@@ -16,6 +16,7 @@ mod containment;
 mod crossings;
 mod curve;
 mod discretize;
+mod gaps;
 mod json;
 mod path;
 
