@@ -140,6 +140,9 @@ fn meet(x: &Piece, y: &Piece, tol: f64) -> Option<Point> {
 /// between nodes, as `(loop_a, loop_b, where)`. Neighbouring pieces of a loop (which share a
 /// node) are not compared, nor two straight pieces (the chord check decides those exactly).
 pub(crate) fn curve_contact(b: &Boundary, tol: f64) -> Option<(usize, usize, Point)> {
+    if b.curves.iter().all(Curve::is_line) {
+        return None;
+    }
     let mut pieces = Vec::new();
     let mut ids = Vec::new();
     for (l, nodes) in b.loops.iter().enumerate() {
