@@ -3,6 +3,9 @@
 #   bash scripts/test.sh
 # Sets up the toolchain (idempotent), then runs every test, building the wasm package once:
 #   1. native        cargo test (profile `ci`: optimised, overflow checks and debug assertions on)
+#      fuzz          scripts/fuzz.sh --ci: every fuzz target for a fixed number of inputs (about
+#                    20 s each) from the committed seeds with a fixed seed; FUZZ_SECONDS=600
+#                    bash scripts/fuzz.sh fuzzes longer on demand (see fuzz/README.md)
 #   2. build         scripts/build.sh → pkg/ (and www/pkg/ for the demo)
 #   3. browser       wasm-pack test --headless --chrome on tests/wasm_*.rs (real Chromium)
 #   4. node          node --test tests/js/: the built package in Node 20, the packed tarball
@@ -43,6 +46,7 @@ if [ "${P2MESH_SKIP_SETUP:-0}" != 1 ]; then
 fi
 
 step native cargo test --profile ci
+step fuzz bash scripts/fuzz.sh --ci
 
 step build bash scripts/build.sh
 BUILT=${RESULTS[-1]}

@@ -65,7 +65,7 @@ pub use geometry::Point;
 pub use io::{read_msh, write, write_triangle, Format};
 pub use mesh::{CurveSpan, Mesh, Report, NONE};
 pub use mesher::generate;
-pub use options::{Options, DEFAULT_MAX_WORK};
+pub use options::{Options, DEFAULT_MAX_WORK, WASM_DEFAULT_MAX_NODES, WASM_DEFAULT_MAX_NODES_ORDER2};
 pub use pipeline::mesh;
 pub use quadratic::{
     curved_element_ok, jacobian_bezier_coeffs, linearize, to_quadratic, to_quadratic_with_repairs,

@@ -6,6 +6,16 @@ use crate::renumber::Method;
 /// The default [`Options::max_work`]: 1000 operations per node of the default node cap.
 pub const DEFAULT_MAX_WORK: u64 = 10_000_000_000;
 
+/// The node cap of the wasm build for 3-node meshes when `maxNodes` is not given, so that a
+/// mesh stays inside wasm32's 4 GiB and a larger request is a `TOO_LARGE` error rather than a
+/// trapped instance: at this cap the heap peaks near 1.6 GiB natively (about 430 bytes per node,
+/// measured by `tests/limits_memory.rs`; see the README's limits).
+pub const WASM_DEFAULT_MAX_NODES: u32 = 4_000_000;
+
+/// The same for 6-node meshes (the cap counts corner nodes; there are about four times as many
+/// nodes in all): about 930 bytes per corner node, so the heap peaks near 2.6 GiB at this cap.
+pub const WASM_DEFAULT_MAX_NODES_ORDER2: u32 = 3_000_000;
+
 /// Meshing options. Every field has a documented default ([`Options::default`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Options {

@@ -228,13 +228,11 @@ fn get_bool(name: &str, v: &JsValue) -> Result<bool, Error> {
     v.as_bool().ok_or_else(|| bad_option(name, "must be true or false"))
 }
 
-/// The node cap when `maxNodes` is not given: a 3-node mesh needs about 390 bytes per node while
-/// it is made (more for 6-node elements), so 4 million nodes stay well inside wasm32's 4 GiB and
-/// a larger request is a `TOO_LARGE` error rather than a trapped instance.
-const WASM_DEFAULT_MAX_NODES: u32 = 4_000_000;
+use crate::options::{WASM_DEFAULT_MAX_NODES, WASM_DEFAULT_MAX_NODES_ORDER2};
 
 fn read_options(v: &JsValue) -> Result<Options, Error> {
     let mut o = Options { max_nodes: WASM_DEFAULT_MAX_NODES, ..Options::default() };
+    let mut cap_given = false;
     for (key, value) in option_entries(v, "options")? {
         if value.is_undefined() {
             if OPTION_KEYS.contains(&key.as_str()) {
@@ -248,7 +246,10 @@ fn read_options(v: &JsValue) -> Result<Options, Error> {
             "alpha" => o.alpha = get_f64(&key, &value)?,
             "smooth" => o.smooth = get_int(&key, &value, 0, 1000)?,
             "smoothBoundary" => o.smooth_boundary = get_bool(&key, &value)?,
-            "maxNodes" => o.max_nodes = get_int(&key, &value, 3, u32::MAX)?,
+            "maxNodes" => {
+                o.max_nodes = get_int(&key, &value, 3, u32::MAX)?;
+                cap_given = true;
+            }
             "maxWork" => o.max_work = get_whole(&key, &value)?,
             "order" => o.order = get_int(&key, &value, 1, 2)? as u8,
             "renumber" => {
@@ -256,6 +257,9 @@ fn read_options(v: &JsValue) -> Result<Options, Error> {
             }
             _ => return Err(Error::UnknownOption { key }),
         }
+    }
+    if !cap_given && o.order == 2 {
+        o.max_nodes = WASM_DEFAULT_MAX_NODES_ORDER2;
     }
     o.check()?;
     Ok(o)
@@ -701,7 +705,7 @@ export interface MeshOptions {
   smooth?: number;
   /** Let boundary nodes slide along their curve while smoothing. Default false. */
   smoothBoundary?: boolean;
-  /** Cap on the number of nodes; a request that would pass it throws `TOO_LARGE`. Default 4e6 (wasm32 memory). */
+  /** Cap on the number of nodes; a request that would pass it throws `TOO_LARGE`. Default 4e6 for 3-node, 3e6 corner nodes for 6-node meshes (wasm32 memory). */
   maxNodes?: number;
   /** Cap on the generator's work in operations (walk steps, cavity triangles, flips), not time; passing it throws `WORK_BUDGET`. Default 1e10. */
   maxWork?: number;
