@@ -136,6 +136,20 @@ test("maxWork counts operations: the report's work passes exactly when the budge
   throwsCode(() => p2.mesh(SQUARE, { maxWork: Math.floor(work / 2) }), "WORK_BUDGET");
 });
 
+test("the default node caps keep a mesh inside wasm32 memory: 4e6 nodes (3-node), 3e6 corner nodes (6-node)", () => {
+  // About 3.9e6 nodes: under the 3-node cap, over the 6-node one (refused by the estimate).
+  const big = { boundary: ["M0 0 H1 V1 H0 Z"], h: 6e-4 };
+  const e2 = throwsCode(() => p2.mesh(big, { order: 2 }), "TOO_LARGE");
+  assert.match(e2.message, /limit is 3000000\b/);
+  const e1 = throwsCode(() => p2.mesh({ ...big, h: 5.5e-4 }, { order: 1 }), "TOO_LARGE");
+  assert.match(e1.message, /limit is 4000000\b/);
+  // An explicit maxNodes wins over the default for either order.
+  const e3 = throwsCode(() => p2.mesh(big, { order: 2, maxNodes: 1e7 / 7 }), "BAD_OPTION");
+  assert.equal(e3.option, "maxNodes");
+  const e4 = throwsCode(() => p2.mesh(big, { order: 2, maxNodes: 5000 }), "TOO_LARGE");
+  assert.match(e4.message, /limit is 5000\b/);
+});
+
 test("a JSON string is accepted as the domain", () => {
   const a = p2.mesh(JSON.stringify(SQUARE));
   const b = p2.mesh(SQUARE);
