@@ -189,3 +189,60 @@ pub(crate) fn curve_contact(b: &Boundary, tol: f64) -> Option<(usize, usize, Poi
     });
     found
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    /// A quarter of the unit circle around its bottom point (-138.6° … -48.6°: no sample at -90°).
+    fn bottom_arc() -> Piece {
+        let curve = Curve::Arc {
+            center: [0.0, 0.0],
+            rx: 1.0,
+            ry: 1.0,
+            phi: 0.0,
+            theta0: -0.77 * PI,
+            dtheta: 0.5 * PI,
+        };
+        Piece { curve, t0: 0.0, t1: 1.0, a: curve.point(0.0), b: curve.point(1.0), bulge: 0.0 }
+    }
+
+    fn line(a: Point, b: Point) -> Piece {
+        Piece { curve: Curve::Line { a, b }, t0: 0.0, t1: 1.0, a, b, bulge: 0.0 }
+    }
+
+    #[test]
+    fn tangent_line_meets_at_the_tangent_point_and_a_gap_of_twice_tol_does_not() {
+        let tol = 1e-9;
+        // The line y = -1 - g, from x = -0.3 to 0.2 (the tangent point (0, -1) lies between the
+        // arc's samples, which fall every 11.25° from -138.6°).
+        for (g, meets) in [(0.0, true), (0.5 * tol, true), (2.0 * tol, false), (1e-3, false)] {
+            let y = -1.0 - g;
+            let at = meet(&bottom_arc(), &line([-0.3, y], [0.2, y]), tol);
+            assert_eq!(at.is_some(), meets, "gap {g:e}: {at:?}");
+            if let Some(p) = at {
+                assert!(p[0].abs() < 1e-4 && (p[1] + 1.0).abs() < 1e-6, "gap {g:e}: at {p:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn crossing_and_separate_arcs() {
+        // The unit circle's bottom against the top of a circle of radius 1 about (0, -2 + d).
+        let top = |d: f64| {
+            let curve = Curve::Arc {
+                center: [0.0, -2.0 + d],
+                rx: 1.0,
+                ry: 1.0,
+                phi: 0.0,
+                theta0: 0.27 * PI,
+                dtheta: 0.4 * PI,
+            };
+            Piece { curve, t0: 0.0, t1: 1.0, a: curve.point(0.0), b: curve.point(1.0), bulge: 0.0 }
+        };
+        assert!(meet(&bottom_arc(), &top(0.01), 1e-9).is_some(), "overlapping by 0.01");
+        assert!(meet(&bottom_arc(), &top(0.0), 1e-9).is_some(), "tangent");
+        assert!(meet(&bottom_arc(), &top(-1e-6), 1e-9).is_none(), "1e-6 apart");
+    }
+}
