@@ -26,7 +26,7 @@ JOBS=${FUZZ_JOBS:-1}
 TARGETS=${FUZZ_TARGETS:-"mesh_domain svg_path json_domain read_msh"}
 TOOLCHAIN=${FUZZ_TOOLCHAIN:-nightly}
 # Inputs per target of the --ci run: about 20 s each on the project's 2-core machines.
-declare -A ci_runs=([mesh_domain]=1000 [svg_path]=6000 [json_domain]=20000 [read_msh]=80000)
+declare -A ci_runs=([mesh_domain]=2500 [svg_path]=20000 [json_domain]=60000 [read_msh]=120000)
 if [ "$CI_MODE" = 1 ]; then
   SECONDS_EACH=${FUZZ_SECONDS:-90}
   SEED=${FUZZ_SEED:-1}

@@ -125,7 +125,7 @@ test("after every kind of error the module keeps working", () => {
   }
 });
 
-test("maxWork counts operations: the report's work passes exactly when the budget is below it", () => {
+test("maxWork counts operations: the work in the report is exactly enough, half of it is WORK_BUDGET", () => {
   const m = p2.mesh(SQUARE);
   const work = m.report.work;
   m.free();
