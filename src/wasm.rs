@@ -71,6 +71,10 @@ pub fn js_error(e: &Error) -> JsValue {
         }
         Error::InvalidMesh { line, .. } => set("line", (*line as f64).into()),
         Error::PrecisionLoss { at } => set("at", point(*at)),
+        Error::WorkBudget { used, limit } => {
+            set("used", (*used as f64).into());
+            set("limit", (*limit as f64).into());
+        }
         _ => {}
     }
     err.into()
@@ -178,8 +182,8 @@ fn read_domain(domain: &JsValue) -> Result<Domain, Error> {
 // Options
 
 /// The option keys [`mesh`] accepts, in the order the docs list them.
-const OPTION_KEYS: [&str; 8] =
-    ["minAngle", "maxArea", "alpha", "smooth", "smoothBoundary", "maxNodes", "order", "renumber"];
+const OPTION_KEYS: [&str; 9] =
+    ["minAngle", "maxArea", "alpha", "smooth", "smoothBoundary", "maxNodes", "maxWork", "order", "renumber"];
 
 /// Iterates the own enumerable string keys of a plain options object; `undefined`/`null` is `{}`.
 fn option_entries(v: &JsValue, what: &str) -> Result<Vec<(String, JsValue)>, Error> {
@@ -211,17 +215,24 @@ fn get_int(name: &str, v: &JsValue, lo: u32, hi: u32) -> Result<u32, Error> {
     Ok(x as u32)
 }
 
+/// A whole number from 0 to 2^53 (the largest a JS number holds exactly).
+fn get_whole(name: &str, v: &JsValue) -> Result<u64, Error> {
+    let x = get_f64(name, v)?;
+    if x.fract() != 0.0 || !(0.0..=9_007_199_254_740_992.0).contains(&x) {
+        return Err(bad_option(name, "must be a whole number from 0 to 2^53"));
+    }
+    Ok(x as u64)
+}
+
 fn get_bool(name: &str, v: &JsValue) -> Result<bool, Error> {
     v.as_bool().ok_or_else(|| bad_option(name, "must be true or false"))
 }
 
-/// The node cap when `maxNodes` is not given: a 3-node mesh needs about 390 bytes per node while
-/// it is made (more for 6-node elements), so 4 million nodes stay well inside wasm32's 4 GiB and
-/// a larger request is a `TOO_LARGE` error rather than a trapped instance.
-const WASM_DEFAULT_MAX_NODES: u32 = 4_000_000;
+use crate::options::{WASM_DEFAULT_MAX_NODES, WASM_DEFAULT_MAX_NODES_ORDER2};
 
 fn read_options(v: &JsValue) -> Result<Options, Error> {
     let mut o = Options { max_nodes: WASM_DEFAULT_MAX_NODES, ..Options::default() };
+    let mut cap_given = false;
     for (key, value) in option_entries(v, "options")? {
         if value.is_undefined() {
             if OPTION_KEYS.contains(&key.as_str()) {
@@ -235,13 +246,20 @@ fn read_options(v: &JsValue) -> Result<Options, Error> {
             "alpha" => o.alpha = get_f64(&key, &value)?,
             "smooth" => o.smooth = get_int(&key, &value, 0, 1000)?,
             "smoothBoundary" => o.smooth_boundary = get_bool(&key, &value)?,
-            "maxNodes" => o.max_nodes = get_int(&key, &value, 3, u32::MAX)?,
+            "maxNodes" => {
+                o.max_nodes = get_int(&key, &value, 3, u32::MAX)?;
+                cap_given = true;
+            }
+            "maxWork" => o.max_work = get_whole(&key, &value)?,
             "order" => o.order = get_int(&key, &value, 1, 2)? as u8,
             "renumber" => {
                 o.renumber = if value.is_null() { Method::None } else { read_method("renumber", &value)? }
             }
             _ => return Err(Error::UnknownOption { key }),
         }
+    }
+    if !cap_given && o.order == 2 {
+        o.max_nodes = WASM_DEFAULT_MAX_NODES_ORDER2;
     }
     o.check()?;
     Ok(o)
@@ -572,6 +590,7 @@ fn report_json(m: &Mesh) -> Value {
         "smoothingMoves": r.smoothing_moves,
         "smoothingFlips": r.smoothing_flips,
         "curvedRepairs": r.curved_repairs,
+        "work": r.work,
     })
 }
 
@@ -833,8 +852,10 @@ export interface MeshOptions {
   smooth?: number;
   /** Let boundary nodes slide along their curve while smoothing. Default false. */
   smoothBoundary?: boolean;
-  /** Cap on the number of nodes; a request that would pass it throws `TOO_LARGE`. Default 4e6 (wasm32 memory). */
+  /** Cap on the number of nodes; a request that would pass it throws `TOO_LARGE`. Default 4e6 for 3-node, 3e6 corner nodes for 6-node meshes (wasm32 memory). */
   maxNodes?: number;
+  /** Cap on the generator's work in operations (walk steps, cavity triangles, flips), not time; passing it throws `WORK_BUDGET`. Default 1e10. */
+  maxWork?: number;
   /** 1: 3-node elements; 2: curved 6-node elements. Default 1. */
   order?: 1 | 2;
   /** Node renumbering applied to the result. Default "best" (the smallest profile). */
@@ -856,6 +877,8 @@ export interface MeshReport {
   smoothingMoves: number;
   smoothingFlips: number;
   curvedRepairs: number;
+  /** Operations counted against `maxWork`. */
+  work: number;
 }
 
 /** Profile metrics of a node numbering (definitions in the README). */
@@ -976,7 +999,7 @@ export interface TraceStep {
 export type ErrorCode =
   | "INVALID_PATH" | "INVALID_DOMAIN" | "UNKNOWN_OPTION" | "BAD_OPTION" | "NON_FINITE"
   | "OUT_OF_RANGE" | "DEGENERATE_LOOP" | "ZERO_LENGTH" | "SELF_INTERSECTION" | "BAD_SPACING"
-  | "TOO_LARGE" | "INVALID_MESH" | "INTERNAL";
+  | "TOO_LARGE" | "WORK_BUDGET" | "PRECISION_LOSS" | "INVALID_MESH" | "INTERNAL";
 
 /** The `Error` p2mesh throws: `message` is a sentence a user can read. */
 export interface P2meshError extends Error {
@@ -984,6 +1007,9 @@ export interface P2meshError extends Error {
   loopIndex?: number;
   segment?: number;
   offset?: number;
+  /** WORK_BUDGET: operations counted and the limit. */
+  used?: number;
+  limit?: number;
   loops?: [number, number];
   at?: [number, number];
   key?: string;
