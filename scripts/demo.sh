@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PORT=${1:-${PORT:-8080}}
-bash scripts/setup.sh
+bash scripts/setup.sh --demo
 mkdir -p www
 bash scripts/build.sh
 echo

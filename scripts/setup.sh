@@ -2,8 +2,13 @@
 # Installs everything p2mesh needs to build, test and serve its demo, on a machine that has
 # only the base image (rustup + cargo, Node 20, npm, Debian's apt). Idempotent: each piece is
 # skipped when it is already present at the pinned version. See ../shared/TOOLCHAIN.md.
+#   bash scripts/setup.sh          everything (the test command's setup)
+#   bash scripts/setup.sh --demo   only what building and serving the demo needs (no fuzzing
+#                                  toolchain, no Chromium, no meshio)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+DEMO_ONLY=0
+[ "${1:-}" = --demo ] && DEMO_ONLY=1
 
 WASM_PACK_VERSION=0.15.1
 CARGO_FUZZ_VERSION=0.13.2
@@ -36,16 +41,16 @@ if [ "$(wasm-bindgen --version 2>/dev/null || true)" != "wasm-bindgen $WASM_BIND
 fi
 
 # The fuzz step of the test command: libFuzzer needs a nightly toolchain and cargo-fuzz.
-if ! rustup toolchain list | grep -q '^nightly'; then
+if [ "$DEMO_ONLY" = 0 ] && ! rustup toolchain list | grep -q '^nightly'; then
   say "installing the nightly toolchain (for cargo-fuzz)"
   rustup toolchain install nightly --profile minimal
 fi
-if [ "$(cargo fuzz --version 2>/dev/null || true)" != "cargo-fuzz $CARGO_FUZZ_VERSION" ]; then
+if [ "$DEMO_ONLY" = 0 ] && [ "$(cargo fuzz --version 2>/dev/null || true)" != "cargo-fuzz $CARGO_FUZZ_VERSION" ]; then
   say "installing cargo-fuzz $CARGO_FUZZ_VERSION (about 5 minutes)"
   cargo install cargo-fuzz --version "=$CARGO_FUZZ_VERSION" --locked
 fi
 
-if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null; then
+if [ "$DEMO_ONLY" = 0 ] && { ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null; }; then
   say "installing Debian's chromium and chromium-driver"
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
@@ -61,7 +66,9 @@ else
   npm install --no-audit --no-fund
 fi
 # Python readers used by the export tests to check the files p2mesh writes (PyPI).
-if command -v python3 >/dev/null; then
+if [ "$DEMO_ONLY" = 1 ]; then
+  :
+elif command -v python3 >/dev/null; then
   if ! python3 -c 'import meshio' 2>/dev/null; then
     say "installing meshio (PyPI)"
     python3 -m pip install --quiet meshio
