@@ -150,8 +150,9 @@ impl Mesh {
         if let Some(&bad) = self.elements.iter().find(|&&v| v as usize >= n) {
             return fail(format!("node id {bad} out of range"));
         }
-        for e in 0..ne {
-            let v = self.element(e);
+        let (els, nbrs) = (&self.elements, &self.neighbors);
+        let mut open: Vec<(u32, u32, u32)> = Vec::new(); // the sides without neighbour
+        for (e, (v, nb3)) in els.chunks_exact(k).zip(nbrs.chunks_exact(3)).enumerate() {
             if v[0] == v[1] || v[1] == v[2] || v[0] == v[2] {
                 return fail(format!("element {e} repeats a corner"));
             }
@@ -160,19 +161,21 @@ impl Mesh {
             }
             for i in 0..3 {
                 let (a, b) = (v[i], v[(i + 1) % 3]);
-                let nb = self.neighbors[3 * e + i];
+                let nb = nb3[i];
                 if nb == NONE {
+                    open.push((a, b, if k == 6 { v[3 + i] } else { NONE }));
                     continue;
                 }
-                if nb as usize >= ne {
+                let f = nb as usize;
+                if f >= ne {
                     return fail(format!("element {e} side {i}: neighbour {nb} out of range"));
                 }
-                let w = self.element(nb as usize);
+                let w = &els[k * f..k * f + k];
                 let back = (0..3).find(|&j| w[j] == b && w[(j + 1) % 3] == a);
                 match back {
                     None => return fail(format!("element {e} side {i}: neighbour {nb} does not share it")),
                     Some(j) => {
-                        if self.neighbors[3 * nb as usize + j] != e as u32 {
+                        if nbrs[3 * f + j] != e as u32 {
                             return fail(format!("element {e} side {i}: adjacency is not symmetric"));
                         }
                         if k == 6 && w[3 + j] != v[3 + i] {
@@ -191,16 +194,6 @@ impl Mesh {
         {
             return fail("boundary_edges / boundary_markers lengths disagree".into());
         }
-        let mut open: Vec<(u32, u32, u32)> = Vec::new();
-        for e in 0..ne {
-            let v = self.element(e);
-            for i in 0..3 {
-                if self.neighbors[3 * e + i] == NONE {
-                    let mid = if k == 6 { v[3 + i] } else { NONE };
-                    open.push((v[i], v[(i + 1) % 3], mid));
-                }
-            }
-        }
         let mut listed: Vec<(u32, u32, u32)> = self
             .boundary_edges
             .chunks_exact(be)
@@ -215,17 +208,36 @@ impl Mesh {
                 open.len()
             ));
         }
-        // Conformity: an undirected side is shared by at most two elements, in opposite directions.
-        let mut sides: Vec<(u32, u32)> = Vec::with_capacity(3 * ne);
-        for e in 0..ne {
-            let v = self.element(e);
-            for i in 0..3 {
-                sides.push((v[i], v[(i + 1) % 3]));
+        // Conformity: a directed side is used by at most one element (so an undirected side by at
+        // most two, in opposite directions). Sides are bucketed by their first corner with a
+        // counting sort and each bucket is scanned with a marker array: linear, no comparison sort.
+        let mut start = vec![0u32; n + 1];
+        for v in els.chunks_exact(k) {
+            for &a in &v[..3] {
+                start[a as usize + 1] += 1;
             }
         }
-        sides.sort_unstable();
-        if sides.windows(2).any(|w| w[0] == w[1]) {
-            return fail("a directed side is used twice (overlapping elements)".into());
+        for a in 0..n {
+            start[a + 1] += start[a];
+        }
+        let mut fill = start.clone();
+        let mut ends = vec![0u32; start[n] as usize];
+        for v in els.chunks_exact(k) {
+            for i in 0..3 {
+                let slot = &mut fill[v[i] as usize];
+                ends[*slot as usize] = v[(i + 1) % 3];
+                *slot += 1;
+            }
+        }
+        drop(fill);
+        let mut seen_from = vec![NONE; n];
+        for a in 0..n {
+            for &b in &ends[start[a] as usize..start[a + 1] as usize] {
+                if seen_from[b as usize] == a as u32 {
+                    return fail(format!("directed side {a}-{b} is used twice (overlapping elements)"));
+                }
+                seen_from[b as usize] = a as u32;
+            }
         }
         Ok(())
     }

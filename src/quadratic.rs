@@ -1,8 +1,9 @@
 //! 6-node elements from a 3-node mesh (the paper's §4), and back.
 //!
-//! One mid-side node per edge, generated once over the adjacency array: elements are scanned in
-//! order and side `i` of element `e` gets a new node when `neighbors[3 e + i] > e` or the side is
-//! on the boundary ([`NONE`]); the node is written into both elements at once. New ids follow the
+//! One mid-side node per edge, generated once over the adjacency array (no hashing, no sort of the
+//! edges): elements are scanned in order and side `i` of element `e` gets a new node when
+//! `neighbors[3 e + i] > e` or the side is on the boundary ([`NONE`]); a side whose neighbour
+//! `f < e` takes the node `f` gave it, found through `f`'s adjacency. New ids follow the
 //! corners in creation order. Interior mid-nodes sit at the edge midpoints (eq. 6); boundary
 //! mid-nodes sit on the exact curve, at the parameter midpoint of the edge's [`CurveSpan`]
 //! (chord midpoint for straight segments and for meshes without spans).
@@ -52,14 +53,18 @@ pub fn to_quadratic(mesh: &Mesh) -> Result<Mesh> {
 ///
 /// Errors: [`Error::InvalidMesh`] when the input is not a valid 3-node mesh or its
 /// `boundary_spans` do not match its boundary edges and curves; [`Error::TooLarge`] when the node
-/// ids would not fit in `u32`.
+/// ids would not fit in `u32`. The input is checked with [`Mesh::validate`] (linear time).
 pub fn to_quadratic_with_repairs(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     if mesh.order != 1 {
         return Err(invalid(format!("to_quadratic needs a 3-node mesh, this one has order {}", mesh.order)));
     }
     check_input(mesh)?;
     let (out, repaired) = convert(mesh)?;
-    out.validate()?;
+    if cfg!(debug_assertions) {
+        // A valid input gives a valid output by construction; the tests (debug assertions on)
+        // check it every time, release builds skip the second full check.
+        out.validate()?;
+    }
     Ok((out, repaired))
 }
 
@@ -81,6 +86,9 @@ fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     let ne = mesh.element_count();
     let nb = mesh.boundary_edges.len() / 2;
     let spans = &mesh.boundary_spans;
+    if mesh.neighbors.len() != 3 * ne || mesh.boundary_markers.len() != nb {
+        return Err(invalid("neighbors or boundary_markers do not match the elements".into()));
+    }
     if !spans.is_empty() {
         if spans.len() != nb {
             return Err(invalid(format!("{} boundary spans for {} boundary edges", spans.len(), nb)));
@@ -111,9 +119,6 @@ fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     elements.try_reserve_exact(ids).map_err(|_| too_large("element memory"))?;
     coords.extend_from_slice(&mesh.coords);
     node_markers.extend_from_slice(&mesh.node_markers);
-    for v in mesh.elements.chunks_exact(3) {
-        elements.extend_from_slice(&[v[0], v[1], v[2], NONE, NONE, NONE]);
-    }
 
     // Directed boundary side (a, b) → boundary edge id, for binary search.
     let mut lookup: Vec<(u32, u32, u32)> =
@@ -126,66 +131,63 @@ fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
             .map_err(|_| Error::Internal { message: format!("boundary side {a}-{b} is not a boundary edge") })
     };
     let mut boundary_mid = vec![NONE; nb];
-    let mut curved = vec![false; nb];
+    // (element, side, boundary edge) of the sides whose mid-node went onto a curve, in element order.
+    let mut curved_sides: Vec<(usize, usize, usize)> = Vec::new();
 
+    // mid[3 e + i]: the mid-node of side i of element e. A side numbered by its neighbour (the
+    // neighbour has the smaller id, so it came first) is found through the neighbour's adjacency.
+    let mut mid = vec![NONE; 3 * ne];
     let mut next = n0 as u32;
-    for e in 0..ne {
+    for (e, (v, nbrs)) in mesh.elements.chunks_exact(3).zip(mesh.neighbors.chunks_exact(3)).enumerate() {
         for i in 0..3 {
-            let (a, b) = (elements[6 * e + i], elements[6 * e + (i + 1) % 3]);
-            let nbr = mesh.neighbors[3 * e + i];
-            let chord = midpoint(mesh.point(a), mesh.point(b));
-            if nbr == NONE {
+            let f = nbrs[i];
+            let id = if f == NONE {
+                let (a, b) = (v[i], v[(i + 1) % 3]);
                 let j = find_edge(a, b)?;
+                let chord = midpoint(mesh.point(a), mesh.point(b));
                 let (p, on_curve) = boundary_mid_node(&mesh.curves, spans.get(j), chord);
-                curved[j] = on_curve;
+                if on_curve {
+                    curved_sides.push((e, i, j));
+                }
                 coords.extend_from_slice(&p);
                 node_markers.push(mesh.boundary_markers[j]);
-                elements[6 * e + 3 + i] = next;
                 boundary_mid[j] = next;
                 next += 1;
-            } else if nbr as usize > e {
-                let f = nbr as usize;
-                let s = (0..3)
-                    .find(|&s| elements[6 * f + s] == b && elements[6 * f + (s + 1) % 3] == a)
-                    .ok_or_else(|| Error::Internal {
-                        message: format!("element {f} does not share side {a}-{b}"),
-                    })?;
-                coords.extend_from_slice(&chord);
+                next - 1
+            } else if f as usize > e {
+                coords.extend_from_slice(&midpoint(mesh.point(v[i]), mesh.point(v[(i + 1) % 3])));
                 node_markers.push(0);
-                elements[6 * e + 3 + i] = next;
-                elements[6 * f + 3 + s] = next;
                 next += 1;
-            } else if elements[6 * e + 3 + i] == NONE {
-                return Err(Error::Internal { message: format!("element {e} side {i} got no mid-node") });
-            }
+                next - 1
+            } else {
+                let f = f as usize;
+                let back = mesh.neighbors[3 * f..3 * f + 3].iter().position(|&g| g as usize == e);
+                match back.map(|s| mid[3 * f + s]) {
+                    Some(id) if id != NONE => id,
+                    _ => return Err(Error::Internal { message: format!("element {e} side {i} got no mid-node") }),
+                }
+            };
+            mid[3 * e + i] = id;
         }
     }
+    for (v, m) in mesh.elements.chunks_exact(3).zip(mid.chunks_exact(3)) {
+        elements.extend_from_slice(&[v[0], v[1], v[2], m[0], m[1], m[2]]);
+    }
+    drop(mid);
 
-    // Curved-element check and repair.
+    // Curved-element check and repair, on the elements with a curved side only.
     let mut repaired: Vec<u32> = Vec::new();
     let mut repairs = 0u32;
-    for e in 0..ne {
-        let mut sides: Vec<(usize, usize)> = Vec::new(); // (side, boundary edge) of curved sides
-        for i in 0..3 {
-            if mesh.neighbors[3 * e + i] == NONE {
-                let j = find_edge(elements[6 * e + i], elements[6 * e + (i + 1) % 3])?;
-                if curved[j] {
-                    sides.push((i, j));
-                }
-            }
+    let mut at = 0;
+    while at < curved_sides.len() {
+        let e = curved_sides[at].0;
+        let run = curved_sides[at..].iter().take_while(|c| c.0 == e).count();
+        let sides: Vec<(usize, usize)> = curved_sides[at..at + run].iter().map(|&(_, i, j)| (i, j)).collect();
+        at += run;
+        let mut p = [[0.0; 2]; 6];
+        for (q, &id) in p.iter_mut().zip(&elements[6 * e..6 * e + 6]) {
+            *q = [coords[2 * id as usize], coords[2 * id as usize + 1]];
         }
-        if sides.is_empty() {
-            continue;
-        }
-        let node_pts = |coords: &[f64]| -> [Point; 6] {
-            let mut p = [[0.0; 2]; 6];
-            for (k, q) in p.iter_mut().enumerate() {
-                let id = elements[6 * e + k] as usize;
-                *q = [coords[2 * id], coords[2 * id + 1]];
-            }
-            p
-        };
-        let p = node_pts(&coords);
         if curved_element_ok(&p) {
             continue;
         }

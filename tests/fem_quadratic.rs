@@ -273,6 +273,20 @@ fn bad_input_is_an_error_not_a_panic() {
     let mut m = m3.clone();
     m.neighbors[0] = 999;
     assert_eq!(code(&m), "INVALID_MESH");
+    // Two CCW triangles on the same directed side 0→1, every side listed as a boundary edge:
+    // only the conformity check (a directed side used once) can see the overlap.
+    let overlap = Mesh {
+        coords: vec![0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0],
+        order: 1,
+        elements: vec![0, 1, 2, 0, 1, 3],
+        neighbors: vec![NONE; 6],
+        node_markers: vec![1; 4],
+        boundary_edges: vec![0, 1, 1, 2, 2, 0, 0, 1, 1, 3, 3, 0],
+        boundary_markers: vec![1; 6],
+        ..Default::default()
+    };
+    assert!(overlap.validate().unwrap_err().to_string().contains("used twice"));
+    assert_eq!(code(&overlap), "INVALID_MESH");
     // A span whose curve gives NaN falls back to the chord instead of poisoning the mesh.
     let mut m = m3.clone();
     m.curves[0] =
