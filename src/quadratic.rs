@@ -134,14 +134,15 @@ fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     // (element, side, boundary edge) of the sides whose mid-node went onto a curve, in element order.
     let mut curved_sides: Vec<(usize, usize, usize)> = Vec::new();
 
-    // mid[3 e + i]: the mid-node of side i of element e. A side numbered by its neighbour (the
-    // neighbour has the smaller id, so it came first) is found through the neighbour's adjacency.
-    let mut mid = vec![NONE; 3 * ne];
+    // Element e is written whole once its three mid-nodes are known. A side numbered by its
+    // neighbour (the neighbour has the smaller id, so it is already written) takes the
+    // neighbour's mid-node, found through the neighbour's adjacency.
     let mut next = n0 as u32;
     for (e, (v, nbrs)) in mesh.elements.chunks_exact(3).zip(mesh.neighbors.chunks_exact(3)).enumerate() {
-        for i in 0..3 {
+        let mut mids = [NONE; 3];
+        for (i, m) in mids.iter_mut().enumerate() {
             let f = nbrs[i];
-            let id = if f == NONE {
+            *m = if f == NONE {
                 let (a, b) = (v[i], v[(i + 1) % 3]);
                 let j = find_edge(a, b)?;
                 let chord = midpoint(mesh.point(a), mesh.point(b));
@@ -161,19 +162,14 @@ fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
                 next - 1
             } else {
                 let f = f as usize;
-                let back = mesh.neighbors[3 * f..3 * f + 3].iter().position(|&g| g as usize == e);
-                match back.map(|s| mid[3 * f + s]) {
-                    Some(id) if id != NONE => id,
-                    _ => return Err(Error::Internal { message: format!("element {e} side {i} got no mid-node") }),
+                match mesh.neighbors[3 * f..3 * f + 3].iter().position(|&g| g as usize == e) {
+                    Some(s) => elements[6 * f + 3 + s],
+                    None => return Err(Error::Internal { message: format!("element {e} side {i} got no mid-node") }),
                 }
             };
-            mid[3 * e + i] = id;
         }
+        elements.extend_from_slice(&[v[0], v[1], v[2], mids[0], mids[1], mids[2]]);
     }
-    for (v, m) in mesh.elements.chunks_exact(3).zip(mid.chunks_exact(3)) {
-        elements.extend_from_slice(&[v[0], v[1], v[2], m[0], m[1], m[2]]);
-    }
-    drop(mid);
 
     // Curved-element check and repair, on the elements with a curved side only.
     let mut repaired: Vec<u32> = Vec::new();

@@ -9,6 +9,8 @@
 //! variables a frontal solver must keep). We report its maximum and its RMS over the `NEL`
 //! positions.
 
+use super::graph::Incidence;
+
 /// The element order, new-to-old (`order[new] = old element`), following `node_new_to_old`.
 /// Never fails: ids of nodes the node order does not list (or out of its range) are numbered
 /// last, in old order, so the result is always a permutation of the elements. A trailing
@@ -19,26 +21,14 @@ pub fn element_order(elements: &[u32], nodes_per_element: usize, node_new_to_old
     }
     let ne = elements.len() / nodes_per_element;
     let elements = &elements[..ne * nodes_per_element];
-    let n = node_new_to_old.len();
-    // Node → element incidence (nodes < n only), elements in increasing id.
-    let mut start = vec![0usize; n + 1];
-    for &v in elements {
-        if (v as usize) < n {
-            start[v as usize + 1] += 1;
-        }
-    }
-    for i in 0..n {
-        start[i + 1] += start[i];
-    }
-    let mut fill = start.clone();
-    let mut incidence = vec![0u32; start[n]];
-    for (p, &v) in elements.iter().enumerate() {
-        if (v as usize) < n {
-            incidence[fill[v as usize]] = (p / nodes_per_element) as u32;
-            fill[v as usize] += 1;
-        }
-    }
-    drop(fill);
+    let incidence = Incidence::new(elements, nodes_per_element, node_new_to_old.len());
+    order_from_incidence(&incidence, ne, node_new_to_old)
+}
+
+/// [`element_order`] from a node → element incidence of the `ne` elements (its node count is the
+/// length of `node_new_to_old`).
+pub(crate) fn order_from_incidence(incidence: &Incidence, ne: usize, node_new_to_old: &[u32]) -> Vec<u32> {
+    let n = incidence.node_count();
     let mut numbered = vec![false; ne];
     let mut out = Vec::with_capacity(ne);
     for &node in node_new_to_old {
@@ -46,16 +36,18 @@ pub fn element_order(elements: &[u32], nodes_per_element: usize, node_new_to_old
         if node >= n {
             continue;
         }
-        for &e in &incidence[start[node]..start[node + 1]] {
+        for &e in incidence.of(node) {
             if !numbered[e as usize] {
                 numbered[e as usize] = true;
                 out.push(e);
             }
         }
     }
-    for (e, done) in numbered.iter().enumerate() {
-        if !done {
-            out.push(e as u32);
+    if out.len() < ne {
+        for (e, done) in numbered.iter().enumerate() {
+            if !done {
+                out.push(e as u32);
+            }
         }
     }
     out
@@ -83,11 +75,12 @@ pub fn element_front(
         return Front::default();
     }
     let ne = elements.len() / nodes_per_element;
-    const UNSEEN: usize = usize::MAX;
+    // Positions fit in u32 (element ids do); half the memory of usize tables.
+    const UNSEEN: u32 = u32::MAX;
     let mut first = vec![UNSEEN; n_nodes];
-    let mut last = vec![0usize; n_nodes];
+    let mut last = vec![0u32; n_nodes];
     let mut done = vec![false; ne];
-    let mut k = 0usize;
+    let mut k = 0u32;
     for &e in element_new_to_old {
         let e = e as usize;
         if e >= ne || done[e] {
@@ -104,7 +97,7 @@ pub fn element_front(
         }
         k += 1;
     }
-    let positions = k;
+    let positions = k as usize;
     if positions == 0 {
         return Front::default();
     }
@@ -112,8 +105,8 @@ pub fn element_front(
     let mut delta = vec![0i64; positions + 1];
     for (f, l) in first.iter().zip(&last) {
         if *f != UNSEEN && f < l {
-            delta[*f] += 1;
-            delta[*l] -= 1;
+            delta[*f as usize] += 1;
+            delta[*l as usize] -= 1;
         }
     }
     let (mut cur, mut max, mut sum_sq) = (0i64, 0i64, 0f64);

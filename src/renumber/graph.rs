@@ -51,10 +51,20 @@ impl Graph {
     /// ([`Error::InvalidMesh`]), or more nodes or adjacency entries than `u32` ids can address
     /// ([`Error::TooLarge`]).
     pub fn from_elements(elements: &[u32], nodes_per_element: usize, n_nodes: usize) -> Result<Graph> {
+        Graph::with_incidence(elements, nodes_per_element, n_nodes).map(|(g, _)| g)
+    }
+
+    /// [`Graph::from_elements`] and the node → element incidence it was built from (renumbering
+    /// reuses it for the element order).
+    pub(crate) fn with_incidence(
+        elements: &[u32],
+        nodes_per_element: usize,
+        n_nodes: usize,
+    ) -> Result<(Graph, Incidence)> {
         check_node_count(n_nodes)?;
         if nodes_per_element == 0 {
             if elements.is_empty() {
-                return Ok(Graph::isolated(n_nodes));
+                return Ok((Graph::isolated(n_nodes), Incidence::new(&[], 1, n_nodes)));
             }
             return Err(bad("zero nodes per element".into()));
         }
@@ -72,40 +82,38 @@ impl Graph {
             )));
         }
         check_entries(elements.len() as u64)?;
-        // Node → element incidence by counting sort.
-        let mut inc_start = vec![0u32; n_nodes + 1];
-        for &v in elements {
-            inc_start[v as usize + 1] += 1;
-        }
-        for i in 0..n_nodes {
-            inc_start[i + 1] += inc_start[i];
-        }
-        let mut fill = inc_start.clone();
-        let mut incidence = vec![0u32; elements.len()];
-        for (pos, &v) in elements.iter().enumerate() {
-            let slot = &mut fill[v as usize];
-            incidence[*slot as usize] = (pos / nodes_per_element) as u32;
-            *slot += 1;
-        }
-        drop(fill);
-        // Rows: the other nodes of the incident elements, deduplicated with a marker array.
+        let incidence = Incidence::new(elements, nodes_per_element, n_nodes);
+        let graph = Graph::from_incidence(elements, nodes_per_element, &incidence)?;
+        Ok((graph, incidence))
+    }
+
+    /// Rows from the node → element incidence: the other nodes of the incident elements,
+    /// deduplicated with a marker array (a node marks itself first, so no self-loop test), then
+    /// sorted.
+    fn from_incidence(elements: &[u32], nodes_per_element: usize, incidence: &Incidence) -> Result<Graph> {
+        let n_nodes = incidence.node_count();
         let mut mark = vec![u32::MAX; n_nodes];
         let mut offsets = Vec::with_capacity(n_nodes + 1);
         offsets.push(0u32);
         let mut adjacency: Vec<u32> = Vec::with_capacity(elements.len() * 2);
         for v in 0..n_nodes {
             let row_start = adjacency.len();
-            for &e in &incidence[inc_start[v] as usize..inc_start[v + 1] as usize] {
-                let e = e as usize;
-                for &u in &elements[e * nodes_per_element..(e + 1) * nodes_per_element] {
-                    if u as usize != v && mark[u as usize] != v as u32 {
-                        mark[u as usize] = v as u32;
+            let stamp = v as u32;
+            mark[v] = stamp;
+            for &e in incidence.of(v) {
+                let first = e as usize * nodes_per_element;
+                for &u in &elements[first..first + nodes_per_element] {
+                    let m = &mut mark[u as usize];
+                    if *m != stamp {
+                        *m = stamp;
                         adjacency.push(u);
                     }
                 }
             }
             adjacency[row_start..].sort_unstable();
-            check_entries(adjacency.len() as u64)?;
+            if adjacency.len() > u32::MAX as usize {
+                check_entries(adjacency.len() as u64)?;
+            }
             offsets.push(adjacency.len() as u32);
         }
         Ok(Graph { offsets, adjacency })
@@ -225,15 +233,18 @@ impl Graph {
         Graph { offsets, adjacency }
     }
 
-    /// Mean `|u − v|` over the adjacency entries: how far apart in memory neighbours sit.
+    /// Mean `|u − v|` over the adjacency entries of every 16th row (a sample is enough to tell
+    /// whether neighbours sit far apart in memory, and costs a sixteenth of a pass).
     pub(crate) fn mean_span(&self) -> f64 {
-        let mut sum = 0u64;
-        for v in 0..self.node_count() {
-            for &u in self.neighbors(v as u32) {
+        let (mut sum, mut count) = (0u64, 0u64);
+        for v in (0..self.node_count()).step_by(16) {
+            let row = self.neighbors(v as u32);
+            count += row.len() as u64;
+            for &u in row {
                 sum += (u as i64 - v as i64).unsigned_abs();
             }
         }
-        sum as f64 / self.adjacency.len().max(1) as f64
+        sum as f64 / count.max(1) as f64
     }
 
     /// The connected components, each listed in breadth-first order from its smallest id, the
@@ -263,6 +274,52 @@ impl Graph {
             starts.push(nodes.len() as u32);
         }
         Components { nodes, starts }
+    }
+}
+
+/// Node → element incidence in compressed rows: the elements using node `v`, in increasing id,
+/// are `elements[start[v]..start[v + 1]]`. Built by one counting sort.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Incidence {
+    start: Vec<u32>,
+    elements: Vec<u32>,
+}
+
+impl Incidence {
+    /// The incidence of `n_nodes` nodes in `elements` (`nodes_per_element` > 0 ids each, at most
+    /// `u32::MAX` ids in all); ids `≥ n_nodes` are skipped.
+    pub(crate) fn new(elements: &[u32], nodes_per_element: usize, n_nodes: usize) -> Incidence {
+        let mut start = vec![0u32; n_nodes + 1];
+        for &v in elements {
+            if (v as usize) < n_nodes {
+                start[v as usize + 1] += 1;
+            }
+        }
+        for i in 0..n_nodes {
+            start[i + 1] += start[i];
+        }
+        let mut fill = start.clone();
+        let mut incidence = vec![0u32; start[n_nodes] as usize];
+        for (e, ids) in elements.chunks_exact(nodes_per_element).enumerate() {
+            for &v in ids {
+                if (v as usize) < n_nodes {
+                    let slot = &mut fill[v as usize];
+                    incidence[*slot as usize] = e as u32;
+                    *slot += 1;
+                }
+            }
+        }
+        Incidence { start, elements: incidence }
+    }
+
+    pub(crate) fn node_count(&self) -> usize {
+        self.start.len() - 1
+    }
+
+    /// The elements using node `v` (a node `< node_count()`), in increasing id.
+    #[inline]
+    pub(crate) fn of(&self, v: usize) -> &[u32] {
+        &self.elements[self.start[v] as usize..self.start[v + 1] as usize]
     }
 }
 

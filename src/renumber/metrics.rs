@@ -60,14 +60,19 @@ struct Rows {
     front: Vec<u32>,
 }
 
-fn rows(graph: &Graph, new_to_old: &[u32]) -> Rows {
+/// `pos` is old-to-new, a permutation of the nodes; `None` is the identity (then the first
+/// column is the first entry of the sorted row, no lookups).
+fn rows(graph: &Graph, pos: Option<&[u32]>) -> Rows {
     let n = graph.node_count();
-    let pos = positions(n, new_to_old);
     let mut reach = vec![0u32; n];
     // opened[f] = number of rows j > f whose first column is f.
     let mut opened = vec![0u32; n];
-    for (v, &i) in pos.iter().enumerate() {
-        let f = graph.neighbors(v as u32).iter().map(|&u| pos[u as usize]).min().unwrap_or(i).min(i);
+    for v in 0..n {
+        let row = graph.neighbors(v as u32);
+        let (i, f) = match pos {
+            Some(pos) => (pos[v], row.iter().map(|&u| pos[u as usize]).min().unwrap_or(pos[v]).min(pos[v])),
+            None => (v as u32, row.first().map_or(v as u32, |&u| u.min(v as u32))),
+        };
         reach[i as usize] = i - f;
         if f < i {
             opened[f as usize] += 1;
@@ -103,7 +108,22 @@ pub fn dof_metrics(graph: &Graph, new_to_old: &[u32], unknowns_per_node: u32) ->
     if n == 0 || k == 0 {
         return Metrics::default();
     }
-    let r = rows(graph, new_to_old);
+    dof_metrics_of_positions(graph, Some(&positions(n, new_to_old)), unknowns_per_node)
+}
+
+/// [`metrics`] of the numbering whose old-to-new positions are `pos` (a permutation of the
+/// nodes, e.g. from [`positions`]; `None`: the identity).
+pub(crate) fn metrics_of_positions(graph: &Graph, pos: Option<&[u32]>) -> Metrics {
+    dof_metrics_of_positions(graph, pos, 1)
+}
+
+fn dof_metrics_of_positions(graph: &Graph, pos: Option<&[u32]>, unknowns_per_node: u32) -> Metrics {
+    let n = graph.node_count();
+    let k = unknowns_per_node as u128;
+    if n == 0 || k == 0 {
+        return Metrics::default();
+    }
+    let r = rows(graph, pos);
     let b1 = r.reach.iter().copied().max().unwrap_or(0) as u128;
     let e1: u128 = r.reach.iter().map(|&x| x as u128).sum();
     let c_max = r.front.iter().copied().max().unwrap_or(0) as u128;

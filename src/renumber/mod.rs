@@ -198,7 +198,7 @@ pub fn renumber(mesh: &Mesh, method: Method) -> Result<(Mesh, Renumbering)> {
     if let Some(&bad) = mesh.boundary_edges.iter().find(|&&v| v as usize >= n) {
         return Err(invalid(format!("boundary edge node {bad} out of range ({n} nodes)")));
     }
-    let graph = Graph::from_elements(&mesh.elements, k, n)?;
+    let (graph, incidence) = Graph::with_incidence(&mesh.elements, k, n)?;
 
     let mut boundary = vec![false; n];
     for &v in &mesh.boundary_edges {
@@ -211,41 +211,43 @@ pub fn renumber(mesh: &Mesh, method: Method) -> Result<(Mesh, Renumbering)> {
     }
     let any_boundary = boundary.iter().any(|&b| b);
     let (used, node_new_to_old) = choose(&graph, method, any_boundary.then_some(&boundary[..]));
+    drop(boundary);
     if !is_permutation(&node_new_to_old, n) {
         return Err(Error::Internal { message: format!("{} order is not a permutation", used.as_str()) });
     }
-    let identity: Vec<u32> = (0..n as u32).collect();
-    let before = metrics(&graph, &identity);
-    let after = metrics(&graph, &node_new_to_old);
+    let node_old_to_new = metrics::positions(n, &node_new_to_old);
+    let before = metrics::metrics_of_positions(&graph, None);
+    let after = metrics::metrics_of_positions(&graph, Some(&node_old_to_new));
+    drop(graph);
     let elem_new_to_old: Vec<u32> = if used == Method::None {
         (0..ne as u32).collect()
     } else {
-        element_order(&mesh.elements, k, &node_new_to_old)
+        elements::order_from_incidence(&incidence, ne, &node_new_to_old)
     };
-
-    let node_old_to_new = metrics::positions(n, &node_new_to_old);
+    drop(incidence);
     let elem_old_to_new = metrics::positions(ne, &elem_new_to_old);
     let map_node = |v: u32| node_old_to_new[v as usize];
 
-    let mut out = mesh.clone();
-    out.coords.clear();
+    let mut coords = Vec::with_capacity(mesh.coords.len());
     for &old in &node_new_to_old {
         let o = old as usize;
-        out.coords.extend_from_slice(&mesh.coords[2 * o..2 * o + 2]);
+        coords.extend_from_slice(&mesh.coords[2 * o..2 * o + 2]);
     }
-    if !mesh.node_markers.is_empty() {
-        out.node_markers = node_new_to_old.iter().map(|&old| mesh.node_markers[old as usize]).collect();
-    }
-    out.elements.clear();
+    let node_markers = if mesh.node_markers.is_empty() {
+        Vec::new()
+    } else {
+        node_new_to_old.iter().map(|&old| mesh.node_markers[old as usize]).collect()
+    };
+    let mut elements = Vec::with_capacity(mesh.elements.len());
     for &old in &elem_new_to_old {
         let o = old as usize;
-        out.elements.extend(mesh.elements[k * o..k * o + k].iter().map(|&v| map_node(v)));
+        elements.extend(mesh.elements[k * o..k * o + k].iter().map(|&v| map_node(v)));
     }
+    let mut neighbors = Vec::with_capacity(mesh.neighbors.len());
     if !mesh.neighbors.is_empty() {
-        out.neighbors.clear();
         for &old in &elem_new_to_old {
             let o = old as usize;
-            out.neighbors.extend(mesh.neighbors[3 * o..3 * o + 3].iter().map(|&e| {
+            neighbors.extend(mesh.neighbors[3 * o..3 * o + 3].iter().map(|&e| {
                 if e == NONE {
                     NONE
                 } else {
@@ -254,7 +256,18 @@ pub fn renumber(mesh: &Mesh, method: Method) -> Result<(Mesh, Renumbering)> {
             }));
         }
     }
-    out.boundary_edges = mesh.boundary_edges.iter().map(|&v| map_node(v)).collect();
+    let out = Mesh {
+        coords,
+        order: mesh.order,
+        elements,
+        neighbors,
+        node_markers,
+        boundary_edges: mesh.boundary_edges.iter().map(|&v| map_node(v)).collect(),
+        boundary_markers: mesh.boundary_markers.clone(),
+        boundary_spans: mesh.boundary_spans.clone(),
+        curves: mesh.curves.clone(),
+        report: mesh.report.clone(),
+    };
 
     let front = element_front(&out.elements, k, n, &(0..ne as u32).collect::<Vec<_>>());
     let report = Renumbering { method: used, before, after, max_front: front.max, rms_front: front.rms };

@@ -132,6 +132,23 @@ fn run_case(name: &str, size: usize, reps: usize) -> String {
             let m = p2mesh::mesh(&square(h_for(size)), &bench_options()).unwrap();
             time(m, reps, |m| p2mesh::to_quadratic(m).unwrap().element_count())
         }
+        "validate/p2mesh" => {
+            // The input check `to_quadratic` runs on a caller's mesh (the pipeline skips it).
+            let m = p2mesh::mesh(&square(h_for(size)), &bench_options()).unwrap();
+            time(m, reps, |m| {
+                m.validate().unwrap();
+                m.element_count()
+            })
+        }
+        "order-rcm/p2mesh" | "order-sloan/p2mesh" => {
+            // The node order alone, on a prebuilt graph: what `renumber` adds on top is the graph,
+            // the metrics before and after, the element order, its front and the permuted mesh.
+            let m = p2mesh::mesh(&square(h_for(2 * size)), &bench_options()).unwrap();
+            let g = p2mesh::renumber::Graph::from_elements(&m.elements, 3, m.node_count()).unwrap();
+            let method =
+                if name.starts_with("order-rcm") { p2mesh::Method::Rcm } else { p2mesh::Method::Sloan };
+            time(g, reps, |g| p2mesh::renumber::node_order(g, method, None).len())
+        }
         "renumber-rcm/p2mesh" | "renumber-sloan/p2mesh" => {
             // `size` counts nodes here: about 2 elements per node.
             let m = p2mesh::mesh(&square(h_for(2 * size)), &bench_options()).unwrap();
@@ -196,6 +213,16 @@ fn hashes() {
         ("graded square", graded),
         ("annulus", annulus),
     ];
+    // The post-processing steps on one mesh: 6-node conversion and every renumbering method.
+    let m = p2mesh::mesh(&square(0.004), &Options { renumber: p2mesh::Method::None, ..bench_options() }).unwrap();
+    let q = p2mesh::to_quadratic(&m).unwrap();
+    println!("square h=0.004 to_quadratic: {} nodes, hash {:016x}", q.node_count(), mesh_hash(&q));
+    for method in [p2mesh::Method::Paper, p2mesh::Method::Rcm, p2mesh::Method::Sloan, p2mesh::Method::Best] {
+        for (order, input) in [("3-node", &m), ("6-node", &q)] {
+            let (r, _) = p2mesh::renumber(input, method).unwrap();
+            println!("square h=0.004 {order} renumber {method}: hash {:016x}", mesh_hash(&r));
+        }
+    }
     for (name, d) in cases {
         for opts in [Options::default(), bench_options()] {
             match p2mesh::mesh(&d, &opts) {
@@ -237,8 +264,11 @@ fn main() {
                 cases.push(("mesh/spade", n, r));
             }
             cases.push(("quadratic/p2mesh", 1_000_000, 7));
+            cases.push(("validate/p2mesh", 1_000_000, 7));
             cases.push(("renumber-rcm/p2mesh", 1_000_000, 3));
             cases.push(("renumber-sloan/p2mesh", 1_000_000, 3));
+            cases.push(("order-rcm/p2mesh", 1_000_000, 3));
+            cases.push(("order-sloan/p2mesh", 1_000_000, 3));
             // Cases of one size run round-robin in ROUNDS children each, so that a change in the
             // machine's load hits every tool alike; the median is over all runs of all rounds.
             const ROUNDS: usize = 3;
