@@ -53,6 +53,7 @@ mod options;
 mod pipeline;
 mod quadratic;
 mod quality;
+#[cfg(feature = "render")]
 pub mod render;
 pub mod renumber;
 pub mod solver;
@@ -74,6 +75,7 @@ pub use quadratic::{
 pub use quality::{
     element_angle_range, element_quality, quality_stats, triangle_angles, triangle_quality, QualityStats,
 };
+#[cfg(feature = "render")]
 pub use render::{render_rgba, render_sparsity, RenderStyle};
 pub use renumber::{renumber, Method, Metrics, Renumbering};
 

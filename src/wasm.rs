@@ -20,7 +20,9 @@ use wasm_bindgen::JsCast;
 
 use std::cell::OnceCell;
 
-use crate::{Domain, Error, Format, Mesh, Method, Options, RenderStyle, Renumbering};
+#[cfg(feature = "render")]
+use crate::RenderStyle;
+use crate::{Domain, Error, Format, Mesh, Method, Options, Renumbering};
 
 #[path = "wasm_delaunay.rs"]
 mod wasm_delaunay;
@@ -468,6 +470,36 @@ impl JsMesh {
         Ok(to_js(&serde_json::json!({ "node": node, "ele": ele, "poly": poly })))
     }
 
+    /// Saint-Venant torsion on this mesh (−Δφ = 2, φ = 0 on the boundary):
+    /// `{ j, phi, maxStress, profileStorage }` with `J = 2∫φ` and `phi` per node.
+    #[wasm_bindgen(
+        unchecked_return_type = "{ j: number; phi: Float64Array; maxStress: number; profileStorage: number }"
+    )]
+    pub fn torsion(&self) -> Result<JsValue, JsValue> {
+        let t = crate::solver::torsion(&self.mesh).map_err(|e| js_error(&e))?;
+        let o = Object::new();
+        let set = |k: &str, v: JsValue| {
+            let _ = Reflect::set(&o, &k.into(), &v);
+        };
+        set("j", t.j.into());
+        set("phi", Float64Array::from(&t.phi[..]).into());
+        set("maxStress", t.max_stress.into());
+        set("profileStorage", (t.profile_storage as f64).into());
+        Ok(o.into())
+    }
+
+    /// Checks every structural invariant of the mesh; throws an `INTERNAL` error on the first
+    /// violation.
+    pub fn validate(&self) -> Result<(), JsValue> {
+        self.mesh.validate().map_err(|e| js_error(&e))
+    }
+}
+
+/// The renderer's methods (cargo feature `render`, on by default): without it the package
+/// has no `Mesh.render` / `Mesh.sparsity` and no tiny-skia, and the demo page says so.
+#[cfg(feature = "render")]
+#[wasm_bindgen(js_class = Mesh)]
+impl JsMesh {
     /// RGBA pixels (`width × height × 4`, rows from the top, unpremultiplied) of the mesh drawn
     /// by tiny-skia, a JS-owned copy ready for `new ImageData(pixels, width)`.
     /// `style` keys (all optional): `background`, `edgeColor`, `edgeWidth`, `fill` (`"none"`,
@@ -498,35 +530,13 @@ impl JsMesh {
             .map(|rgba| Uint8ClampedArray::from(&rgba[..]))
             .map_err(|e| js_error(&e))
     }
-
-    /// Saint-Venant torsion on this mesh (−Δφ = 2, φ = 0 on the boundary):
-    /// `{ j, phi, maxStress, profileStorage }` with `J = 2∫φ` and `phi` per node.
-    #[wasm_bindgen(
-        unchecked_return_type = "{ j: number; phi: Float64Array; maxStress: number; profileStorage: number }"
-    )]
-    pub fn torsion(&self) -> Result<JsValue, JsValue> {
-        let t = crate::solver::torsion(&self.mesh).map_err(|e| js_error(&e))?;
-        let o = Object::new();
-        let set = |k: &str, v: JsValue| {
-            let _ = Reflect::set(&o, &k.into(), &v);
-        };
-        set("j", t.j.into());
-        set("phi", Float64Array::from(&t.phi[..]).into());
-        set("maxStress", t.max_stress.into());
-        set("profileStorage", (t.profile_storage as f64).into());
-        Ok(o.into())
-    }
-
-    /// Checks every structural invariant of the mesh; throws an `INTERNAL` error on the first
-    /// violation.
-    pub fn validate(&self) -> Result<(), JsValue> {
-        self.mesh.validate().map_err(|e| js_error(&e))
-    }
 }
 
+#[cfg(feature = "render")]
 /// Largest image side accepted by `render` and `sparsity`.
 const MAX_PIXELS: u32 = 16_384;
 
+#[cfg(feature = "render")]
 fn pixels(name: &str, v: f64) -> Result<u32, Error> {
     if v.fract() != 0.0 || !(1.0..=MAX_PIXELS as f64).contains(&v) {
         return Err(bad_option(name, &format!("must be a whole number of pixels from 1 to {MAX_PIXELS}")));
@@ -535,6 +545,7 @@ fn pixels(name: &str, v: f64) -> Result<u32, Error> {
 }
 
 /// A render style from JS: every key optional; unknown keys are `UNKNOWN_OPTION`.
+#[cfg(feature = "render")]
 fn read_style(v: &JsValue) -> Result<RenderStyle, Error> {
     if v.is_undefined() || v.is_null() {
         return Ok(RenderStyle::default());

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Size of the package's wasm file, built as scripts/build.sh builds it (cargo release for
+# wasm32, wasm-bindgen --target web, wasm-opt -O3), with and without the renderer (cargo feature
+# `render`), at the release opt-level and, for comparison, at opt-level "s" and "z". Prints a
+# table and writes the sizes (raw and gzip -9) as JSON records for bench/node/report.mjs.
+#
+#   bash scripts/size.sh [OUT.json]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+export PATH="$root/node_modules/.bin:$PATH"
+out=${1:-$root/target/bench/results/size.json}
+mkdir -p "$(dirname "$out")"
+records=()
+for opt in 3 s z; do
+  for variant in render no-render; do
+    flags=()
+    [ "$variant" = no-render ] && flags=(--no-default-features)
+    dir="$root/target/size/opt-$opt"
+    echo "== wasm, opt-level $opt, $variant" >&2
+    CARGO_PROFILE_RELEASE_OPT_LEVEL=$opt CARGO_TARGET_DIR="$dir" \
+      cargo build --quiet --lib --release --target wasm32-unknown-unknown "${flags[@]}"
+    bound="$dir/bound-$variant"
+    rm -rf "$bound"
+    wasm-bindgen --target web --out-dir "$bound" --out-name p2mesh "$dir/wasm32-unknown-unknown/release/p2mesh.wasm"
+    wasm-opt -O3 "$bound/p2mesh_bg.wasm" -o "$bound/p2mesh_bg.wasm"
+    raw=$(wc -c < "$bound/p2mesh_bg.wasm")
+    gz=$(gzip -9 -c "$bound/p2mesh_bg.wasm" | wc -c)
+    printf '%-10s opt-level %s: %8d bytes, gzip -9 %7d bytes\n' "$variant" "$opt" "$raw" "$gz"
+    records+=("{\"platform\":\"size\",\"case\":\"wasm/$variant\",\"size\":\"opt-$opt\",\"opt\":\"$opt\",\"bytes\":$raw,\"gzip_bytes\":$gz}")
+  done
+done
+( IFS=,; echo "[${records[*]}]" ) > "$out"
