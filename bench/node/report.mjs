@@ -1,12 +1,12 @@
 // Joins the native and wasm results into the markdown table the README quotes, and prints it.
-//   node report.mjs native.json wasm.json OUT.md
+//   node report.mjs native.json wasm.json OUT.md [size.json page.json]
 import { readFileSync, writeFileSync, existsSync } from 'node:fs';
 import { execSync } from 'node:child_process';
 import os from 'node:os';
 
-const [nativeFile, wasmFile, outFile] = process.argv.slice(2);
+const [nativeFile, wasmFile, outFile, sizeFile, pageFile] = process.argv.slice(2);
 const load = (f) => (f && existsSync(f) ? JSON.parse(readFileSync(f, 'utf8')) : []);
-const rows = [...load(nativeFile), ...load(wasmFile)];
+const rows = [...load(nativeFile), ...load(wasmFile), ...load(sizeFile), ...load(pageFile)];
 const get = (platform, name, size) => rows.find((r) => r.platform === platform && r.case === name && r.size === size);
 const ms = (s) => (s === undefined ? '—' : s >= 10 ? `${s.toFixed(1)} s` : `${(s * 1000).toFixed(s < 0.01 ? 2 : 1)} ms`);
 const ratio = (a, b) => (a && b ? `${(a.median_s / b.median_s).toFixed(2)}×` : '—');
@@ -80,11 +80,49 @@ L.push('## Post-processing at 10^6 (native)');
 L.push('');
 L.push('| step | input | time | target |');
 L.push('|---|---|---|---|');
-const q = get('native', 'quadratic/p2mesh', 1e6), r1 = get('native', 'renumber-rcm/p2mesh', 1e6), r2 = get('native', 'renumber-sloan/p2mesh', 1e6);
-L.push(`| 6-node conversion (\`to_quadratic\`) | ${q ? `${q.count} elements` : '—'} | ${ms(q?.median_s)} | ≤ 50 ms |`);
-L.push(`| renumber, RCM (\`renumber(…, Method::Rcm)\`) | ${r1 ? `${r1.count} nodes` : '—'} | ${ms(r1?.median_s)} | ≤ 0.3 s |`);
-L.push(`| renumber, Sloan | ${r2 ? `${r2.count} nodes` : '—'} | ${ms(r2?.median_s)} | ≤ 1 s |`);
+const q = get('native', 'quadratic/p2mesh', 1e6), v = get('native', 'validate/p2mesh', 1e6);
+const r1 = get('native', 'renumber-rcm/p2mesh', 1e6), r2 = get('native', 'renumber-sloan/p2mesh', 1e6);
+const o1 = get('native', 'order-rcm/p2mesh', 1e6), o2 = get('native', 'order-sloan/p2mesh', 1e6);
+const nodes = (r) => (r ? `${r.count} nodes` : '—');
+L.push(`| 6-node conversion (\`to_quadratic\`, input check included) | ${q ? `${q.count} elements` : '—'} | ${ms(q?.median_s)} | ≤ 50 ms |`);
+L.push(`| · of which the input check (\`Mesh::validate\`; the pipeline skips it) | ${v ? `${v.count} elements` : '—'} | ${ms(v?.median_s)} | |`);
+L.push(`| · the conversion alone (difference) | | ${q && v ? ms(q.median_s - v.median_s) : '—'} | ≤ 50 ms |`);
+L.push(`| renumber, RCM (\`renumber(…, Method::Rcm)\`: graph, order, metrics before and after, element order and front, permuted mesh) | ${nodes(r1)} | ${ms(r1?.median_s)} | ≤ 0.3 s |`);
+L.push(`| · RCM node order alone (\`node_order\` on a built graph) | ${nodes(o1)} | ${ms(o1?.median_s)} | |`);
+L.push(`| renumber, Sloan (as above) | ${nodes(r2)} | ${ms(r2?.median_s)} | ≤ 1 s |`);
+L.push(`| · Sloan node order alone | ${nodes(o2)} | ${ms(o2?.median_s)} | |`);
 L.push('');
+
+const sz = rows.filter((r) => r.platform === 'size');
+if (sz.length) {
+  L.push('## Size of the wasm file');
+  L.push('');
+  L.push('`bash scripts/size.sh`: the package\'s `p2mesh_bg.wasm` built as `scripts/build.sh` builds it (cargo release for wasm32, wasm-bindgen, `wasm-opt -O3`), with the renderer (default cargo feature `render`, tiny-skia) and without it (`--no-default-features`), at the release opt-level 3 (what ships) and, for the trade-off, at opt-level "s" and "z". Target: ≤ 300 KB gzipped with the renderer (KiB = 1024 bytes).');
+  L.push('');
+  L.push('| build | opt-level 3 (shipped) | opt-level "s" | opt-level "z" |');
+  L.push('|---|---|---|---|');
+  const kb = (r) => (r ? `${(r.bytes / 1024).toFixed(0)} KiB, gzip ${(r.gzip_bytes / 1024).toFixed(0)} KiB` : '—');
+  for (const [variant, label] of [['render', 'with the renderer'], ['no-render', 'without the renderer']]) {
+    const at = (opt) => sz.find((r) => r.case === `wasm/${variant}` && r.opt === opt);
+    L.push(`| ${label} | ${kb(at('3'))} | ${kb(at('s'))} | ${kb(at('z'))} |`);
+  }
+  L.push('');
+}
+
+const pg = rows.filter((r) => r.platform === 'page');
+if (pg.length) {
+  L.push('## Interactive demo: mesh + render in Chromium');
+  L.push('');
+  L.push('`node bench/page/run.mjs` (headless `/usr/bin/chromium` through playwright-core): one slider step of the demo, timed in the page, through the demo\'s own worker (`www/worker.js`, the built `www/pkg/`): the mesh request (mesh in wasm, then the worker\'s analysis: quality, angles, profile figures, a 320 px sparsity image, and the transfer to the page) and the render request (tiny-skia, 800 × 600 px, quality fill, sides and boundary; the pixel copy and `putImageData`). Domain: the README\'s plate with a hole at h = 0.042 (about 20 000 elements). Cold = the first step in a fresh page (wasm compile, instantiation, memory growth), median of three pages; warm = median of the later steps. Wall-clock milliseconds. Target: ≤ 50 ms.');
+  L.push('');
+  L.push('| options | elements | total warm (cold) | mesh request warm (cold) | · mesh in wasm | render request warm (cold) | · render in wasm |');
+  L.push('|---|---|---|---|---|---|---|');
+  const f = (x) => `${x.toFixed(0)} ms`;
+  for (const r of pg) {
+    L.push(`| ${r.case.replace('page/', '')} | ${r.warm.elements} | ${f(r.warm.total)} (${f(r.cold.total)}) | ${f(r.warm.meshRoundTrip)} (${f(r.cold.meshRoundTrip)}) | ${f(r.warm.meshInWasm)} (${f(r.cold.meshInWasm)}) | ${f(r.warm.renderRoundTrip)} (${f(r.cold.renderRoundTrip)}) | ${f(r.warm.renderInWasm)} (${f(r.cold.renderInWasm)}) |`);
+  }
+  L.push('');
+}
 
 const md = L.join('\n');
 if (outFile) writeFileSync(outFile, md);

@@ -59,6 +59,29 @@ fn square(h: f64) -> Domain {
     Domain { loops: vec![Loop { segments }], ..Default::default() }
 }
 
+/// The README's quick-start plate: the square [0, 4]² with a circular hole of radius 1, spacing h.
+fn plate(h: f64) -> Domain {
+    let side = |a: [f64; 2], b: [f64; 2]| Segment { curve: Curve::Line { a, b }, marker: 1, h_start: h, h_end: h };
+    let pts = [[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]];
+    let outer = Loop { segments: (0..4).map(|i| side(pts[i], pts[(i + 1) % 4])).collect() };
+    let hole = Loop {
+        segments: vec![Segment {
+            curve: Curve::Arc {
+                center: [2.0, 2.0],
+                rx: 1.0,
+                ry: 1.0,
+                phi: 0.0,
+                theta0: 0.0,
+                dtheta: -std::f64::consts::TAU,
+            },
+            marker: 2,
+            h_start: h,
+            h_end: h,
+        }],
+    };
+    Domain { loops: vec![outer, hole], ..Default::default() }
+}
+
 /// Spacing that gives about `elements` triangles on the unit square (measured: N ≈ 2.7 / h²).
 fn h_for(elements: usize) -> f64 {
     (2.7 / elements as f64).sqrt()
@@ -131,6 +154,13 @@ fn run_case(name: &str, size: usize, reps: usize) -> String {
         "quadratic/p2mesh" => {
             let m = p2mesh::mesh(&square(h_for(size)), &bench_options()).unwrap();
             time(m, reps, |m| p2mesh::to_quadratic(m).unwrap().element_count())
+        }
+        "render/p2mesh" => {
+            // The page benchmark's view natively: the plate with a hole (`size` ≈ elements),
+            // 800 × 600 pixels, quality fill, element sides and boundary.
+            let m = p2mesh::mesh(&plate((20_000.0 / size as f64).sqrt() * 0.042), &Options::default()).unwrap();
+            let style = p2mesh::RenderStyle { padding: 8.0, ..Default::default() };
+            time(m, reps, |m| p2mesh::render_rgba(m, 800, 600, &style).unwrap().len() / 4)
         }
         "validate/p2mesh" => {
             // The input check `to_quadratic` runs on a caller's mesh (the pipeline skips it).

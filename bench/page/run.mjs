@@ -1,0 +1,52 @@
+// The interactive-demo benchmark: mesh + render of a ~20 000-element domain in headless
+// Chromium, through the demo's worker, cold (the first step in a fresh page: module compile,
+// instantiation, memory growth) and warm (the median of later steps). Writes JSON records.
+//
+//   node bench/page/run.mjs OUT.json        (after scripts/build.sh; run by scripts/bench.sh)
+import { chromium } from "playwright-core";
+import { writeFileSync } from "node:fs";
+import { fileURLToPath } from "node:url";
+import { startServer, CHROMIUM_FLAGS } from "../../tests/js/browser.mjs";
+
+const out = process.argv[2] || "page.json";
+const root = fileURLToPath(new URL("../../", import.meta.url));
+// The README's quick-start plate with a hole; h = 0.042 gives about 20 000 elements.
+const DOMAIN = { boundary: ["M0 0 H4 V4 H0 Z", "M3 2 A1 1 0 1 0 1 2 A1 1 0 1 0 3 2 Z"], h: 0.042 };
+const CONFIGS = [
+  // The demo's defaults (www/app.js): three smoothing sweeps, the paper's renumbering.
+  { name: "demo defaults", options: { order: 1, minAngle: 25, smooth: 3, alpha: Math.SQRT2, renumber: "paper" } },
+  // What a live slider could ask for while it moves: one sweep, no renumbering.
+  { name: "one sweep, no renumbering", options: { order: 1, minAngle: 25, smooth: 1, alpha: Math.SQRT2, renumber: "none" } },
+];
+const WIDTH = 800, HEIGHT = 600, PAGES = 3, WARM = 9;
+
+const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
+const server = await startServer({ root });
+const browser = await chromium.launch({ executablePath: process.env.CHROMIUM || "/usr/bin/chromium", args: CHROMIUM_FLAGS });
+const records = [];
+try {
+  for (const cfg of CONFIGS) {
+    const cold = [], warm = [];
+    for (let p = 0; p < PAGES; p++) {
+      const page = await browser.newPage();
+      const errors = [];
+      page.on("pageerror", (e) => errors.push(String(e)));
+      await page.goto(server.url + "bench/page/index.html");
+      const features = await page.evaluate(() => window.features());
+      if (!features.render) throw new Error("this build has no Mesh.render(): build the package with the renderer");
+      const run = () => page.evaluate(([d, o, w, h]) => window.step(d, o, w, h), [DOMAIN, cfg.options, WIDTH, HEIGHT]);
+      cold.push(await run());
+      for (let k = 0; k < (p === 0 ? WARM : 3); k++) warm.push(await run());
+      if (errors.length) throw new Error(errors.join("\n"));
+      await page.close();
+    }
+    const pick = (list) => Object.fromEntries(Object.keys(list[0]).map((k) => [k, median(list.map((x) => x[k]))]));
+    const rec = { platform: "page", case: `page/${cfg.name}`, size: 20000, cold: pick(cold), warm: pick(warm), runs: warm.length, width: WIDTH, height: HEIGHT };
+    console.error(JSON.stringify(rec));
+    records.push(rec);
+  }
+} finally {
+  await browser.close();
+  await server.close();
+}
+writeFileSync(out, JSON.stringify(records, null, 1) + "\n");
