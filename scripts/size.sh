@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Size of the package's wasm file, built as scripts/build.sh builds it (cargo release for
 # wasm32, wasm-bindgen --target web, wasm-opt -O3), with and without the renderer (cargo feature
-# `render`), at the release opt-level and, for comparison, at opt-level "s" and "z". Prints a
-# table and writes the sizes (raw and gzip -9) as JSON records for bench/node/report.mjs.
+# `render`), at the release opt-level and, for comparison, at opt-level "s" and "z", with the
+# speed of each build under Node (bench/node/opt-speed.mjs: mesher and renderer). Prints a table
+# and writes the sizes (raw and gzip -9) and speeds as JSON records for bench/node/report.mjs.
 #
 #   bash scripts/size.sh [OUT.json]
 set -euo pipefail
@@ -26,8 +27,9 @@ for opt in 3 s z; do
     wasm-opt -O3 "$bound/p2mesh_bg.wasm" -o "$bound/p2mesh_bg.wasm"
     raw=$(wc -c < "$bound/p2mesh_bg.wasm")
     gz=$(gzip -9 -c "$bound/p2mesh_bg.wasm" | wc -c)
-    printf '%-10s opt-level %s: %8d bytes, gzip -9 %7d bytes\n' "$variant" "$opt" "$raw" "$gz"
-    records+=("{\"platform\":\"size\",\"case\":\"wasm/$variant\",\"size\":\"opt-$opt\",\"opt\":\"$opt\",\"bytes\":$raw,\"gzip_bytes\":$gz}")
+    speed=$(node bench/node/opt-speed.mjs "$bound")
+    printf '%-10s opt-level %s: %8d bytes, gzip -9 %7d bytes, %s\n' "$variant" "$opt" "$raw" "$gz" "$speed"
+    records+=("{\"platform\":\"size\",\"case\":\"wasm/$variant\",\"size\":\"opt-$opt\",\"opt\":\"$opt\",\"bytes\":$raw,\"gzip_bytes\":$gz,\"speed\":$speed}")
   done
 done
 ( IFS=,; echo "[${records[*]}]" ) > "$out"
