@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The benchmark suite: p2mesh against its peers, native and wasm under Node, on identical inputs.
 #
-#   bash scripts/bench.sh            everything (about 20 minutes on 2 cores)
+#   bash scripts/bench.sh            everything (10–15 minutes on 2 cores)
 #   bash scripts/bench.sh delaunay   only the cases whose name starts with "delaunay" (or "mesh",
 #                                    "quadratic", "renumber", …; "size" for the wasm file sizes,
 #                                    "page" for the demo in Chromium)
