@@ -54,6 +54,7 @@ mod options;
 mod pipeline;
 mod quadratic;
 mod quality;
+#[cfg(feature = "render")]
 pub mod render;
 pub mod renumber;
 pub mod solver;
@@ -76,6 +77,7 @@ pub use quadratic::{
 pub use quality::{
     element_angle_range, element_quality, quality_stats, triangle_angles, triangle_quality, QualityStats,
 };
+#[cfg(feature = "render")]
 pub use render::{render_rgba, render_sparsity, render_step, RenderStyle};
 pub use renumber::{renumber, Method, Metrics, Renumbering};
 pub use trace::{trace, Reason, Replay, Stage, Step, Trace, Tri, TRACE_MAX_NODES};
