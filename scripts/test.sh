@@ -3,6 +3,7 @@
 #   bash scripts/test.sh
 # Sets up the toolchain (idempotent), then runs every test, building the wasm package once:
 #   1. native        cargo test (profile `ci`: optimised, overflow checks and debug assertions on)
+#      no-render     the wasm library without the renderer feature still compiles
 #      fuzz          scripts/fuzz.sh --ci: every fuzz target for a fixed number of inputs (about
 #                    20 s each) from the committed seeds with a fixed seed; FUZZ_SECONDS=600
 #                    bash scripts/fuzz.sh fuzzes longer on demand (see fuzz/README.md)
@@ -46,6 +47,8 @@ if [ "${P2MESH_SKIP_SETUP:-0}" != 1 ]; then
 fi
 
 step native cargo test --profile ci
+# The package without the renderer (cargo feature `render` off) must keep compiling for wasm.
+step no-render cargo check --quiet --lib --no-default-features --target wasm32-unknown-unknown
 step fuzz bash scripts/fuzz.sh --ci
 
 step build bash scripts/build.sh
