@@ -48,7 +48,7 @@ L.push('');
 
 L.push('## Quality mesh of the unit square');
 L.push('');
-L.push('p2mesh: `p2mesh::mesh`, minimum angle 25°, density-driven insertion + refinement, one smoothing sweep. ' +
+L.push('p2mesh: `p2mesh::mesh`, minimum angle 25°, density-driven insertion + refinement, one smoothing sweep, no renumbering (it has its own rows below). ' +
   'spade: CDT of the square, `refine` with `AngleLimit::from_deg(20.0)` and a maximum area chosen for a similar triangle count. ' +
   'The counts differ a little, so the ratio is taken per triangle (time ÷ triangles).');
 L.push('');

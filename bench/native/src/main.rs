@@ -65,8 +65,9 @@ fn h_for(elements: usize) -> f64 {
 }
 
 fn bench_options() -> Options {
-    // The quality-mesh case: 25°, density-driven insertion plus refinement, one smoothing sweep.
-    Options { smooth: 1, ..Options::default() }
+    // The quality-mesh case: 25°, density-driven insertion plus refinement, one smoothing
+    // sweep. No renumbering: spade's `refine` does none, and renumbering has rows of its own.
+    Options { smooth: 1, renumber: p2mesh::Method::None, ..Options::default() }
 }
 
 /// Runs `f` `reps` times (after building its input once) and returns (median s, output count).

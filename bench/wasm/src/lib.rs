@@ -38,7 +38,7 @@ pub fn p2mesh_mesh_square(h: f64) -> u32 {
         })
         .collect();
     let d = Domain { loops: vec![Loop { segments }], ..Default::default() };
-    p2mesh::mesh(&d, &Options { smooth: 1, ..Options::default() }).map_or(0, |m| m.element_count() as u32)
+    p2mesh::mesh(&d, &Options { smooth: 1, renumber: p2mesh::Method::None, ..Options::default() }).map_or(0, |m| m.element_count() as u32)
 }
 
 /// Spade's CDT refinement of the unit square at 20° with the given maximum triangle area.
