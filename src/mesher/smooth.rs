@@ -137,7 +137,9 @@ impl Generator<'_> {
     fn try_move(&mut self, v: u32, ring: &[u32], target: Point) -> bool {
         let p = self.tri.p(v);
         let (mut worst, mut new_worst) = (f64::INFINITY, f64::INFINITY);
-        let (mut sharpest, mut new_sharpest) = (f64::INFINITY, f64::INFINITY);
+        // Cosines of the smallest angles (larger = sharper), before and after the move.
+        let (mut sharpest_cos, mut new_sharpest_cos) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+        let mut degenerate = false;
         for &e in ring {
             let bv = self.tri.tri[next(e) as usize];
             let b = self.tri.p(bv);
@@ -153,12 +155,32 @@ impl Generator<'_> {
             if self.tri.inside[(e / 3) as usize] {
                 worst = worst.min(quality(p, b, c));
                 new_worst = new_worst.min(quality(target, b, c));
+                let (before, after) = (min_angle_cos(p, b, c), min_angle_cos(target, b, c));
+                degenerate |= !(before.is_finite() && after.is_finite());
+                sharpest_cos = sharpest_cos.max(before);
+                new_sharpest_cos = new_sharpest_cos.max(after);
+            }
+        }
+        if new_worst < worst {
+            return false;
+        }
+        // Neither the angle bound that refinement reached nor the smallest angle around `v` may
+        // suffer. Decided on the cosines; when they are too close to call (or degenerate), on
+        // the angles themselves, so the decision is the one the angles give.
+        let margin = new_sharpest_cos - sharpest_cos.max(self.options.min_angle.to_radians().cos());
+        let sharper = if !degenerate && margin.abs() > 1e-9 {
+            margin > 0.0
+        } else {
+            let (mut sharpest, mut new_sharpest) = (f64::INFINITY, f64::INFINITY);
+            for &e in ring.iter().filter(|&&e| self.tri.inside[(e / 3) as usize]) {
+                let b = self.tri.p(self.tri.tri[next(e) as usize]);
+                let c = self.tri.p(self.tri.tri[prev(e) as usize]);
                 sharpest = sharpest.min(min_angle(p, b, c));
                 new_sharpest = new_sharpest.min(min_angle(target, b, c));
             }
-        }
-        // Neither the worst Q nor the angle bound that refinement reached may suffer.
-        if new_worst < worst || new_sharpest < sharpest.min(self.options.min_angle) {
+            new_sharpest < sharpest.min(self.options.min_angle)
+        };
+        if sharper {
             return false;
         }
         self.tri.pts[v as usize] = target;
@@ -181,6 +203,21 @@ impl Generator<'_> {
             }
         }
     }
+}
+
+/// Cosine of the smallest angle of triangle abc (opposite its shortest side), from the law of
+/// cosines; NaN for a degenerate triangle. Its numerator is at least the longer of the two other
+/// squared sides, so it suffers no cancellation.
+fn min_angle_cos(a: Point, b: Point, c: Point) -> f64 {
+    let (la, lb, lc) = (dist2(b, c), dist2(c, a), dist2(a, b));
+    let (s, o1, o2) = if la <= lb && la <= lc {
+        (la, lb, lc)
+    } else if lb <= lc {
+        (lb, lc, la)
+    } else {
+        (lc, la, lb)
+    };
+    (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt())
 }
 
 /// Smallest angle of triangle abc in degrees.
