@@ -208,54 +208,6 @@ fn collinear_hull(pts: &[Point], order: &[u32]) -> Vec<u32> {
     ids.into_iter().map(|i| order[i as usize]).collect()
 }
 
-/// ε = 2^-53 and Shewchuk's first-stage error bounds for orient2d and incircle ("Adaptive
-/// Precision Floating-Point Arithmetic and Fast Robust Geometric Predicates", 1997).
-const EPS: f64 = 1.0 / 9_007_199_254_740_992.0;
-const CCW_BOUND_A: f64 = (3.0 + 16.0 * EPS) * EPS;
-const ICC_BOUND_A: f64 = (10.0 + 96.0 * EPS) * EPS;
-
-/// Sign-exact orientation of (a, b, c) (positive when CCW): the float determinant when it clears
-/// the error bound, else the exact predicate. Inlined here because the walk and the flips call
-/// it millions of times and nearly always decide in the first stage.
-#[inline(always)]
-fn orient_fast(a: Point, b: Point, c: Point) -> f64 {
-    let l = (a[0] - c[0]) * (b[1] - c[1]);
-    let r = (a[1] - c[1]) * (b[0] - c[0]);
-    let det = l - r;
-    let bound = CCW_BOUND_A * (l.abs() + r.abs());
-    if det > bound || -det > bound {
-        det
-    } else {
-        orient_value(a, b, c)
-    }
-}
-
-/// Exactly whether `d` is strictly inside the circle of the CCW triangle (a, b, c): the first
-/// stage inline, the exact predicate when it cannot decide.
-#[inline(always)]
-fn in_circle_fast(a: Point, b: Point, c: Point, d: Point) -> bool {
-    let (adx, ady) = (a[0] - d[0], a[1] - d[1]);
-    let (bdx, bdy) = (b[0] - d[0], b[1] - d[1]);
-    let (cdx, cdy) = (c[0] - d[0], c[1] - d[1]);
-    let (bc, cb) = (bdx * cdy, cdx * bdy);
-    let (ca, ac) = (cdx * ady, adx * cdy);
-    let (ab, ba) = (adx * bdy, bdx * ady);
-    let alift = adx * adx + ady * ady;
-    let blift = bdx * bdx + bdy * bdy;
-    let clift = cdx * cdx + cdy * cdy;
-    let det = alift * (bc - cb) + blift * (ca - ac) + clift * (ab - ba);
-    let permanent =
-        (bc.abs() + cb.abs()) * alift + (ca.abs() + ac.abs()) * blift + (ab.abs() + ba.abs()) * clift;
-    let bound = ICC_BOUND_A * permanent;
-    if det > bound {
-        true
-    } else if -det > bound {
-        false
-    } else {
-        in_circle(a, b, c, d)
-    }
-}
-
 /// Offset of the next / previous halfedge within a triangle, by position.
 const NEXT: [u32; 3] = [1, 2, 0];
 const PREV: [u32; 3] = [2, 0, 1];
@@ -337,7 +289,7 @@ impl Builder {
                 // Ghost (v, u, ghost) of hull edge u → v, G at position k.
                 let a = v[(k + 1) % 3];
                 let b = v[(k + 2) % 3];
-                if orient_fast(self.pt(a), self.pt(b), p) > 0.0 {
+                if orient_value(self.pt(a), self.pt(b), p) > 0.0 {
                     return t;
                 }
                 let across = self.half[(e + (k as u32 + 1) % 3) as usize];
@@ -352,7 +304,7 @@ impl Builder {
                 if f != entry {
                     let a = self.tri[f as usize];
                     let b = self.tri[next(f) as usize];
-                    if orient_fast(self.pt(a), self.pt(b), p) < 0.0 {
+                    if orient_value(self.pt(a), self.pt(b), p) < 0.0 {
                         entry = self.half[f as usize];
                         t = entry / 3;
                         moved = true;
@@ -431,7 +383,7 @@ impl Builder {
                 };
                 self.in_ghost(u, v, pp)
             } else {
-                in_circle_fast(self.pt(y), self.pt(x), self.pt(q), pp)
+                in_circle(self.pt(y), self.pt(x), self.pt(q), pp)
             };
             if !inside {
                 continue;
@@ -457,7 +409,7 @@ impl Builder {
     #[inline]
     fn in_ghost(&self, u: u32, v: u32, p: Point) -> bool {
         let (pu, pv) = (self.pt(u), self.pt(v));
-        let o = orient_fast(pu, pv, p);
+        let o = orient_value(pu, pv, p);
         if o != 0.0 {
             return o > 0.0;
         }
