@@ -20,6 +20,8 @@ impl Generator<'_> {
         let sweeps = self.options.smooth;
         let mut ring: Vec<u32> = Vec::new();
         let n = self.tri.pts.len() as u32;
+        // Nodes moved by any sweep: only edges next to them can have stopped being Delaunay.
+        let mut moved_node = vec![false; if sweeps > 0 { n as usize } else { 0 }];
         for _ in 0..sweeps {
             let mut moved = 0u32;
             for v in 3..n {
@@ -36,6 +38,7 @@ impl Generator<'_> {
                         self.slide_parameters(v, &ring, t);
                     }
                     moved += 1;
+                    moved_node[v as usize] = true;
                 }
             }
             self.report.smoothing_sweeps += 1;
@@ -45,8 +48,21 @@ impl Generator<'_> {
             }
         }
         if sweeps > 0 {
-            let mut stack: Vec<u32> = (0..self.tri.tri.len() as u32)
-                .filter(|&e| self.tri.alive(e / 3) && self.tri.inside[(e / 3) as usize])
+            // Restore Delaunay from the flippable inside edges (each once, by its lower
+            // halfedge) whose quad has a moved node; all others kept their incircle test.
+            let tri = &self.tri;
+            let mut stack: Vec<u32> = (0..tri.tri.len() as u32)
+                .filter(|&e| {
+                    let f = tri.twin[e as usize];
+                    f != NONE
+                        && e < f
+                        && tri.seg[e as usize] == NONE
+                        && tri.alive(e / 3)
+                        && tri.inside[(e / 3) as usize]
+                        && [tri.tri[e as usize], tri.tri[f as usize], tri.tri[prev(e) as usize], tri.tri[prev(f) as usize]]
+                            .iter()
+                            .any(|&v| moved_node[v as usize])
+                })
                 .collect();
             self.report.smoothing_flips += self.tri.legalize(&mut stack);
         }
