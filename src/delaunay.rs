@@ -160,17 +160,25 @@ pub(crate) fn hilbert_index(mut x: u32, mut y: u32, bits: u32) -> u32 {
 }
 
 /// Stable LSD radix sort of the keys by their high 32 bits, of which only the low `key_bits` are
-/// used (16-bit digits); the low 32 bits (point ids, already increasing) break ties.
+/// used; the low 32 bits (point ids, already increasing) break ties. The digits are as narrow as
+/// the fewest passes of at most 16 bits allow (22 bits: two passes of 11), so that the scatter
+/// writes go to fewer places at once.
 pub(crate) fn radix_sort_high32(keys: &mut Vec<u64>, key_bits: u32) -> Result<()> {
+    if key_bits == 0 {
+        return Ok(());
+    }
+    let passes = key_bits.div_ceil(16);
+    let digit = key_bits.div_ceil(passes);
+    let mask = (1u64 << digit) - 1;
     let mut tmp: Vec<u64> = Vec::new();
     reserve(&mut tmp, keys.len())?;
     tmp.resize(keys.len(), 0);
-    let mut count = vec![0usize; 1 << 16];
-    let mut shift = 32;
-    while shift < 32 + key_bits {
+    let mut count = vec![0usize; 1 << digit];
+    for pass in 0..passes {
+        let shift = 32 + pass * digit;
         count.iter_mut().for_each(|c| *c = 0);
         for &k in keys.iter() {
-            count[((k >> shift) & 0xffff) as usize] += 1;
+            count[((k >> shift) & mask) as usize] += 1;
         }
         let mut sum = 0;
         for c in count.iter_mut() {
@@ -179,12 +187,11 @@ pub(crate) fn radix_sort_high32(keys: &mut Vec<u64>, key_bits: u32) -> Result<()
             sum += here;
         }
         for &k in keys.iter() {
-            let slot = &mut count[((k >> shift) & 0xffff) as usize];
+            let slot = &mut count[((k >> shift) & mask) as usize];
             tmp[*slot] = k;
             *slot += 1;
         }
         std::mem::swap(keys, &mut tmp);
-        shift += 16;
     }
     Ok(())
 }

@@ -10,6 +10,7 @@ mod build;
 mod density;
 mod output;
 mod refine;
+mod reorder;
 mod smooth;
 
 use crate::domain::{Boundary, SizeGrid, SizePoint};
@@ -89,8 +90,11 @@ impl<'a> Generator<'a> {
         g.build(boundary, sizes)?;
         g.check_stage("boundary triangulation")?;
         g.check_budget_estimate()?;
+        let built = g.tri.pts.len();
         g.density()?;
         g.check_stage("density insertion")?;
+        g.reorder(built)?;
+        g.check_stage("spatial renumbering")?;
         g.refine()?;
         g.check_stage("refinement")?;
         g.smooth();

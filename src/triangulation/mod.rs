@@ -14,9 +14,11 @@
 
 mod constrain;
 mod insert;
+mod permute;
 
 pub use constrain::ConstrainError;
 pub use insert::{Cavity, Located};
+pub(crate) use permute::by_vertex;
 
 use crate::geometry::{in_circle, orient, Orientation, Point};
 use crate::mesh::NONE;

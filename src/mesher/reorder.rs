@@ -1,0 +1,75 @@
+//! Spatial renumbering between density insertion and refinement.
+//!
+//! Density insertion creates nodes and reuses triangle slots in the order of its queue, which
+//! sweeps the domain several times; refinement, smoothing and the output then walk the arrays in
+//! id order and, once the mesh outgrows the caches, miss on nearly every access. Renumbering the
+//! interior nodes along a Hilbert curve, and the triangles in the order of their nodes, once makes those stages walk memory in
+//! order. The boundary nodes (and the user's density points) keep their ids, first.
+
+use super::Generator;
+use crate::delaunay::{hilbert_index, radix_sort_high32};
+use crate::error::Result;
+use crate::geometry::Point;
+use crate::triangulation::by_vertex;
+
+/// Meshes with fewer triangles fit the caches as they are: renumbering them buys nothing.
+const REORDER_FROM: usize = 1 << 15;
+
+impl Generator<'_> {
+    /// Renumbers the vertices from `first` on along a Hilbert curve, and the triangles by their
+    /// lowest new corner id.
+    pub(super) fn reorder(&mut self, first: usize) -> Result<()> {
+        let tri = &self.tri;
+        if tri.slots() < REORDER_FROM {
+            return Ok(());
+        }
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for p in &tri.pts[3..] {
+            for k in 0..2 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        let side = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+        if !(side > 0.0) {
+            return Ok(());
+        }
+        // About eight grid cells per vertex.
+        let bits = ((usize::BITS - tri.slots().leading_zeros()) / 2 + 1).clamp(1, 16);
+        let cells = f64::from((1u32 << bits) - 1);
+        let key = |p: Point| {
+            let x = ((p[0] - lo[0]) * (cells / side)).clamp(0.0, cells) as u32;
+            let y = ((p[1] - lo[1]) * (cells / side)).clamp(0.0, cells) as u32;
+            u64::from(hilbert_index(x, y, bits)) << 32
+        };
+
+        let n = tri.pts.len();
+        let mut keys: Vec<u64> = (first..n).map(|v| key(tri.pts[v]) | v as u64).collect();
+        radix_sort_high32(&mut keys, 2 * bits)?;
+        let mut new_vertex: Vec<u32> = (0..n as u32).collect();
+        for (i, &k) in keys.iter().enumerate() {
+            new_vertex[k as u32 as usize] = (first + i) as u32;
+        }
+        drop(keys);
+
+        // Triangles by the new id of their lowest corner: the fans follow the nodes' order.
+        let mut keys: Vec<u64> = (0..tri.slots() as u32)
+            .filter(|&t| tri.alive(t))
+            .map(|t| {
+                let low = tri.corners(t).iter().map(|&v| new_vertex[v as usize]).min().unwrap_or(0);
+                (u64::from(low) << 32) | u64::from(t)
+            })
+            .collect();
+        radix_sort_high32(&mut keys, u32::BITS - (n as u32).leading_zeros())?;
+        let old_slot: Vec<u32> = keys.iter().map(|&k| k as u32).collect();
+        drop(keys);
+
+        self.tri.permute(&new_vertex, &old_slot);
+        by_vertex(&mut self.h, &new_vertex, |x| x);
+        by_vertex(&mut self.vcurve, &new_vertex, |x| x);
+        by_vertex(&mut self.vt, &new_vertex, |x| x);
+        by_vertex(&mut self.vmark, &new_vertex, |x| x);
+        by_vertex(&mut self.sharp, &new_vertex, |x| x);
+        Ok(())
+    }
+}

@@ -1,0 +1,63 @@
+//! Renumbering of vertices and triangle slots (for memory locality), keeping the triangulation
+//! the same.
+
+use super::{Subsegment, Triangulation};
+use crate::mesh::NONE;
+
+impl Triangulation {
+    /// Renumbers the vertices (`new_vertex[old]` is the new id of vertex `old`, a permutation
+    /// that keeps the enclosing vertices 0, 1, 2) and the triangles (`old_slot[new]` is the old
+    /// slot of the triangle that gets slot `new`; every live triangle exactly once). Free slots
+    /// are dropped. The arrays are rebuilt one at a time, so the extra memory stays at about
+    /// one of them.
+    pub fn permute(&mut self, new_vertex: &[u32], old_slot: &[u32]) {
+        debug_assert_eq!(new_vertex.len(), self.pts.len());
+        let mut new_slot = vec![NONE; self.slots()];
+        for (n, &o) in old_slot.iter().enumerate() {
+            new_slot[o as usize] = n as u32;
+        }
+        let halfedge = |e: u32| if e == NONE { NONE } else { 3 * new_slot[(e / 3) as usize] + e % 3 };
+        let triangle = |t: u32| if t == NONE { NONE } else { new_slot[t as usize] };
+
+        by_vertex(&mut self.pts, new_vertex, |p| p);
+        by_vertex(&mut self.vert_edge, new_vertex, halfedge);
+        by_vertex(&mut self.fan_of, new_vertex, triangle);
+        by_vertex(&mut self.fan_stamp, new_vertex, |s| s);
+        for s in &mut self.subsegs {
+            *s = Subsegment { a: new_vertex[s.a as usize], b: new_vertex[s.b as usize], ..*s };
+        }
+        per_halfedge(&mut self.tri, old_slot, |v| new_vertex[v as usize]);
+        per_halfedge(&mut self.twin, old_slot, halfedge);
+        per_halfedge(&mut self.seg, old_slot, |s| s);
+        per_triangle(&mut self.inside, old_slot);
+        per_triangle(&mut self.stamp, old_slot);
+        self.free.clear();
+    }
+}
+
+/// `values[v]` moved to `new_vertex[v]` (mapped), keeping the capacity.
+pub(crate) fn by_vertex<T: Copy>(values: &mut Vec<T>, new_vertex: &[u32], map: impl Fn(T) -> T) {
+    let mut out = Vec::with_capacity(values.capacity());
+    out.extend_from_slice(values);
+    for (v, &x) in values.iter().enumerate() {
+        out[new_vertex[v] as usize] = map(x);
+    }
+    *values = out;
+}
+
+/// The three halfedge values of each slot in `old_slot`, in that order (mapped).
+fn per_halfedge(values: &mut Vec<u32>, old_slot: &[u32], map: impl Fn(u32) -> u32) {
+    let mut out = Vec::with_capacity(values.capacity());
+    for &o in old_slot {
+        let i = 3 * o as usize;
+        out.extend(values[i..i + 3].iter().map(|&x| map(x)));
+    }
+    *values = out;
+}
+
+/// The value of each slot in `old_slot`, in that order.
+fn per_triangle<T: Copy>(values: &mut Vec<T>, old_slot: &[u32]) {
+    let mut out = Vec::with_capacity(values.capacity());
+    out.extend(old_slot.iter().map(|&o| values[o as usize]));
+    *values = out;
+}
