@@ -14,13 +14,16 @@
 //!   strictly counter-clockwise, no node orphaned), decided exactly. Element shape proper is then
 //!   the business of refinement and smoothing.
 //!
+//! The space test is applied before the shape test where it can be decided without the block
+//! (q too close to a corner of its element), since opening the block is the expensive part.
+//!
 //! dd(q) is also capped by a gradation limit ([`GRADING`]).
 //! Accepted nodes carry dd(q) as their own density value, so the field keeps interpolating from
 //! the boundary spacings and the density points as the mesh fills in.
 
 use super::Generator;
 use crate::error::Result;
-use crate::geometry::{circumcenter, Point};
+use crate::geometry::{circumcenter, dist2, Point};
 use crate::mesh::NONE;
 use crate::triangulation::Located;
 
@@ -98,7 +101,9 @@ impl Generator<'_> {
             // Quick reject: the element is already no larger than the local spacing.
             let r = crate::geometry::dist(cc, pa);
             let h_here = self.h[a as usize].min(self.h[b as usize]).min(self.h[c as usize]);
-            if alpha * r < h_here.min(self.spacing_at(t, cc)) * 0.999 {
+            // (min(h, s)·0.999 = min(h·0.999, s·0.999) exactly, so the interpolation is only
+            // needed when the corners' spacing alone would reject.)
+            if alpha * r < h_here * 0.999 && alpha * r < self.spacing_at(t, cc) * 0.999 {
                 continue;
             }
             // Location test: the circumcentre when it lies in the domain, else the centroid
@@ -109,6 +114,14 @@ impl Generator<'_> {
                 _ => ([(pa[0] + pb[0] + pc[0]) / 3.0, (pa[1] + pb[1] + pc[1]) / 3.0], t),
             };
             let dd = self.graded(home, q, self.spacing_at(home, q));
+            // Space test, first part: the corners of `home` are on the boundary of any valid
+            // cavity of q, so q nearer to one of them than dd/α fails the space test whatever
+            // the cavity (checked before opening it, which costs far more).
+            let near = self.tri.corners(home).iter().map(|&v| dist2(self.tri.p(v), q)).fold(f64::INFINITY, f64::min);
+            if alpha * near.sqrt() < dd {
+                self.report.space_rejections += 1;
+                continue;
+            }
             // Shape test: the block must re-triangulate as a valid star around q.
             if !self.tri.open_cavity(q, &[home], NONE, &mut self.cav) {
                 continue;
