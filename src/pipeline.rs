@@ -22,28 +22,34 @@ const CURVED_REPAIR_ROUNDS: usize = 4;
 pub fn mesh(domain: &Domain, options: &Options) -> Result<Mesh> {
     options.check()?;
     let boundary = discretize(domain, options.max_nodes)?;
-    let mut generator = Generator::start(&boundary, &domain.sizes, domain.size_field.as_ref(), options)?;
-    let mut m = generator.output()?;
-    if options.order == 2 {
-        let mut splits = 0;
-        for round in 0.. {
-            let (q, failed) = to_quadratic_of_generated(&m)?;
-            let split = if failed.is_empty() || round >= CURVED_REPAIR_ROUNDS {
-                0
-            } else {
-                generator.split_output_edges(&failed)?
-            };
-            if split == 0 {
-                m = q;
-                break;
-            }
-            splits += split;
-            m = generator.output()?;
-        }
-        m.report.curved_splits = splits;
-    }
+    let generator = Generator::start(&boundary, &domain.sizes, domain.size_field.as_ref(), options)?;
+    // Only the curved repairs reuse the generator; otherwise the output frees it as it goes.
+    let mut m = if options.order == 2 { curved(generator)? } else { generator.into_output()? };
     if options.renumber != Method::None {
         m = renumber(&m, options.renumber)?.0;
     }
+    Ok(m)
+}
+
+/// The 6-node mesh: curved boundary edges whose elements fail are split and the mesh rebuilt,
+/// up to [`CURVED_REPAIR_ROUNDS`] times.
+fn curved(mut generator: Generator<'_>) -> Result<Mesh> {
+    let mut m = generator.output()?;
+    let mut splits = 0;
+    for round in 0.. {
+        let (q, failed) = to_quadratic_of_generated(&m)?;
+        let split = if failed.is_empty() || round >= CURVED_REPAIR_ROUNDS {
+            0
+        } else {
+            generator.split_output_edges(&failed)?
+        };
+        if split == 0 {
+            m = q;
+            break;
+        }
+        splits += split;
+        m = generator.output()?;
+    }
+    m.report.curved_splits = splits;
     Ok(m)
 }

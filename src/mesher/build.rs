@@ -37,7 +37,6 @@ impl Generator<'_> {
             self.vcurve[v as usize] = node.curve;
             self.vt[v as usize] = node.t;
             self.h[v as usize] = node.h;
-            self.vmark[v as usize] = boundary.markers.get(node.curve as usize).copied().unwrap_or(0);
             loop_vertices[li][k] = v;
         }
         self.report.boundary_nodes = total as u32;
@@ -137,7 +136,6 @@ impl Generator<'_> {
         self.h.resize(n, f64::INFINITY);
         self.vcurve.resize(n, NONE);
         self.vt.resize(n, 0.0);
-        self.vmark.resize(n, 0);
         self.sharp.resize(n, false);
     }
 }

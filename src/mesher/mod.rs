@@ -28,8 +28,7 @@ pub fn generate(
     size_field: Option<&SizeGrid>,
     options: &Options,
 ) -> Result<Mesh> {
-    let mut g = Generator::start(boundary, sizes, size_field, options)?;
-    g.output()
+    Generator::start(boundary, sizes, size_field, options)?.into_output()
 }
 
 impl<'a> Generator<'a> {
@@ -74,7 +73,6 @@ impl<'a> Generator<'a> {
             h: vec![f64::INFINITY; 3],
             vcurve: vec![NONE; 3],
             vt: vec![0.0; 3],
-            vmark: vec![0; 3],
             sharp: vec![false; 3],
             unit: 2f64.powi(radius.log2().floor() as i32),
             min_edge: 1024.0 * f64::EPSILON * (shift[0].abs().max(shift[1].abs()) + radius),
@@ -111,8 +109,6 @@ pub(crate) struct Generator<'a> {
     /// Per vertex: the curve it lies on (NONE inside) and its parameter there.
     pub vcurve: Vec<u32>,
     pub vt: Vec<f64>,
-    /// Per vertex: boundary marker (0 inside).
-    pub vmark: Vec<i32>,
     /// Per vertex: an input corner whose interior angle is below 60°.
     pub sharp: Vec<bool>,
     /// A power of two near the domain's size: the radii of the concentric shells on which
@@ -241,8 +237,6 @@ impl Generator<'_> {
         self.h[v as usize] = h;
         self.vcurve[v as usize] = curve;
         self.vt[v as usize] = t;
-        self.vmark[v as usize] =
-            if curve == NONE { 0 } else { self.markers.get(curve as usize).copied().unwrap_or(0) };
         Ok(v)
     }
 }

@@ -7,7 +7,18 @@ use crate::mesh::{CurveSpan, Mesh, NONE};
 use crate::triangulation::next;
 
 impl Generator<'_> {
+    /// The mesh; the generator stays usable (for [`Generator::split_output_edges`]).
     pub(crate) fn output(&mut self) -> Result<Mesh> {
+        self.build_output(false)
+    }
+
+    /// The mesh, giving the generator up: its per-vertex arrays are freed as soon as the node
+    /// coordinates are out, so they and the element arrays are never all held at once.
+    pub(crate) fn into_output(mut self) -> Result<Mesh> {
+        self.build_output(true)
+    }
+
+    fn build_output(&mut self, release: bool) -> Result<Mesh> {
         let mut edge_halfedges = Vec::new();
         let tri = &self.tri;
         let nv = tri.pts.len();
@@ -42,9 +53,17 @@ impl Generator<'_> {
                 let p = tri.pts[v];
                 coords.push(p[0] + self.shift[0]);
                 coords.push(p[1] + self.shift[1]);
-                node_markers.push(self.vmark[v]);
+                node_markers.push(self.markers.get(self.vcurve[v] as usize).copied().unwrap_or(0));
             }
         }
+        if release {
+            self.h = Vec::new();
+            self.vcurve = Vec::new();
+            self.vt = Vec::new();
+            self.sharp = Vec::new();
+            self.tri.release_vertex_arrays();
+        }
+        let tri = &self.tri;
         let mut elements = Vec::new();
         elements.try_reserve(3 * ne as usize).map_err(|_| too_large(nv))?;
         let mut neighbors = Vec::with_capacity(3 * ne as usize);

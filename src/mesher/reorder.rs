@@ -52,23 +52,28 @@ impl Generator<'_> {
         }
         drop(keys);
 
-        // Triangles by the new id of their lowest corner: the fans follow the nodes' order.
-        let mut keys: Vec<u64> = (0..tri.slots() as u32)
-            .filter(|&t| tri.alive(t))
-            .map(|t| {
-                let low = tri.corners(t).iter().map(|&v| new_vertex[v as usize]).min().unwrap_or(0);
-                (u64::from(low) << 32) | u64::from(t)
-            })
-            .collect();
-        radix_sort_high32(&mut keys, u32::BITS - (n as u32).leading_zeros())?;
-        let old_slot: Vec<u32> = keys.iter().map(|&k| k as u32).collect();
-        drop(keys);
+        // Triangles by the new id of their lowest corner (ties by slot), a counting sort: the
+        // fans follow the nodes' order.
+        let low = |t: u32| tri.corners(t).iter().map(|&v| new_vertex[v as usize]).min().unwrap_or(0) as usize;
+        let mut start = vec![0u32; n + 1];
+        for t in (0..tri.slots() as u32).filter(|&t| tri.alive(t)) {
+            start[low(t) + 1] += 1;
+        }
+        for v in 0..n {
+            start[v + 1] += start[v];
+        }
+        let mut old_slot = vec![0u32; start[n] as usize];
+        for t in (0..tri.slots() as u32).filter(|&t| tri.alive(t)) {
+            let at = &mut start[low(t)];
+            old_slot[*at as usize] = t;
+            *at += 1;
+        }
+        drop(start);
 
         self.tri.permute(&new_vertex, &old_slot);
         by_vertex(&mut self.h, &new_vertex, |x| x);
         by_vertex(&mut self.vcurve, &new_vertex, |x| x);
         by_vertex(&mut self.vt, &new_vertex, |x| x);
-        by_vertex(&mut self.vmark, &new_vertex, |x| x);
         by_vertex(&mut self.sharp, &new_vertex, |x| x);
         Ok(())
     }

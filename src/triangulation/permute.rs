@@ -1,5 +1,5 @@
 //! Renumbering of vertices and triangle slots (for memory locality), keeping the triangulation
-//! the same.
+//! the same; releasing what an output no longer needs.
 
 use super::{Subsegment, Triangulation};
 use crate::mesh::NONE;
@@ -32,6 +32,19 @@ impl Triangulation {
         per_triangle(&mut self.inside, old_slot);
         per_triangle(&mut self.stamp, old_slot);
         self.free.clear();
+    }
+}
+
+impl Triangulation {
+    /// Frees the per-vertex arrays (coordinates included) and the cavity stamps, keeping the
+    /// triangles, their adjacency and the subsegments: what an output still reads. Nothing else
+    /// may be called afterwards.
+    pub fn release_vertex_arrays(&mut self) {
+        self.pts = Vec::new();
+        self.vert_edge = Vec::new();
+        self.fan_of = Vec::new();
+        self.fan_stamp = Vec::new();
+        self.stamp = Vec::new();
     }
 }
 
