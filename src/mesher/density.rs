@@ -102,8 +102,14 @@ impl Generator<'_> {
             let r = crate::geometry::dist(cc, pa);
             let h_here = self.h[a as usize].min(self.h[b as usize]).min(self.h[c as usize]);
             // (min(h, s)·0.999 = min(h·0.999, s·0.999) exactly, so the interpolation is only
-            // needed when the corners' spacing alone would reject.)
-            if alpha * r < h_here * 0.999 && alpha * r < self.spacing_at(t, cc) * 0.999 {
+            // needed when the corners' spacing alone would reject. Without a size field it is a
+            // convex combination of the corners' spacings, at least their minimum up to
+            // rounding, so then it only matters within rounding of the threshold.)
+            let size = alpha * r;
+            if size < h_here * 0.999
+                && ((self.size_field.is_none() && size < h_here * (0.999 * (1.0 - 1e-12)))
+                    || size < self.spacing_at(t, cc) * 0.999)
+            {
                 continue;
             }
             // Location test: the circumcentre when it lies in the domain, else the centroid
