@@ -143,6 +143,26 @@ fn halving_h_about_quadruples_the_element_count() {
 }
 
 #[test]
+fn meshes_large_enough_to_be_renumbered_stay_valid() {
+    // Above 2^15 triangle slots the generator renumbers nodes and slots spatially after density
+    // insertion (debug builds check the triangulation after that stage too).
+    for order in [1, 2] {
+        let m = mesh(&square(0.008), &Options { order, ..Options::default() }).unwrap();
+        m.validate().unwrap();
+        assert!(m.element_count() > 40_000, "{} elements", m.element_count());
+        let area: f64 = (0..m.element_count())
+            .map(|e| {
+                let v = m.element(e);
+                let (a, b, c) = (m.point(v[0]), m.point(v[1]), m.point(v[2]));
+                0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]))
+            })
+            .sum();
+        assert!((area - 1.0).abs() < 1e-9, "area {area}");
+        assert!(min_angle(&m) >= 25.0 - 1e-9, "min angle {}", min_angle(&m));
+    }
+}
+
+#[test]
 fn edges_near_a_density_point_follow_its_spacing() {
     let mut d = square(0.1);
     d.sizes.push(p2mesh::SizePoint { at: [0.5, 0.5], h: 0.01 });

@@ -118,3 +118,45 @@ fn constraints_are_recovered_and_fixed() {
         t.sanity_check().unwrap();
     }
 }
+
+#[test]
+fn permuting_vertices_and_slots_keeps_the_triangulation() {
+    let mut t = random_triangulation(1500, 5);
+    // Free slots in the middle, a fixed edge and its subsegment.
+    let Located::In(home) = t.locate(0, [0.5, 0.5]) else { panic!("lost") };
+    let mut cav = Cavity::new();
+    t.insert_with([0.5, 0.5], &[home], &mut cav).unwrap();
+    let (a, b) = (10, 700);
+    t.subsegs.push(Subsegment { a, b, curve: 0, ta: 0.0, tb: 1.0 });
+    t.insert_constraint(a, b, 0).unwrap();
+    let corners = |t: &Triangulation| {
+        let mut v: Vec<[u64; 6]> = (0..t.slots() as u32)
+            .filter(|&x| t.alive(x))
+            .map(|x| {
+                let mut c = t.corners(x).map(|v| t.p(v));
+                c.sort_by(|p, q| p.partial_cmp(q).unwrap());
+                [c[0][0], c[0][1], c[1][0], c[1][1], c[2][0], c[2][1]].map(f64::to_bits)
+            })
+            .collect();
+        v.sort_unstable();
+        v
+    };
+    let before = corners(&t);
+    let n = t.pts.len() as u32;
+    // Reverse the real vertices; take the live slots backwards.
+    let new_vertex: Vec<u32> = (0..n).map(|v| if v < 3 { v } else { n + 2 - v }).collect();
+    let old_slot: Vec<u32> = (0..t.slots() as u32).rev().filter(|&x| t.alive(x)).collect();
+    let live = old_slot.len();
+    t.permute(&new_vertex, &old_slot);
+    t.sanity_check().unwrap();
+    assert_eq!(t.slots(), live);
+    assert_eq!(corners(&t), before);
+    let s = t.subsegs[0];
+    assert_eq!((s.a, s.b), (new_vertex[a as usize], new_vertex[b as usize]));
+    let e = t.find_edge(s.a, s.b).expect("the fixed edge survives");
+    assert_eq!(t.seg[e as usize], 0);
+    // Insertion still works on the renumbered arrays.
+    let Located::In(home) = t.locate(0, [0.25, 0.75]) else { panic!("lost") };
+    t.insert_with([0.25, 0.75], &[home], &mut cav).unwrap();
+    t.sanity_check().unwrap();
+}
