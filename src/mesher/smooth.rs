@@ -20,6 +20,7 @@ impl Generator<'_> {
         let sweeps = self.options.smooth;
         let mut ring: Vec<u32> = Vec::new();
         let n = self.tri.pts.len() as u32;
+        let bound_cos = self.options.min_angle.to_radians().cos();
         // Nodes moved by any sweep: only edges next to them can have stopped being Delaunay.
         let mut moved_node = vec![false; if sweeps > 0 { n as usize } else { 0 }];
         for _ in 0..sweeps {
@@ -33,7 +34,7 @@ impl Generator<'_> {
                     continue;
                 }
                 let Some((target, t_new)) = self.smoothing_target(v, &ring, on_curve) else { continue };
-                if self.try_move(v, &ring, target) {
+                if self.try_move(v, &ring, target, bound_cos) {
                     if let Some(t) = t_new {
                         self.slide_parameters(v, &ring, t);
                     }
@@ -149,8 +150,8 @@ impl Generator<'_> {
     }
 
     /// Moves `v` to `target` when every triangle around it stays valid and the worst quality of
-    /// the domain elements around it does not drop.
-    fn try_move(&mut self, v: u32, ring: &[u32], target: Point) -> bool {
+    /// the domain elements around it does not drop (`bound_cos`: cosine of the angle bound).
+    fn try_move(&mut self, v: u32, ring: &[u32], target: Point, bound_cos: f64) -> bool {
         let p = self.tri.p(v);
         let (mut worst, mut new_worst) = (f64::INFINITY, f64::INFINITY);
         // Cosines of the smallest angles (larger = sharper), before and after the move.
@@ -183,7 +184,7 @@ impl Generator<'_> {
         // Neither the angle bound that refinement reached nor the smallest angle around `v` may
         // suffer. Decided on the cosines; when they are too close to call (or degenerate), on
         // the angles themselves, so the decision is the one the angles give.
-        let margin = new_sharpest_cos - sharpest_cos.max(self.options.min_angle.to_radians().cos());
+        let margin = new_sharpest_cos - sharpest_cos.max(bound_cos);
         let sharper = if !degenerate && margin.abs() > 1e-9 {
             margin > 0.0
         } else {

@@ -240,12 +240,15 @@ impl Triangulation {
             self.tri[i] = NONE;
             self.tri[i + 1] = NONE;
             self.tri[i + 2] = NONE;
-            self.free.push(t);
         }
         let g = self.generation;
         cav.created.clear();
-        for &(a, b, outer, s, ins) in &edges {
-            let t = self.alloc_triangle();
+        // The fan reuses the cavity's slots, last first (as if they had gone through the free
+        // list), then free or new ones; a fan always has two triangles more than its cavity.
+        let m = cav.triangles.len();
+        self.free.extend_from_slice(&cav.triangles[..m.saturating_sub(edges.len())]);
+        for (k, &(a, b, outer, s, ins)) in edges.iter().enumerate() {
+            let t = if k < m { cav.triangles[m - 1 - k] } else { self.alloc_triangle() };
             cav.created.push(t);
             let i = 3 * t;
             self.tri[i as usize] = a;
