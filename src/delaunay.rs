@@ -135,26 +135,42 @@ fn mix(i: u64) -> u32 {
     ((z ^ (z >> 31)) >> 32) as u32
 }
 
-/// Position of cell (x, y) of a 2^bits × 2^bits grid along the Hilbert curve.
+/// One level of the Hilbert curve as a state machine: the state says how the current quadrant's
+/// sub-curve is transformed (bit 0: x and y swapped, bit 1: both complemented; the two commute);
+/// indexed by `4 * state + 2 * x_bit + y_bit`, an entry holds the quadrant's digit (bits 0–1)
+/// and the next state (bits 2–3).
+const HILBERT_STEP: [u8; 16] = {
+    let mut table = [0u8; 16];
+    let mut i = 0;
+    while i < 16 {
+        let (state, bx, by) = (i / 4, (i / 2) % 2, i % 2);
+        let (swap, comp) = (state % 2, state / 2);
+        let (mut tx, mut ty) = if swap == 1 { (by, bx) } else { (bx, by) };
+        tx ^= comp;
+        ty ^= comp;
+        let digit = (3 * tx) ^ ty;
+        // The standard rotation: in the lower quadrants the sub-curve is transposed, and in
+        // the lower-right one also reflected.
+        let (swap, comp) = if ty == 0 { (swap ^ 1, comp ^ tx) } else { (swap, comp) };
+        table[i] = (digit | ((swap + 2 * comp) << 2)) as u8;
+        i += 1;
+    }
+    table
+};
+
+/// Position of cell (x, y) of a 2^bits × 2^bits grid along the Hilbert curve (starting at
+/// (0, 0), first step along y). Branch-free: one table step per level.
 #[inline]
-pub(crate) fn hilbert_index(mut x: u32, mut y: u32, bits: u32) -> u32 {
+pub(crate) fn hilbert_index(x: u32, y: u32, bits: u32) -> u32 {
     let mut d = 0u32;
-    let mut s = 1u32 << (bits - 1);
-    while s > 0 {
-        let rx = u32::from(x & s != 0);
-        let ry = u32::from(y & s != 0);
-        d += s * s * ((3 * rx) ^ ry);
-        // Rotate the quadrant so the sub-curve has the standard orientation.
-        if ry == 0 {
-            if rx == 1 {
-                x = s.wrapping_mul(2).wrapping_sub(1) - x;
-                y = s.wrapping_mul(2).wrapping_sub(1) - y;
-            }
-            std::mem::swap(&mut x, &mut y);
-        }
-        x &= s.wrapping_sub(1);
-        y &= s.wrapping_sub(1);
-        s >>= 1;
+    let mut state = 0u32;
+    let mut level = bits;
+    while level > 0 {
+        level -= 1;
+        let quadrant = (((x >> level) & 1) << 1) | ((y >> level) & 1);
+        let step = u32::from(HILBERT_STEP[(4 * state + quadrant) as usize]);
+        d = (d << 2) | (step & 3);
+        state = step >> 2;
     }
     d
 }
