@@ -163,6 +163,36 @@ fn meshes_large_enough_to_be_renumbered_stay_valid() {
 }
 
 #[test]
+fn report_lists_exactly_the_elements_left_below_the_angle_bound() {
+    // A 8.5° wedge: the elements in its tip cannot reach 25°. Without smoothing the output is
+    // refinement's own triangulation, so the report's list must match the mesh.
+    let d = Domain {
+        loops: vec![polygon(&[[0.0, 0.0], [1.0, 0.0], [1.0, 0.15]], 0.02, 1)],
+        ..Default::default()
+    };
+    let m = mesh(&d, &Options::default().with_smooth(0).with_renumber(p2mesh::Method::None)).unwrap();
+    let left = &m.report.unresolved;
+    assert!(!left.is_empty() && left.len() < 1000, "{} unresolved", left.len());
+    let near = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).abs() + (p[1] - q[1]).abs() < 1e-12;
+    let mut listed = 0;
+    for e in 0..m.element_count() {
+        let v = m.element(e);
+        let (a, b, c) = (m.point(v[0]), m.point(v[1]), m.point(v[2]));
+        let angle = p2mesh::triangle_angles(a, b, c).into_iter().fold(f64::INFINITY, f64::min);
+        let centroid = [(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0];
+        let is_listed = left.iter().any(|&p| near(p, centroid));
+        if angle < 25.0 - 1e-6 {
+            assert!(is_listed, "element {e} ({angle}°) not reported");
+        }
+        if is_listed {
+            assert!(angle < 25.0 + 1e-6, "element {e} ({angle}°) reported");
+            listed += 1;
+        }
+    }
+    assert_eq!(listed, left.len());
+}
+
+#[test]
 fn edges_near_a_density_point_follow_its_spacing() {
     let mut d = square(0.1);
     d.sizes.push(p2mesh::SizePoint { at: [0.5, 0.5], h: 0.01 });

@@ -38,6 +38,9 @@ impl Generator<'_> {
             .filter(|&t| self.tri.alive(t) && self.tri.inside[t as usize])
             .collect();
         let mut head = 0usize;
+        // Every bad element refinement looked at (the only ones that can still be bad at the
+        // end: elements never change shape here, and every new one is queued).
+        let mut looked_at: Vec<u32> = Vec::new();
         loop {
             // Encroached subsegments first.
             while let Some(e) = segq.pop() {
@@ -66,6 +69,7 @@ impl Generator<'_> {
             if !self.tri.alive(t) || !self.tri.inside[t as usize] || !self.is_bad(t, cos2) {
                 continue;
             }
+            looked_at.push(t);
             // What stays bad is collected into the report at the end.
             if self.unimprovable(t) {
                 continue;
@@ -121,9 +125,13 @@ impl Generator<'_> {
                 head = 0;
             }
         }
-        // Report what is left below the bounds.
+        // Report what is left below the bounds, in slot order: of the elements looked at and
+        // those still queued when the budget stopped refinement.
+        looked_at.extend_from_slice(&triq[head.min(triq.len())..]);
+        looked_at.sort_unstable();
+        looked_at.dedup();
         let mut left: Vec<Point> = Vec::new();
-        for t in 0..self.tri.slots() as u32 {
+        for t in looked_at {
             if self.tri.alive(t) && self.tri.inside[t as usize] && self.is_bad(t, cos2) {
                 let [a, b, c] = self.tri.corners(t);
                 let (pa, pb, pc) = (self.tri.p(a), self.tri.p(b), self.tri.p(c));
