@@ -95,23 +95,9 @@ impl Generator<'_> {
             if !self.tri.alive(t) || !self.tri.inside[t as usize] {
                 continue;
             }
+            let Some(cc) = self.candidate(t, alpha) else { continue };
             let [a, b, c] = self.tri.corners(t);
             let (pa, pb, pc) = (self.tri.p(a), self.tri.p(b), self.tri.p(c));
-            let Some(cc) = circumcenter(pa, pb, pc) else { continue };
-            // Quick reject: the element is already no larger than the local spacing.
-            let r = crate::geometry::dist(cc, pa);
-            let h_here = self.h[a as usize].min(self.h[b as usize]).min(self.h[c as usize]);
-            // (min(h, s)·0.999 = min(h·0.999, s·0.999) exactly, so the interpolation is only
-            // needed when the corners' spacing alone would reject. Without a size field it is a
-            // convex combination of the corners' spacings, at least their minimum up to
-            // rounding, so then it only matters within rounding of the threshold.)
-            let size = alpha * r;
-            if size < h_here * 0.999
-                && ((self.size_field.is_none() && size < h_here * (0.999 * (1.0 - 1e-12)))
-                    || size < self.spacing_at(t, cc) * 0.999)
-            {
-                continue;
-            }
             // Location test: the circumcentre when it lies in the domain, else the centroid
             // (elements of the boundary triangulation are often slivers whose circumcentres fall
             // far outside).
@@ -146,7 +132,13 @@ impl Generator<'_> {
             }
             self.commit(q, dd, NONE, 0.0)?;
             self.report.density_nodes += 1;
-            queue.extend_from_slice(&self.cav.created);
+            // New elements too small for a node are refused now, while they are in the cache
+            // (the decision depends on the element alone, so it would be the same later).
+            for &t in &self.cav.created {
+                if self.tri.inside[t as usize] && self.candidate(t, alpha).is_some() {
+                    queue.push(t);
+                }
+            }
             if head > 1 << 16 && head * 2 > queue.len() {
                 queue.drain(..head);
                 generation_end -= head.min(generation_end);
@@ -154,6 +146,25 @@ impl Generator<'_> {
             }
         }
         Ok(())
+    }
+
+    /// The circumcentre of element `t` when the element is larger than the local spacing (a
+    /// candidate for a node), else `None` (the quick reject).
+    fn candidate(&self, t: u32, alpha: f64) -> Option<Point> {
+        let [a, b, c] = self.tri.corners(t);
+        let (pa, pb, pc) = (self.tri.p(a), self.tri.p(b), self.tri.p(c));
+        let cc = circumcenter(pa, pb, pc)?;
+        let r = crate::geometry::dist(cc, pa);
+        let h_here = self.h[a as usize].min(self.h[b as usize]).min(self.h[c as usize]);
+        // (min(h, s)·0.999 = min(h·0.999, s·0.999) exactly, so the interpolation is only
+        // needed when the corners' spacing alone would reject. Without a size field it is a
+        // convex combination of the corners' spacings, at least their minimum up to rounding,
+        // so then it only matters within rounding of the threshold.)
+        let size = alpha * r;
+        let small = size < h_here * 0.999
+            && ((self.size_field.is_none() && size < h_here * (0.999 * (1.0 - 1e-12)))
+                || size < self.spacing_at(t, cc) * 0.999);
+        (!small).then_some(cc)
     }
 
     /// Applies the gradation limit to a spacing `h` wanted at `q` in element `t`.
