@@ -135,42 +135,66 @@ fn mix(i: u64) -> u32 {
     ((z ^ (z >> 31)) >> 32) as u32
 }
 
-/// Position of cell (x, y) of a 2^bits × 2^bits grid along the Hilbert curve.
+/// One level of the Hilbert curve as a state machine: the state says how the current quadrant's
+/// sub-curve is transformed (bit 0: x and y swapped, bit 1: both complemented; the two commute);
+/// indexed by `4 * state + 2 * x_bit + y_bit`, an entry holds the quadrant's digit (bits 0–1)
+/// and the next state (bits 2–3).
+const HILBERT_STEP: [u8; 16] = {
+    let mut table = [0u8; 16];
+    let mut i = 0;
+    while i < 16 {
+        let (state, bx, by) = (i / 4, (i / 2) % 2, i % 2);
+        let (swap, comp) = (state % 2, state / 2);
+        let (mut tx, mut ty) = if swap == 1 { (by, bx) } else { (bx, by) };
+        tx ^= comp;
+        ty ^= comp;
+        let digit = (3 * tx) ^ ty;
+        // The standard rotation: in the lower quadrants the sub-curve is transposed, and in
+        // the lower-right one also reflected.
+        let (swap, comp) = if ty == 0 { (swap ^ 1, comp ^ tx) } else { (swap, comp) };
+        table[i] = (digit | ((swap + 2 * comp) << 2)) as u8;
+        i += 1;
+    }
+    table
+};
+
+/// Position of cell (x, y) of a 2^bits × 2^bits grid along the Hilbert curve (starting at
+/// (0, 0), first step along y). Branch-free: one table step per level.
 #[inline]
-pub(crate) fn hilbert_index(mut x: u32, mut y: u32, bits: u32) -> u32 {
+pub(crate) fn hilbert_index(x: u32, y: u32, bits: u32) -> u32 {
     let mut d = 0u32;
-    let mut s = 1u32 << (bits - 1);
-    while s > 0 {
-        let rx = u32::from(x & s != 0);
-        let ry = u32::from(y & s != 0);
-        d += s * s * ((3 * rx) ^ ry);
-        // Rotate the quadrant so the sub-curve has the standard orientation.
-        if ry == 0 {
-            if rx == 1 {
-                x = s.wrapping_mul(2).wrapping_sub(1) - x;
-                y = s.wrapping_mul(2).wrapping_sub(1) - y;
-            }
-            std::mem::swap(&mut x, &mut y);
-        }
-        x &= s.wrapping_sub(1);
-        y &= s.wrapping_sub(1);
-        s >>= 1;
+    let mut state = 0u32;
+    let mut level = bits;
+    while level > 0 {
+        level -= 1;
+        let quadrant = (((x >> level) & 1) << 1) | ((y >> level) & 1);
+        let step = u32::from(HILBERT_STEP[(4 * state + quadrant) as usize]);
+        d = (d << 2) | (step & 3);
+        state = step >> 2;
     }
     d
 }
 
 /// Stable LSD radix sort of the keys by their high 32 bits, of which only the low `key_bits` are
-/// used (16-bit digits); the low 32 bits (point ids, already increasing) break ties.
+/// used; the low 32 bits (point ids, already increasing) break ties. The digits are as narrow as
+/// the fewest passes of at most 16 bits allow (22 bits: two passes of 11), so that the scatter
+/// writes go to fewer places at once.
 pub(crate) fn radix_sort_high32(keys: &mut Vec<u64>, key_bits: u32) -> Result<()> {
+    if key_bits == 0 {
+        return Ok(());
+    }
+    let passes = key_bits.div_ceil(16);
+    let digit = key_bits.div_ceil(passes);
+    let mask = (1u64 << digit) - 1;
     let mut tmp: Vec<u64> = Vec::new();
     reserve(&mut tmp, keys.len())?;
     tmp.resize(keys.len(), 0);
-    let mut count = vec![0usize; 1 << 16];
-    let mut shift = 32;
-    while shift < 32 + key_bits {
+    let mut count = vec![0usize; 1 << digit];
+    for pass in 0..passes {
+        let shift = 32 + pass * digit;
         count.iter_mut().for_each(|c| *c = 0);
         for &k in keys.iter() {
-            count[((k >> shift) & 0xffff) as usize] += 1;
+            count[((k >> shift) & mask) as usize] += 1;
         }
         let mut sum = 0;
         for c in count.iter_mut() {
@@ -179,12 +203,11 @@ pub(crate) fn radix_sort_high32(keys: &mut Vec<u64>, key_bits: u32) -> Result<()
             sum += here;
         }
         for &k in keys.iter() {
-            let slot = &mut count[((k >> shift) & 0xffff) as usize];
+            let slot = &mut count[((k >> shift) & mask) as usize];
             tmp[*slot] = k;
             *slot += 1;
         }
         std::mem::swap(keys, &mut tmp);
-        shift += 16;
     }
     Ok(())
 }
@@ -206,54 +229,6 @@ fn collinear_hull(pts: &[Point], order: &[u32]) -> Vec<u32> {
     ids.sort_unstable_by(|&a, &b| key(a).partial_cmp(&key(b)).unwrap_or(std::cmp::Ordering::Equal));
     ids.dedup_by(|a, b| pts[*a as usize] == pts[*b as usize]);
     ids.into_iter().map(|i| order[i as usize]).collect()
-}
-
-/// ε = 2^-53 and Shewchuk's first-stage error bounds for orient2d and incircle ("Adaptive
-/// Precision Floating-Point Arithmetic and Fast Robust Geometric Predicates", 1997).
-const EPS: f64 = 1.0 / 9_007_199_254_740_992.0;
-const CCW_BOUND_A: f64 = (3.0 + 16.0 * EPS) * EPS;
-const ICC_BOUND_A: f64 = (10.0 + 96.0 * EPS) * EPS;
-
-/// Sign-exact orientation of (a, b, c) (positive when CCW): the float determinant when it clears
-/// the error bound, else the exact predicate. Inlined here because the walk and the flips call
-/// it millions of times and nearly always decide in the first stage.
-#[inline(always)]
-fn orient_fast(a: Point, b: Point, c: Point) -> f64 {
-    let l = (a[0] - c[0]) * (b[1] - c[1]);
-    let r = (a[1] - c[1]) * (b[0] - c[0]);
-    let det = l - r;
-    let bound = CCW_BOUND_A * (l.abs() + r.abs());
-    if det > bound || -det > bound {
-        det
-    } else {
-        orient_value(a, b, c)
-    }
-}
-
-/// Exactly whether `d` is strictly inside the circle of the CCW triangle (a, b, c): the first
-/// stage inline, the exact predicate when it cannot decide.
-#[inline(always)]
-fn in_circle_fast(a: Point, b: Point, c: Point, d: Point) -> bool {
-    let (adx, ady) = (a[0] - d[0], a[1] - d[1]);
-    let (bdx, bdy) = (b[0] - d[0], b[1] - d[1]);
-    let (cdx, cdy) = (c[0] - d[0], c[1] - d[1]);
-    let (bc, cb) = (bdx * cdy, cdx * bdy);
-    let (ca, ac) = (cdx * ady, adx * cdy);
-    let (ab, ba) = (adx * bdy, bdx * ady);
-    let alift = adx * adx + ady * ady;
-    let blift = bdx * bdx + bdy * bdy;
-    let clift = cdx * cdx + cdy * cdy;
-    let det = alift * (bc - cb) + blift * (ca - ac) + clift * (ab - ba);
-    let permanent =
-        (bc.abs() + cb.abs()) * alift + (ca.abs() + ac.abs()) * blift + (ab.abs() + ba.abs()) * clift;
-    let bound = ICC_BOUND_A * permanent;
-    if det > bound {
-        true
-    } else if -det > bound {
-        false
-    } else {
-        in_circle(a, b, c, d)
-    }
 }
 
 /// Offset of the next / previous halfedge within a triangle, by position.
@@ -337,7 +312,7 @@ impl Builder {
                 // Ghost (v, u, ghost) of hull edge u → v, G at position k.
                 let a = v[(k + 1) % 3];
                 let b = v[(k + 2) % 3];
-                if orient_fast(self.pt(a), self.pt(b), p) > 0.0 {
+                if orient_value(self.pt(a), self.pt(b), p) > 0.0 {
                     return t;
                 }
                 let across = self.half[(e + (k as u32 + 1) % 3) as usize];
@@ -352,7 +327,7 @@ impl Builder {
                 if f != entry {
                     let a = self.tri[f as usize];
                     let b = self.tri[next(f) as usize];
-                    if orient_fast(self.pt(a), self.pt(b), p) < 0.0 {
+                    if orient_value(self.pt(a), self.pt(b), p) < 0.0 {
                         entry = self.half[f as usize];
                         t = entry / 3;
                         moved = true;
@@ -431,7 +406,7 @@ impl Builder {
                 };
                 self.in_ghost(u, v, pp)
             } else {
-                in_circle_fast(self.pt(y), self.pt(x), self.pt(q), pp)
+                in_circle(self.pt(y), self.pt(x), self.pt(q), pp)
             };
             if !inside {
                 continue;
@@ -457,7 +432,7 @@ impl Builder {
     #[inline]
     fn in_ghost(&self, u: u32, v: u32, p: Point) -> bool {
         let (pu, pv) = (self.pt(u), self.pt(v));
-        let o = orient_fast(pu, pv, p);
+        let o = orient_value(pu, pv, p);
         if o != 0.0 {
             return o > 0.0;
         }

@@ -34,33 +34,14 @@ pub(crate) fn run(
     let boundary = discretize(domain, options.max_nodes)?;
     let mut generator =
         Generator::start(&boundary, &domain.sizes, domain.size_field.as_ref(), options, trace)?;
-    let mut m = generator.output()?;
-    if options.order == 2 {
-        let mut splits = 0;
-        for round in 0.. {
-            let (q, failed) = to_quadratic_of_generated(&m)?;
-            let split = if failed.is_empty() || round >= CURVED_REPAIR_ROUNDS {
-                0
-            } else {
-                if let Some(r) = generator.trace.as_deref_mut() {
-                    r.stage = Stage::CurveRepair;
-                }
-                generator.split_output_edges(&failed)?
-            };
-            if split == 0 {
-                if let Some(r) = generator.trace.as_deref_mut() {
-                    r.sync(&generator.tri);
-                    r.mid_nodes(&q);
-                }
-                m = q;
-                break;
-            }
-            splits += split;
-            m = generator.output()?;
-        }
-        m.report.curved_splits = splits;
-    }
-    let mut trace = generator.trace.take();
+    // Only the curved repairs reuse the generator; otherwise the output frees it as it goes.
+    let (mut m, mut trace) = if options.order == 2 {
+        let m = curved(&mut generator)?;
+        (m, generator.trace.take())
+    } else {
+        let trace = generator.trace.take();
+        (generator.into_output()?, trace)
+    };
     if options.renumber != Method::None {
         let (renumbered, r, node_old_to_new, element_new_to_old) =
             renumber_with_orders(&m, options.renumber)?;
@@ -70,4 +51,34 @@ pub(crate) fn run(
         m = renumbered;
     }
     Ok((m, trace))
+}
+
+/// The 6-node mesh: curved boundary edges whose elements fail are split and the mesh rebuilt,
+/// up to [`CURVED_REPAIR_ROUNDS`] times.
+fn curved(generator: &mut Generator<'_>) -> Result<Mesh> {
+    let mut m = generator.output()?;
+    let mut splits = 0;
+    for round in 0.. {
+        let (q, failed) = to_quadratic_of_generated(&m)?;
+        let split = if failed.is_empty() || round >= CURVED_REPAIR_ROUNDS {
+            0
+        } else {
+            if let Some(r) = generator.trace.as_deref_mut() {
+                r.stage = Stage::CurveRepair;
+            }
+            generator.split_output_edges(&failed)?
+        };
+        if split == 0 {
+            if let Some(r) = generator.trace.as_deref_mut() {
+                r.sync(&generator.tri);
+                r.mid_nodes(&q);
+            }
+            m = q;
+            break;
+        }
+        splits += split;
+        m = generator.output()?;
+    }
+    m.report.curved_splits = splits;
+    Ok(m)
 }

@@ -10,6 +10,7 @@ mod build;
 mod density;
 mod output;
 mod refine;
+mod reorder;
 mod smooth;
 
 use crate::domain::{Boundary, SizeGrid, SizePoint};
@@ -28,8 +29,7 @@ pub fn generate(
     size_field: Option<&SizeGrid>,
     options: &Options,
 ) -> Result<Mesh> {
-    let mut g = Generator::start(boundary, sizes, size_field, options, None)?;
-    g.output()
+    Generator::start(boundary, sizes, size_field, options, None)?.into_output()
 }
 
 impl<'a> Generator<'a> {
@@ -76,7 +76,6 @@ impl<'a> Generator<'a> {
             h: vec![f64::INFINITY; 3],
             vcurve: vec![NONE; 3],
             vt: vec![0.0; 3],
-            vmark: vec![0; 3],
             sharp: vec![false; 3],
             unit: 2f64.powi(radius.log2().floor() as i32),
             min_edge: 1024.0 * f64::EPSILON * (shift[0].abs().max(shift[1].abs()) + radius),
@@ -94,8 +93,15 @@ impl<'a> Generator<'a> {
         g.check_stage("boundary triangulation")?;
         g.record_stage(Stage::Density);
         g.check_budget_estimate()?;
+        let built = g.tri.pts.len();
         g.density()?;
         g.check_stage("density insertion")?;
+        // The recorder names triangles by slot, so a traced run is never renumbered (traces are
+        // capped far below the size from which renumbering pays; see `reorder`).
+        if g.trace.is_none() {
+            g.reorder(built)?;
+            g.check_stage("spatial renumbering")?;
+        }
         g.record_stage(Stage::Refinement);
         g.refine()?;
         g.check_stage("refinement")?;
@@ -115,8 +121,6 @@ pub(crate) struct Generator<'a> {
     /// Per vertex: the curve it lies on (NONE inside) and its parameter there.
     pub vcurve: Vec<u32>,
     pub vt: Vec<f64>,
-    /// Per vertex: boundary marker (0 inside).
-    pub vmark: Vec<i32>,
     /// Per vertex: an input corner whose interior angle is below 60°.
     pub sharp: Vec<bool>,
     /// A power of two near the domain's size: the radii of the concentric shells on which
@@ -274,8 +278,6 @@ impl Generator<'_> {
         self.h[v as usize] = h;
         self.vcurve[v as usize] = curve;
         self.vt[v as usize] = t;
-        self.vmark[v as usize] =
-            if curve == NONE { 0 } else { self.markers.get(curve as usize).copied().unwrap_or(0) };
         Ok(v)
     }
 }

@@ -20,6 +20,9 @@ impl Generator<'_> {
         let sweeps = self.options.smooth;
         let mut ring: Vec<u32> = Vec::new();
         let n = self.tri.pts.len() as u32;
+        let bound_cos = self.options.min_angle.to_radians().cos();
+        // Nodes moved by any sweep: only edges next to them can have stopped being Delaunay.
+        let mut moved_node = vec![false; if sweeps > 0 { n as usize } else { 0 }];
         for _ in 0..sweeps {
             let mut moved = 0u32;
             for v in 3..n {
@@ -31,11 +34,12 @@ impl Generator<'_> {
                     continue;
                 }
                 let Some((target, t_new)) = self.smoothing_target(v, &ring, on_curve) else { continue };
-                if self.try_move(v, &ring, target) {
+                if self.try_move(v, &ring, target, bound_cos) {
                     if let Some(t) = t_new {
                         self.slide_parameters(v, &ring, t);
                     }
                     moved += 1;
+                    moved_node[v as usize] = true;
                 }
             }
             if let Some(r) = self.trace.as_deref_mut() {
@@ -48,8 +52,21 @@ impl Generator<'_> {
             }
         }
         if sweeps > 0 {
-            let mut stack: Vec<u32> = (0..self.tri.tri.len() as u32)
-                .filter(|&e| self.tri.alive(e / 3) && self.tri.inside[(e / 3) as usize])
+            // Restore Delaunay from the flippable inside edges (each once, by its lower
+            // halfedge) whose quad has a moved node; all others kept their incircle test.
+            let tri = &self.tri;
+            let mut stack: Vec<u32> = (0..tri.tri.len() as u32)
+                .filter(|&e| {
+                    let f = tri.twin[e as usize];
+                    f != NONE
+                        && e < f
+                        && tri.seg[e as usize] == NONE
+                        && tri.alive(e / 3)
+                        && tri.inside[(e / 3) as usize]
+                        && [tri.tri[e as usize], tri.tri[f as usize], tri.tri[prev(e) as usize], tri.tri[prev(f) as usize]]
+                            .iter()
+                            .any(|&v| moved_node[v as usize])
+                })
                 .collect();
             self.report.smoothing_flips += self.tri.legalize(&mut stack);
         }
@@ -136,11 +153,13 @@ impl Generator<'_> {
     }
 
     /// Moves `v` to `target` when every triangle around it stays valid and the worst quality of
-    /// the domain elements around it does not drop.
-    fn try_move(&mut self, v: u32, ring: &[u32], target: Point) -> bool {
+    /// the domain elements around it does not drop (`bound_cos`: cosine of the angle bound).
+    fn try_move(&mut self, v: u32, ring: &[u32], target: Point, bound_cos: f64) -> bool {
         let p = self.tri.p(v);
         let (mut worst, mut new_worst) = (f64::INFINITY, f64::INFINITY);
-        let (mut sharpest, mut new_sharpest) = (f64::INFINITY, f64::INFINITY);
+        // Cosines of the smallest angles (larger = sharper), before and after the move.
+        let (mut sharpest_cos, mut new_sharpest_cos) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+        let mut degenerate = false;
         for &e in ring {
             let bv = self.tri.tri[next(e) as usize];
             let b = self.tri.p(bv);
@@ -156,12 +175,32 @@ impl Generator<'_> {
             if self.tri.inside[(e / 3) as usize] {
                 worst = worst.min(quality(p, b, c));
                 new_worst = new_worst.min(quality(target, b, c));
+                let (before, after) = (min_angle_cos(p, b, c), min_angle_cos(target, b, c));
+                degenerate |= !(before.is_finite() && after.is_finite());
+                sharpest_cos = sharpest_cos.max(before);
+                new_sharpest_cos = new_sharpest_cos.max(after);
+            }
+        }
+        if new_worst < worst {
+            return false;
+        }
+        // Neither the angle bound that refinement reached nor the smallest angle around `v` may
+        // suffer. Decided on the cosines; when they are too close to call (or degenerate), on
+        // the angles themselves, so the decision is the one the angles give.
+        let margin = new_sharpest_cos - sharpest_cos.max(bound_cos);
+        let sharper = if !degenerate && margin.abs() > 1e-9 {
+            margin > 0.0
+        } else {
+            let (mut sharpest, mut new_sharpest) = (f64::INFINITY, f64::INFINITY);
+            for &e in ring.iter().filter(|&&e| self.tri.inside[(e / 3) as usize]) {
+                let b = self.tri.p(self.tri.tri[next(e) as usize]);
+                let c = self.tri.p(self.tri.tri[prev(e) as usize]);
                 sharpest = sharpest.min(min_angle(p, b, c));
                 new_sharpest = new_sharpest.min(min_angle(target, b, c));
             }
-        }
-        // Neither the worst Q nor the angle bound that refinement reached may suffer.
-        if new_worst < worst || new_sharpest < sharpest.min(self.options.min_angle) {
+            new_sharpest < sharpest.min(self.options.min_angle)
+        };
+        if sharper {
             return false;
         }
         self.tri.pts[v as usize] = target;
@@ -184,6 +223,21 @@ impl Generator<'_> {
             }
         }
     }
+}
+
+/// Cosine of the smallest angle of triangle abc (opposite its shortest side), from the law of
+/// cosines; NaN for a degenerate triangle. Its numerator is at least the longer of the two other
+/// squared sides, so it suffers no cancellation.
+fn min_angle_cos(a: Point, b: Point, c: Point) -> f64 {
+    let (la, lb, lc) = (dist2(b, c), dist2(c, a), dist2(a, b));
+    let (s, o1, o2) = if la <= lb && la <= lc {
+        (la, lb, lc)
+    } else if lb <= lc {
+        (lb, lc, la)
+    } else {
+        (lc, la, lb)
+    };
+    (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt())
 }
 
 /// Smallest angle of triangle abc in degrees.
