@@ -22,7 +22,7 @@ L.push('# Benchmarks');
 L.push('');
 L.push(`Produced by \`bash scripts/bench.sh\` on ${new Date().toISOString().slice(0, 10)}: ${cpu}, ${os.cpus().length} cores, ` +
   `load average ${os.loadavg().map((x) => x.toFixed(1)).join(' / ')} at the end, Node ${process.version}, ${rustc}. ` +
-  'CPU-time medians (user + system) on identical inputs (xorshift32, fixed seed); the tools of one row run round-robin in three fresh processes each (so load changes hit all alike) and the median is over all their runs; wasm "cold" is the first call in a fresh Node process (compile + JIT + memory growth), the median of the three. ' +
+  'CPU-time medians (user + system) on identical inputs (xorshift32, fixed seed); the tools of one row run round-robin in three fresh processes each (so load changes hit all alike) and the median is over all their runs; wasm "cold" is the first call in a fresh Node process (compile + JIT + memory growth), the median of the three; "warm" is timed after untimed warm-up calls, the same for every tool (20 at 10^4, 4 at 10^5, 1 at 10^6), because V8’s optimising compiler finishes in background threads whose CPU time would otherwise count. ' +
   'Ratios are p2mesh ÷ peer in the same run (below 1 = p2mesh faster). Peak memory = growth of the process high-water mark ' +
   'during the case, divided by the triangle count (includes the output; for wasm under Node it is the whole process, so only indicative).');
 L.push('');

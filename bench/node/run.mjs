@@ -36,6 +36,10 @@ async function runCase(name, n, reps) {
   let t = cpu();
   const count = f(input);
   const cold = cpu() - t;
+  // V8 compiles wasm twice (Liftoff at once, TurboFan in background threads whose CPU time counts
+  // here): the first few calls after the cold one still pay for the optimising tier, more for a
+  // larger module. The same untimed warm-up calls for every tool, so "warm" is the steady state.
+  for (let i = 0; i < WARMUP(n); i++) f(input);
   const times = [];
   for (let i = 0; i < reps; i++) {
     t = cpu();
@@ -45,6 +49,9 @@ async function runCase(name, n, reps) {
   const peak = process.resourceUsage().maxRSS * 1024 - rss0;
   return { platform: 'wasm', case: name, size: n, count, cold_s: cold, times, median_s: median(times), min_s: Math.min(...times), reps, peak_bytes: peak };
 }
+
+/** Untimed calls between the cold one and the timed ones (see runCase). */
+const WARMUP = (n) => (n <= 1e4 ? 20 : n <= 1e5 ? 4 : 1);
 
 const [mode, a, b, c] = process.argv.slice(2);
 if (mode === 'case') {
