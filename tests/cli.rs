@@ -43,6 +43,9 @@ fn help_documents_every_flag() {
                 "--min-angle",
                 "--max-area",
                 "--smooth",
+                "--alpha",
+                "--max-nodes",
+                "--max-work",
                 "--renumber",
                 "--format",
                 "-o, --output",
@@ -64,7 +67,7 @@ fn help_documents_every_flag() {
 
 #[test]
 fn usage_errors_have_codes_and_status_2() {
-    let cases: [(&[&str], &str); 7] = [
+    let cases: [(&[&str], &str); 10] = [
         (&["frobnicate"], "BAD_OPTION"),
         (&["--frobnicate"], "UNKNOWN_OPTION"),
         (&["stats", "--bogus", "x.msh"], "UNKNOWN_OPTION"),
@@ -72,6 +75,9 @@ fn usage_errors_have_codes_and_status_2() {
         (&["mesh", "d.json", "--min-angle"], "BAD_OPTION"),
         (&["mesh", "d.json", "--min-angle", "50"], "BAD_OPTION"),
         (&["mesh", "d.json", "--format", "stl"], "BAD_OPTION"),
+        (&["mesh", "d.json", "--alpha", "9"], "BAD_OPTION"),
+        (&["mesh", "d.json", "--max-nodes", "-3"], "BAD_OPTION"),
+        (&["mesh", "d.json", "--max-work", "1.5"], "BAD_OPTION"),
     ];
     for (args, code) in cases {
         let o = p2mesh(args);
@@ -313,5 +319,24 @@ fn mesh_reports_domain_errors() {
         assert!(stderr(&o).starts_with(&format!("p2mesh: error {code}: ")), "{text}: {}", stderr(&o));
         assert!(stdout(&o).is_empty());
     }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn mesh_limits_from_the_command_line() {
+    let dir = scratch("mesh-limits");
+    let path = dir.join("square.json");
+    std::fs::write(&path, r#"{ "boundary": ["M 0 0 H 1 V 1 H 0 Z"], "h": 0.05 }"#).unwrap();
+    let d = path.to_str().unwrap();
+    // The square at h = 0.05 needs a few hundred nodes and a few thousand operations.
+    for (args, code) in [(&["--max-nodes", "50"][..], "TOO_LARGE"), (&["--max-work", "100"][..], "WORK_BUDGET")] {
+        let o = p2mesh(&[&["mesh", d][..], args].concat());
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).starts_with(&format!("p2mesh: error {code}: ")), "{args:?}: {}", stderr(&o));
+        assert!(stdout(&o).is_empty());
+    }
+    let o = p2mesh(&["mesh", d, "--max-nodes", "100000", "--max-work", "1e10", "--alpha", "2"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("\"elements\""));
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -37,6 +37,10 @@ Options:
                         0 disables refinement)
   --max-area A          upper bound on element area (default: none)
   --smooth N            smoothing sweeps, 0..1000 (default 3)
+  --alpha A             the space test factor of the paper's eq. (3), 1..4 (default 1.414…)
+  --max-nodes N         refuse (TOO_LARGE) a mesh of more nodes (default 10000000)
+  --max-work N          stop (WORK_BUDGET) after N operations: walk steps, cavity triangles,
+                        edge flips (default 1e10)
   --renumber METHOD     node renumbering: paper|rcm|sloan|none|best (default best: the smallest
                         total profile of paper, rcm and sloan)
   --format FORMAT       msh (Gmsh 4.1) | msh2 (Gmsh 2.2) | vtk | vtu | node (Triangle
@@ -231,6 +235,9 @@ fn cmd_mesh(rest: &[String]) -> Result<(), Failure> {
             ("--min-angle", &[]),
             ("--max-area", &[]),
             ("--smooth", &[]),
+            ("--alpha", &[]),
+            ("--max-nodes", &[]),
+            ("--max-work", &[]),
             ("--renumber", &[]),
             ("--format", &[]),
             ("--output", &["-o"]),
@@ -259,6 +266,20 @@ fn cmd_mesh(rest: &[String]) -> Result<(), Failure> {
     if let Some(v) = args.get("--smooth") {
         let n = v.parse::<u32>().map_err(|_| bad_value("smooth", "must be a whole number of sweeps"))?;
         options = options.with_smooth(n);
+    }
+    if let Some(v) = args.get("--alpha") {
+        let a = v.parse::<f64>().map_err(|_| bad_value("alpha", "must be a number from 1 to 4"))?;
+        options = options.with_alpha(a);
+    }
+    if let Some(v) = args.get("--max-nodes") {
+        let n = v.parse::<u32>().map_err(|_| bad_value("maxNodes", "must be a whole number"))?;
+        options = options.with_max_nodes(n);
+    }
+    if let Some(v) = args.get("--max-work") {
+        // Accepts 1e10 as well as 10000000000; whole numbers only.
+        let w = v.parse::<f64>().ok().filter(|w| w.fract() == 0.0 && *w >= 0.0 && *w <= u64::MAX as f64);
+        let w = w.ok_or_else(|| bad_value("maxWork", "must be a whole number of operations"))?;
+        options = options.with_max_work(w as u64);
     }
     if let Some(v) = args.get("--renumber") {
         let method = parse_method(v, "renumber")?;
