@@ -156,8 +156,9 @@ async function runMesh() {
   const t0 = performance.now();
   try {
     await workerReady;
+    // The sparsity images only while their tab shows (ensureBefore fetches them when it is).
     const withBefore = !$("panel-sparsity").hidden;
-    const r = await request({ type: "mesh", domain, options, sparsitySize: 320, withBefore }, (stage) => {
+    const r = await request({ type: "mesh", domain, options, sparsitySize: withBefore ? 320 : 0, withBefore }, (stage) => {
       if (seq === meshSeq) setBusy(true, `${stage}… ${((performance.now() - t0) / 1000).toFixed(1)} s`);
     });
     if (seq !== meshSeq) return;
@@ -814,16 +815,21 @@ function drawCharts() {
   histogram($("angle-hist"), m.angles, 0, 180, 36, { color: () => "#2563eb", ticks: [0, 30, 60, 90, 120, 150, 180], mark: state.minAngle });
 }
 
-// The generator-order pattern is a second meshing run: done when the Sparsity tab is shown.
+// The Sparsity tab's data, fetched when the tab is shown: the mesh's pattern (not computed for a
+// mesh meshed while the tab was hidden) and the generator-order pattern (a second meshing run).
 let beforeRequest = null;
 async function ensureBefore() {
-  if (!state.mesh || state.before || state.renumber === "none" || beforeRequest) return;
+  if (!state.mesh || beforeRequest) return;
   const mesh = state.mesh;
-  beforeRequest = request({ type: "before", sparsitySize: 320 }, (stage) => setProgress(`${stage}…`));
+  const withAfter = !mesh.sparsity;
+  const withBefore = !state.before && state.renumber !== "none";
+  if (!withAfter && !withBefore) return;
+  beforeRequest = request({ type: "before", sparsitySize: 320, withAfter, withBefore }, (stage) => setProgress(`${stage}…`));
   try {
     const r = await beforeRequest;
     if (state.mesh === mesh) {
-      state.before = r.before;
+      if (r.after) mesh.sparsity = r.after;
+      if (r.before) state.before = r.before;
       drawSparsity();
     }
   } catch (e) {
@@ -844,13 +850,17 @@ function drawSparsity() {
     canvas.height = size;
     canvas.getContext("2d").putImageData(new ImageData(new Uint8ClampedArray(pixels), size, size), 0, 0);
   };
-  if (pendingBefore) {
-    const c = $("sp-before");
+  // A grey placeholder for a pattern still being computed.
+  const pending = (id) => {
+    const c = $(id);
     const ctx = c.getContext("2d");
     ctx.fillStyle = "#f1f5f9";
     ctx.fillRect(0, 0, c.width, c.height);
-  } else if (before.sparsity) put($("sp-before"), before.sparsity);
+  };
+  if (!pendingBefore && before.sparsity) put($("sp-before"), before.sparsity);
+  else pending("sp-before");
   if (m.sparsity) put($("sp-after"), m.sparsity);
+  else pending("sp-after"); // the tab was hidden when this mesh was made
   $("sp-after-caption").textContent = state.renumber === "none" ? "No renumbering" : `Renumbered (${state.renumber})`;
   const rows = [
     ["half bandwidth", "bandwidth", (x) => x],

@@ -1,7 +1,8 @@
 // The meshing worker: owns the wasm instance and the current mesh, so that the page never
 // freezes. The page cancels a long run by terminating this worker and starting a new one.
 //
-// Messages in:  { id, type: "mesh", domain, options, view }   → mesh + analysis
+// Messages in:  { id, type: "mesh", domain, options, sparsitySize, withBefore } → mesh + analysis
+//               { id, type: "before", sparsitySize, withAfter, withBefore } → Sparsity tab data
 //               { id, type: "render", width, height, style }   → RGBA pixels of the mesh view
 //               { id, type: "export", format }                  → file text
 //               { id, type: "torsion", domain, options, hs }    → J for each h (if available)
@@ -179,14 +180,21 @@ function boundaryOf(m, elements, k) {
   return { edges: Uint32Array.from(edges), markers: new Int32Array(edges.length / 2) };
 }
 
+// The binding's getters return fresh typed arrays (owned by JS, safe to transfer): no second copy.
+const own = (x, Type) => (x instanceof Type ? x : Type.from(x));
+
+// What the page shows of a mesh. The sparsity image (`sparsitySize` > 0) only when the page asks,
+// that is while the Sparsity tab is visible; it asks again with a "before" request when shown.
 function analyse(m, sparsitySize) {
-  const coords = Float64Array.from(m.coords);
-  const elements = Uint32Array.from(m.elements);
+  const coords = own(m.coords, Float64Array);
+  const elements = own(m.elements, Uint32Array);
   const order = m.order;
   const k = order === 2 ? 6 : 3;
   const n = coords.length / 2;
   const { q, angles } = qualityAndAngles(coords, elements, k);
-  const report = m.report ?? m.stats ?? null;
+  // The report only: the binding's `stats` (histograms, renumbering metrics) is not shown and cost
+  // more than the rest of the analysis together.
+  const report = m.report ?? null;
   return {
     order,
     coords,
@@ -196,7 +204,6 @@ function analyse(m, sparsitySize) {
     boundary: boundaryOf(m, elements, k),
     nodeMarkers: m.nodeMarkers ? Int32Array.from(m.nodeMarkers) : null,
     report: report && typeof report === "object" ? JSON.parse(JSON.stringify(report)) : report,
-    stats: m.stats && m.stats !== report ? JSON.parse(JSON.stringify(m.stats)) : null,
     quality: q,
     angles,
     figures: profileFigures(elements, k, n),
@@ -231,7 +238,7 @@ async function handle(msg) {
     progress({ stage: "analysis" });
     const after = analyse(m, msg.sparsitySize || 0);
     const beforeData = before ? analyse(before, msg.sparsitySize || 0) : null;
-    const transfer = [after.coords.buffer, after.elements.buffer];
+    const transfer = [after.coords.buffer, after.elements.buffer, after.quality.buffer, after.angles.buffer];
     if (after.sparsity) transfer.push(after.sparsity.buffer);
     if (beforeData && beforeData.sparsity) transfer.push(beforeData.sparsity.buffer);
     postMessage(
@@ -247,14 +254,30 @@ async function handle(msg) {
     return;
   }
   if (type === "before") {
-    // The current mesh in the generator's own numbering, for the "before" sparsity pattern.
+    // What the Sparsity tab needs when it is shown: the current mesh's pattern (`withAfter`) and,
+    // unless `withBefore` is false, the same mesh in the generator's own numbering.
     if (!current) throw { code: "NO_MESH", message: "there is no mesh yet" };
-    if (!current.before) {
-      progress({ stage: "generator order" });
-      current.before = callMesh(current.domain, { ...current.options, renumber: "none" }, null);
+    const size = Math.min(msg.sparsitySize || 0, 1024);
+    const transfer = [];
+    let after = null;
+    if (msg.withAfter && size > 0) {
+      const m = current.m;
+      const elements = own(m.elements, Uint32Array);
+      const k = m.order === 2 ? 6 : 3;
+      after = sparsityImage(m, elements, k, m.nodeCount ?? m.coords.length / 2, size);
+      transfer.push(after.buffer);
     }
-    const b = analyse(current.before, msg.sparsitySize || 0);
-    postMessage({ id, type: "result", before: { figures: b.figures, sparsity: b.sparsity } }, b.sparsity ? [b.sparsity.buffer] : []);
+    let before = null;
+    if (msg.withBefore !== false) {
+      if (!current.before) {
+        progress({ stage: "generator order" });
+        current.before = callMesh(current.domain, { ...current.options, renumber: "none" }, null);
+      }
+      const b = analyse(current.before, size);
+      before = { figures: b.figures, sparsity: b.sparsity };
+      if (b.sparsity) transfer.push(b.sparsity.buffer);
+    }
+    postMessage({ id, type: "result", before, after }, transfer);
     return;
   }
   if (type === "render") {
