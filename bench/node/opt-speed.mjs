@@ -1,6 +1,7 @@
 // Speed of one wasm build of the package (scripts/size.sh runs it on every opt-level): CPU time
 // of p2mesh's quality mesh of the unit square (~10^5 elements, 25°, one sweep, no renumbering)
-// and of rendering the ~20 000-element plate at 800 × 600, the best of 5 after one warm-up.
+// and of rendering the ~20 000-element plate at 800 × 600 (3-node, and 6-node with curved sides:
+// the path still drawn by tiny-skia), the best of 5 after one warm-up.
 //   node opt-speed.mjs DIR     (DIR holds p2mesh.js and p2mesh_bg.wasm, wasm-bindgen --target web)
 import { readFileSync } from "node:fs";
 import { pathToFileURL } from "node:url";
@@ -17,4 +18,8 @@ let render_ms = null;
 const m = lib.mesh(plate, { smooth: 3, renumber: "paper" });
 if (typeof m.render === "function") render_ms = best(() => m.render(800, 600, { fill: "quality", padding: 8 }));
 m.free();
-console.log(JSON.stringify({ mesh_ms, render_ms }));
+let render6_ms = null;
+const m6 = lib.mesh(plate, { order: 2, smooth: 3, renumber: "paper" });
+if (typeof m6.render === "function") render6_ms = best(() => m6.render(800, 600, { fill: "quality", padding: 8 }));
+m6.free();
+console.log(JSON.stringify({ mesh_ms, render_ms, render6_ms }));
