@@ -250,8 +250,15 @@ fn hashes() {
     println!("square h=0.004 to_quadratic: {} nodes, hash {:016x}", q.node_count(), mesh_hash(&q));
     for method in [p2mesh::Method::Paper, p2mesh::Method::Rcm, p2mesh::Method::Sloan, p2mesh::Method::Best] {
         for (order, input) in [("3-node", &m), ("6-node", &q)] {
-            let (r, _) = p2mesh::renumber(input, method).unwrap();
+            let (r, report) = p2mesh::renumber(input, method).unwrap();
             println!("square h=0.004 {order} renumber {method}: hash {:016x}", mesh_hash(&r));
+            // The rest of the permuted mesh and the report, which `mesh_hash` leaves out.
+            let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+            let ids = r.neighbors.iter().chain(&r.boundary_edges).map(|&v| u64::from(v));
+            for x in ids.chain(r.node_markers.iter().map(|&m| m as u64)) {
+                h = (h ^ x).wrapping_mul(0x100_0000_01b3);
+            }
+            println!("  neighbors/boundary/markers {h:016x}, {report:?}");
         }
     }
     for (name, d) in cases {
