@@ -8,7 +8,7 @@
 //! wide as the best so far). Each round is a handful of breadth-first searches and the number of
 //! restarts is capped at [`MAX_RESTARTS`], so the cost is O(size of the component).
 
-use super::graph::{Graph, Levels};
+use super::graph::{Components, Graph, Levels};
 
 /// Candidates tried per round (nodes of the last level with distinct degrees, smallest first).
 pub const CANDIDATES: usize = 5;
@@ -63,6 +63,34 @@ pub fn pseudo_diameter(
     // Restart cap reached: the deepest root found, and its smallest-degree last node.
     let end = min_degree_node(graph, key, root.last()).unwrap_or(start);
     Some((start, end))
+}
+
+/// The components of `graph` and the pseudo-diameter ends of each (`None` only for an empty
+/// component, which [`Graph::components`] never makes): what RCM and Sloan both start from, so
+/// [`super::Method::Best`] computes it once for both.
+pub struct ComponentEnds {
+    pub components: Components,
+    pub ends: Vec<Option<(u32, u32)>>,
+}
+
+impl ComponentEnds {
+    pub fn new(graph: &Graph, key: &[u32]) -> ComponentEnds {
+        let n = graph.node_count();
+        let components = graph.components();
+        let mut root = Levels::new(n);
+        let mut spare = Levels::new(n);
+        let mut cand = Vec::new();
+        let ends = components
+            .iter()
+            .map(|nodes| pseudo_diameter(graph, key, nodes, &mut root, &mut spare, &mut cand))
+            .collect();
+        ComponentEnds { components, ends }
+    }
+
+    /// Each component's nodes with its ends `(start, end)`, components in order.
+    pub fn iter(&self) -> impl Iterator<Item = (&[u32], Option<(u32, u32)>)> + '_ {
+        self.components.iter().zip(self.ends.iter().copied())
+    }
 }
 
 /// The last-level nodes of smallest degree, one per distinct degree, at most [`CANDIDATES`],

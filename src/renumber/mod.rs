@@ -119,12 +119,17 @@ fn choose(graph: &Graph, method: Method, boundary: Option<&[bool]>) -> (Method, 
     }
     let local = local::Local::new(graph);
     let flags = boundary.map(|b| local.flags(b));
-    let run = |m: Method| -> Vec<u32> {
-        let (g, key) = (&*local.graph, &local.key[..]);
+    let (g, key) = (&*local.graph, &local.key[..]);
+    // Components and pseudo-diameter ends, computed once for Rcm and Sloan (Best runs both).
+    let mut ends: Option<diameter::ComponentEnds> = None;
+    let mut run = |m: Method| -> Vec<u32> {
+        if m == Method::Paper {
+            return paper::paper_order(g, key, flags.as_deref());
+        }
+        let ends = ends.get_or_insert_with(|| diameter::ComponentEnds::new(g, key));
         match m {
-            Method::Paper => paper::paper_order(g, key, flags.as_deref()),
-            Method::Rcm => rcm::rcm(g, key),
-            _ => sloan::sloan_order(g, key),
+            Method::Rcm => rcm::rcm_with(g, key, ends),
+            _ => sloan::sloan_order_with(g, key, ends),
         }
     };
     let (used, order) = match method {

@@ -6,8 +6,8 @@
 //! Sherman 1976) and on 2D meshes usually lowers it by a few per cent. Components follow each
 //! other in order of their smallest id. O(n + edges + Σ d log d).
 
-use super::diameter::pseudo_diameter;
-use super::graph::{Graph, Levels};
+use super::diameter::ComponentEnds;
+use super::graph::Graph;
 
 /// Appends to `out` the nodes of `start`'s component in Cuthill–McKee order (forward).
 /// `placed` marks numbered nodes (updated); `buf` is scratch.
@@ -43,19 +43,21 @@ pub fn cuthill_mckee_from(
 
 /// The Cuthill–McKee order of every component (forward when `reverse` is false), as
 /// new-to-old: `order[new] = old`. Ties go to the smallest `key`.
+#[cfg(test)]
 pub fn cuthill_mckee(graph: &Graph, key: &[u32], reverse: bool) -> Vec<u32> {
+    cuthill_mckee_with(graph, key, &ComponentEnds::new(graph, key), reverse)
+}
+
+/// The Cuthill–McKee order of every component (forward when `reverse` is false), new-to-old,
+/// from the components and pseudo-diameter ends of `graph` with `key`. Ties go to the smallest
+/// `key`.
+pub fn cuthill_mckee_with(graph: &Graph, key: &[u32], ends: &ComponentEnds, reverse: bool) -> Vec<u32> {
     let n = graph.node_count();
-    let comps = graph.components();
-    let mut root = Levels::new(n);
-    let mut spare = Levels::new(n);
-    let mut cand = Vec::new();
     let mut placed = vec![false; n];
     let mut out = Vec::with_capacity(n);
     let mut buf = Vec::new();
-    for nodes in comps.iter() {
-        let Some((_start, end)) = pseudo_diameter(graph, key, nodes, &mut root, &mut spare, &mut cand) else {
-            continue;
-        };
+    for (_, pair) in ends.iter() {
+        let Some((_start, end)) = pair else { continue };
         let first = out.len();
         cuthill_mckee_from(graph, key, end, &mut placed, &mut out, &mut buf);
         if reverse {
@@ -66,8 +68,14 @@ pub fn cuthill_mckee(graph: &Graph, key: &[u32], reverse: bool) -> Vec<u32> {
 }
 
 /// The reverse Cuthill–McKee order, new-to-old.
+#[cfg(test)]
 pub fn rcm(graph: &Graph, key: &[u32]) -> Vec<u32> {
     cuthill_mckee(graph, key, true)
+}
+
+/// The reverse Cuthill–McKee order, new-to-old, from precomputed components and ends.
+pub fn rcm_with(graph: &Graph, key: &[u32], ends: &ComponentEnds) -> Vec<u32> {
+    cuthill_mckee_with(graph, key, ends, true)
 }
 
 #[cfg(test)]

@@ -13,7 +13,7 @@
 //! around it incrementally (Sloan's steps 7–9), so the method is O(edges · log n) with an
 //! indexed binary heap of the preactive and active nodes.
 
-use super::diameter::pseudo_diameter;
+use super::diameter::ComponentEnds;
 use super::graph::{Graph, Levels};
 
 /// Weight of the front increment.
@@ -28,19 +28,21 @@ const POSTACTIVE: u8 = 3;
 const OUT: u32 = u32::MAX;
 
 /// Sloan's order, new-to-old (`order[new] = old`). Ties go to the smallest `key`.
+#[cfg(test)]
 pub fn sloan_order(graph: &Graph, key: &[u32]) -> Vec<u32> {
+    sloan_order_with(graph, key, &ComponentEnds::new(graph, key))
+}
+
+/// Sloan's order, new-to-old, from the components and pseudo-diameter ends of `graph` with
+/// `key`. Ties go to the smallest `key`.
+pub fn sloan_order_with(graph: &Graph, key: &[u32], ends: &ComponentEnds) -> Vec<u32> {
     let n = graph.node_count();
-    let comps = graph.components();
     let mut root = Levels::new(n);
-    let mut spare = Levels::new(n);
-    let mut cand = Vec::new();
     let mut heap =
         Heap { items: Vec::new(), node: vec![NodeState { prio: 0, pos: OUT, status: INACTIVE }; n] };
     let mut out = Vec::with_capacity(n);
-    for nodes in comps.iter() {
-        let Some((s, e)) = pseudo_diameter(graph, key, nodes, &mut root, &mut spare, &mut cand) else {
-            continue;
-        };
+    for (nodes, pair) in ends.iter() {
+        let Some((s, e)) = pair else { continue };
         // Distances to e, and the initial priorities.
         root.build(graph, e, u32::MAX);
         for &v in nodes {

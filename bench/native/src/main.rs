@@ -180,11 +180,15 @@ fn run_case(name: &str, size: usize, reps: usize) -> String {
                 if name.starts_with("order-rcm") { p2mesh::Method::Rcm } else { p2mesh::Method::Sloan };
             time(g, reps, |g| p2mesh::renumber::node_order(g, method, None).len())
         }
-        "renumber-rcm/p2mesh" | "renumber-sloan/p2mesh" => {
-            // `size` counts nodes here: about 2 elements per node.
+        "renumber-rcm/p2mesh" | "renumber-sloan/p2mesh" | "renumber-best/p2mesh" => {
+            // `size` counts nodes here: about 2 elements per node. `best` (the pipeline's default)
+            // is for profiles only, not in the table.
             let m = p2mesh::mesh(&square(h_for(2 * size)), &bench_options()).unwrap();
-            let method =
-                if name.starts_with("renumber-rcm") { p2mesh::Method::Rcm } else { p2mesh::Method::Sloan };
+            let method = match name {
+                "renumber-rcm/p2mesh" => p2mesh::Method::Rcm,
+                "renumber-sloan/p2mesh" => p2mesh::Method::Sloan,
+                _ => p2mesh::Method::Best,
+            };
             time(m, reps, |m| {
                 p2mesh::renumber(m, method).unwrap();
                 m.node_count()
