@@ -75,19 +75,35 @@ pub fn element_front(
         return Front::default();
     }
     let ne = elements.len() / nodes_per_element;
+    let mut done = vec![false; ne];
+    let in_order = element_new_to_old.iter().filter_map(|&e| {
+        let e = e as usize;
+        if e >= ne || done[e] {
+            return None;
+        }
+        done[e] = true;
+        Some(&elements[e * nodes_per_element..(e + 1) * nodes_per_element])
+    });
+    front_of(n_nodes, in_order)
+}
+
+/// [`element_front`] of the elements in their stored order (no order array to check).
+pub(crate) fn front_in_stored_order(elements: &[u32], nodes_per_element: usize, n_nodes: usize) -> Front {
+    if nodes_per_element == 0 {
+        return Front::default();
+    }
+    front_of(n_nodes, elements.chunks_exact(nodes_per_element))
+}
+
+/// The front of assembling `elements` (node id slices) in the order given.
+fn front_of<'a>(n_nodes: usize, elements: impl Iterator<Item = &'a [u32]>) -> Front {
     // Positions fit in u32 (element ids do); half the memory of usize tables.
     const UNSEEN: u32 = u32::MAX;
     let mut first = vec![UNSEEN; n_nodes];
     let mut last = vec![0u32; n_nodes];
-    let mut done = vec![false; ne];
     let mut k = 0u32;
-    for &e in element_new_to_old {
-        let e = e as usize;
-        if e >= ne || done[e] {
-            continue;
-        }
-        done[e] = true;
-        for &v in &elements[e * nodes_per_element..(e + 1) * nodes_per_element] {
+    for ids in elements {
+        for &v in ids {
             if let Some(f) = first.get_mut(v as usize) {
                 if *f == UNSEEN {
                     *f = k;
@@ -101,17 +117,18 @@ pub fn element_front(
     if positions == 0 {
         return Front::default();
     }
-    // A node is in the front after positions first..last-1.
-    let mut delta = vec![0i64; positions + 1];
+    // A node is in the front after positions first..last-1: +1 at first, −1 at last. The
+    // partial sums are exact counts, so `u32` wrapping arithmetic is exact.
+    let mut delta = vec![0u32; positions + 1];
     for (f, l) in first.iter().zip(&last) {
         if *f != UNSEEN && f < l {
-            delta[*f as usize] += 1;
-            delta[*l as usize] -= 1;
+            delta[*f as usize] = delta[*f as usize].wrapping_add(1);
+            delta[*l as usize] = delta[*l as usize].wrapping_sub(1);
         }
     }
-    let (mut cur, mut max, mut sum_sq) = (0i64, 0i64, 0f64);
-    for d in &delta[..positions] {
-        cur += d;
+    let (mut cur, mut max, mut sum_sq) = (0u32, 0u32, 0f64);
+    for &d in &delta[..positions] {
+        cur = cur.wrapping_add(d);
         max = max.max(cur);
         sum_sq += (cur as f64) * (cur as f64);
     }

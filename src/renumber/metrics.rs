@@ -52,42 +52,45 @@ pub fn positions(n: usize, new_to_old: &[u32]) -> Vec<u32> {
     pos
 }
 
-/// Per row in new order: `i − f_i` and the front `c_i = wf_i − 1`.
-struct Rows {
-    /// `i − f_i` per new row.
-    reach: Vec<u32>,
-    /// `wf_i − 1` per new row.
-    front: Vec<u32>,
+/// What the measures need from the rows: `max (i − f_i)`, `Σ (i − f_i)`, `max c_i` and
+/// `Σ g(c_i)` in row order, `c_i = wf_i − 1` the front of row `i` and `g` the caller's weight.
+struct RowSums {
+    b1: u64,
+    e1: u64,
+    c_max: u32,
+    sum_g: f64,
 }
 
-/// `pos` is old-to-new, a permutation of the nodes; `None` is the identity (then the first
-/// column is the first entry of the sorted row, no lookups).
-fn rows(graph: &Graph, pos: Option<&[u32]>) -> Rows {
+/// One pass over the graph, one over the rows. `pos` is old-to-new, a permutation of the nodes;
+/// `None` is the identity (then the first column is the first entry of the sorted row, no
+/// lookups). The fronts come from one difference array: a row `j` with `f_j < j` joins the front
+/// of rows `f_j..j` (`+1` at `f_j`, `−1` at `j`), so `c_i` is its prefix sum up to `i` (the
+/// partial sums are exact counts, so `u32` wrapping arithmetic is exact).
+fn row_sums(graph: &Graph, pos: Option<&[u32]>, g: impl Fn(u32) -> f64) -> RowSums {
     let n = graph.node_count();
-    let mut reach = vec![0u32; n];
-    // opened[f] = number of rows j > f whose first column is f.
-    let mut opened = vec![0u32; n];
+    let mut delta = vec![0u32; n];
+    let (mut b1, mut e1) = (0u64, 0u64);
     for v in 0..n {
         let row = graph.neighbors(v as u32);
         let (i, f) = match pos {
             Some(pos) => (pos[v], row.iter().map(|&u| pos[u as usize]).min().unwrap_or(pos[v]).min(pos[v])),
             None => (v as u32, row.first().map_or(v as u32, |&u| u.min(v as u32))),
         };
-        reach[i as usize] = i - f;
+        let reach = (i - f) as u64;
+        b1 = b1.max(reach);
+        e1 += reach;
         if f < i {
-            opened[f as usize] += 1;
+            delta[f as usize] = delta[f as usize].wrapping_add(1);
+            delta[i as usize] = delta[i as usize].wrapping_sub(1);
         }
     }
-    let mut front = opened; // reused in place: front[i] overwrites opened[i] once read
-    let mut open = 0u32;
-    for i in 0..n {
-        open += front[i];
-        if reach[i] > 0 {
-            open -= 1; // row i is reached: it leaves the set of begun later rows
-        }
-        front[i] = open;
+    let (mut open, mut c_max, mut sum_g) = (0u32, 0u32, 0.0f64);
+    for &d in &delta {
+        open = open.wrapping_add(d);
+        c_max = c_max.max(open);
+        sum_g += g(open);
     }
-    Rows { reach, front }
+    RowSums { b1, e1, c_max, sum_g }
 }
 
 /// The profile measures of `graph` numbered by `new_to_old` (`order[new] = old`; an invalid
@@ -123,26 +126,19 @@ fn dof_metrics_of_positions(graph: &Graph, pos: Option<&[u32]>, unknowns_per_nod
     if n == 0 || k == 0 {
         return Metrics::default();
     }
-    let r = rows(graph, pos);
-    let b1 = r.reach.iter().copied().max().unwrap_or(0) as u128;
-    let e1: u128 = r.reach.iter().map(|&x| x as u128).sum();
-    let c_max = r.front.iter().copied().max().unwrap_or(0) as u128;
+    // Σ_{m=1..k} (k c + m)² = k³c² + k²(k+1)c + k(k+1)(2k+1)/6, in f64 (it can pass u128).
+    let kf = k as f64;
+    let tail = kf * (kf + 1.0) * (2.0 * kf + 1.0) / 6.0;
+    let r = row_sums(graph, pos, |c| {
+        let c = c as f64;
+        kf * kf * kf * c * c + kf * kf * (kf + 1.0) * c + tail
+    });
+    let (b1, e1, c_max, sum_sq) = (r.b1 as u128, r.e1 as u128, r.c_max as u128, r.sum_g);
     let nn = n as u128;
     let sat = |x: u128| x.min(u64::MAX as u128) as u64;
     let envelope = k * k * e1 + nn * k * (k - 1) / 2;
     let total = envelope + nn * k;
     let rows_total = nn * k;
-    // Σ_{m=1..k} (k c + m)² = k³c² + k²(k+1)c + k(k+1)(2k+1)/6, in f64 (it can pass u128).
-    let kf = k as f64;
-    let tail = kf * (kf + 1.0) * (2.0 * kf + 1.0) / 6.0;
-    let sum_sq: f64 = r
-        .front
-        .iter()
-        .map(|&c| {
-            let c = c as f64;
-            kf * kf * kf * c * c + kf * kf * (kf + 1.0) * c + tail
-        })
-        .sum();
     Metrics {
         half_bandwidth: sat(k * b1 + k - 1),
         envelope: sat(envelope),

@@ -153,17 +153,20 @@ fn choose(graph: &Graph, method: Method, boundary: Option<&[bool]>) -> (Method, 
     (used, local.to_original(order))
 }
 
-/// Whether `order` lists each of `0..n` exactly once.
-fn is_permutation(order: &[u32], n: usize) -> bool {
-    let mut seen = vec![false; n];
-    order.len() == n
-        && order.iter().all(|&v| match seen.get_mut(v as usize) {
-            Some(s) if !*s => {
-                *s = true;
-                true
-            }
-            _ => false,
-        })
+/// The inverse (old-to-new) of `order` (new-to-old), or `None` unless `order` lists each of
+/// `0..n` exactly once.
+fn inverse_permutation(order: &[u32], n: usize) -> Option<Vec<u32>> {
+    if order.len() != n {
+        return None;
+    }
+    let mut pos = vec![u32::MAX; n];
+    for (new, &old) in order.iter().enumerate() {
+        match pos.get_mut(old as usize) {
+            Some(p) if *p == u32::MAX => *p = new as u32,
+            _ => return None,
+        }
+    }
+    Some(pos)
 }
 
 fn invalid(message: String) -> Error {
@@ -225,10 +228,10 @@ pub(crate) fn renumber_with_orders(
     let any_boundary = boundary.iter().any(|&b| b);
     let (used, node_new_to_old) = choose(&graph, method, any_boundary.then_some(&boundary[..]));
     drop(boundary);
-    if !is_permutation(&node_new_to_old, n) {
-        return Err(Error::Internal { message: format!("{} order is not a permutation", used.as_str()) });
-    }
-    let node_old_to_new = metrics::positions(n, &node_new_to_old);
+    let not_permutation =
+        |what: &str| Error::Internal { message: format!("{what} order is not a permutation") };
+    let node_old_to_new =
+        inverse_permutation(&node_new_to_old, n).ok_or_else(|| not_permutation(used.as_str()))?;
     let before = metrics::metrics_of_positions(&graph, None);
     let after = metrics::metrics_of_positions(&graph, Some(&node_old_to_new));
     drop(graph);
@@ -238,7 +241,6 @@ pub(crate) fn renumber_with_orders(
         elements::order_from_incidence(&incidence, ne, &node_new_to_old)
     };
     drop(incidence);
-    let elem_old_to_new = metrics::positions(ne, &elem_new_to_old);
     let map_node = |v: u32| node_old_to_new[v as usize];
 
     let mut coords = Vec::with_capacity(mesh.coords.len());
@@ -258,6 +260,8 @@ pub(crate) fn renumber_with_orders(
     }
     let mut neighbors = Vec::with_capacity(mesh.neighbors.len());
     if !mesh.neighbors.is_empty() {
+        let elem_old_to_new =
+            inverse_permutation(&elem_new_to_old, ne).ok_or_else(|| not_permutation("element"))?;
         for &old in &elem_new_to_old {
             let o = old as usize;
             neighbors.extend(mesh.neighbors[3 * o..3 * o + 3].iter().map(|&e| {
@@ -282,7 +286,7 @@ pub(crate) fn renumber_with_orders(
         report: mesh.report.clone(),
     };
 
-    let front = element_front(&out.elements, k, n, &(0..ne as u32).collect::<Vec<_>>());
+    let front = elements::front_in_stored_order(&out.elements, k, n);
     let report = Renumbering { method: used, before, after, max_front: front.max, rms_front: front.rms };
     Ok((out, report, node_old_to_new, elem_new_to_old))
 }
