@@ -233,18 +233,17 @@ impl Graph {
         Graph { offsets, adjacency }
     }
 
-    /// Mean `|u − v|` over the adjacency entries of every 16th row (a sample is enough to tell
-    /// whether neighbours sit far apart in memory, and costs a sixteenth of a pass).
-    pub(crate) fn mean_span(&self) -> f64 {
-        let (mut sum, mut count) = (0u64, 0u64);
+    /// The share of the adjacency entries `u` of every 16th row `v` with `|u − v| > span` (a
+    /// sample is enough to tell whether neighbours sit far apart in memory, and costs a
+    /// sixteenth of a pass); 0 for no entries.
+    pub(crate) fn far_share(&self, span: u32) -> f64 {
+        let (mut far, mut count) = (0u64, 0u64);
         for v in (0..self.node_count()).step_by(16) {
             let row = self.neighbors(v as u32);
             count += row.len() as u64;
-            for &u in row {
-                sum += (u as i64 - v as i64).unsigned_abs();
-            }
+            far += row.iter().filter(|&&u| u.abs_diff(v as u32) > span).count() as u64;
         }
-        sum as f64 / count.max(1) as f64
+        far as f64 / count.max(1) as f64
     }
 
     /// The connected components, each listed in breadth-first order from its smallest id, the

@@ -1,8 +1,8 @@
 //! Cache-friendly relabelling before renumbering.
 //!
-//! A generator's node order is close to random in space, so on a large mesh every step of a
-//! breadth-first search or of Sloan's front update is a cache miss. When the graph is large and
-//! its neighbours sit far apart in memory, the methods run on a copy relabelled in the
+//! A mesh whose node order is close to random in space (a caller's, or an old generator's) makes
+//! every step of a breadth-first search or of Sloan's front update a cache miss on a large mesh.
+//! When the graph is large and most of its neighbours sit far apart in memory, the methods run on a copy relabelled in the
 //! breadth-first order of [`Graph::components`] (one pass of random access instead of one per
 //! search) and their orders are mapped back. Ties inside the methods are broken by the original
 //! id (`key`), so the result is the same whether or not the copy is made.
@@ -13,8 +13,12 @@ use super::graph::Graph;
 
 /// Below this many nodes the whole graph stays in cache: never relabel.
 pub const MIN_NODES: usize = 1 << 15;
-/// Relabel when the mean `|u − v|` over the edges passes this.
-pub const MAX_SPAN: f64 = 1024.0;
+/// Neighbours more than this many ids apart count as far.
+pub const MAX_SPAN: u32 = 1024;
+/// Relabel when more than this share of the edges is far. A space-filling order (the
+/// generator's Hilbert order) has a few far edges across the curve's folds, which can make the
+/// mean span large while nearly every access hits the cache; an unordered mesh has nearly all.
+pub const MAX_FAR_SHARE: f64 = 0.5;
 
 /// The graph the methods run on, with `key[v]` = original id of node `v`.
 pub struct Local<'a> {
@@ -26,7 +30,7 @@ pub struct Local<'a> {
 impl<'a> Local<'a> {
     pub fn new(graph: &'a Graph) -> Local<'a> {
         let n = graph.node_count();
-        if n < MIN_NODES || graph.mean_span() <= MAX_SPAN {
+        if n < MIN_NODES || graph.far_share(MAX_SPAN) <= MAX_FAR_SHARE {
             return Local { graph: Cow::Borrowed(graph), key: (0..n as u32).collect(), relabelled: false };
         }
         let key = graph.components().nodes; // new-to-old, a permutation of all nodes

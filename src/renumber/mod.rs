@@ -295,12 +295,12 @@ pub(crate) fn renumber_with_orders(
 mod tests {
     use super::*;
 
-    /// A `side × side` triangle grid with shuffled labels (far-apart neighbours).
-    fn shuffled_grid(side: u32) -> Graph {
+    /// A `side × side` triangle grid, row by row or with shuffled labels (far-apart neighbours).
+    fn grid(side: u32, shuffled: bool) -> Graph {
         let n = (side * side) as usize;
         let mut label: Vec<u32> = (0..n as u32).collect();
         let mut state = 17u64;
-        for i in (1..n).rev() {
+        for i in (1..n).rev().filter(|_| shuffled) {
             state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
             label.swap(i, ((state >> 33) % (i as u64 + 1)) as usize);
         }
@@ -321,13 +321,23 @@ mod tests {
 
     #[test]
     fn relabelled_runs_give_the_same_orders() {
-        let g = shuffled_grid(190);
+        let g = grid(190, true);
         let n = g.node_count();
-        assert!(n >= local::MIN_NODES && g.mean_span() > local::MAX_SPAN);
+        assert!(n >= local::MIN_NODES && g.far_share(local::MAX_SPAN) > local::MAX_FAR_SHARE);
+        assert!(matches!(local::Local::new(&g).graph, std::borrow::Cow::Owned(_)));
         let key: Vec<u32> = (0..n as u32).collect();
         let flags: Vec<bool> = (0..n).map(|v| v % 7 == 0).collect();
         assert_eq!(node_order(&g, Method::Rcm, None), rcm::rcm(&g, &key));
         assert_eq!(node_order(&g, Method::Sloan, None), sloan::sloan_order(&g, &key));
         assert_eq!(node_order(&g, Method::Paper, Some(&flags)), paper::paper_order(&g, &key, Some(&flags)));
+    }
+
+    #[test]
+    fn ordered_graphs_are_not_relabelled() {
+        // Row by row, every neighbour is within one row (191 ids) of a node.
+        let g = grid(190, false);
+        assert!(g.node_count() >= local::MIN_NODES);
+        assert_eq!(g.far_share(local::MAX_SPAN), 0.0);
+        assert!(matches!(local::Local::new(&g).graph, std::borrow::Cow::Borrowed(_)));
     }
 }
