@@ -89,8 +89,22 @@ impl Graph {
 
     /// Rows from the node → element incidence: the other nodes of the incident elements,
     /// deduplicated with a marker array (a node marks itself first, so no self-loop test), then
-    /// sorted.
+    /// sorted. The common element sizes get a copy with the size fixed at compile time.
     fn from_incidence(elements: &[u32], nodes_per_element: usize, incidence: &Incidence) -> Result<Graph> {
+        match nodes_per_element {
+            3 => Graph::rows::<3>(elements, 3, incidence),
+            6 => Graph::rows::<6>(elements, 6, incidence),
+            k => Graph::rows::<0>(elements, k, incidence),
+        }
+    }
+
+    /// [`Graph::from_incidence`] for `K` nodes per element (`K = 0`: `nodes_per_element`).
+    fn rows<const K: usize>(
+        elements: &[u32],
+        nodes_per_element: usize,
+        incidence: &Incidence,
+    ) -> Result<Graph> {
+        let k = if K == 0 { nodes_per_element } else { K };
         let n_nodes = incidence.node_count();
         let mut mark = vec![u32::MAX; n_nodes];
         let mut offsets = Vec::with_capacity(n_nodes + 1);
@@ -101,8 +115,8 @@ impl Graph {
             let stamp = v as u32;
             mark[v] = stamp;
             for &e in incidence.of(v) {
-                let first = e as usize * nodes_per_element;
-                for &u in &elements[first..first + nodes_per_element] {
+                let first = e as usize * k;
+                for &u in &elements[first..first + k] {
                     let m = &mut mark[u as usize];
                     if *m != stamp {
                         *m = stamp;
@@ -110,7 +124,7 @@ impl Graph {
                     }
                 }
             }
-            adjacency[row_start..].sort_unstable();
+            sort_short(&mut adjacency[row_start..]);
             if adjacency.len() > u32::MAX as usize {
                 check_entries(adjacency.len() as u64)?;
             }
@@ -273,6 +287,24 @@ impl Graph {
             starts.push(nodes.len() as u32);
         }
         Components { nodes, starts }
+    }
+}
+
+/// Sorts a slice of distinct ids; insertion sort for the short rows of a mesh graph (cheaper
+/// than the general sort's setup at a handful of entries).
+fn sort_short(row: &mut [u32]) {
+    if row.len() > 16 {
+        row.sort_unstable();
+        return;
+    }
+    for i in 1..row.len() {
+        let x = row[i];
+        let mut j = i;
+        while j > 0 && row[j - 1] > x {
+            row[j] = row[j - 1];
+            j -= 1;
+        }
+        row[j] = x;
     }
 }
 
@@ -497,6 +529,20 @@ mod tests {
         for v in 0..6 {
             assert_eq!(g.degree(v), 5);
         }
+    }
+
+    #[test]
+    fn any_element_size_and_long_rows_come_out_sorted() {
+        // 4-node elements (the size-generic path) fanning around node 0: its row has 40
+        // entries (past the insertion sort), given in decreasing order.
+        let mut elements = Vec::new();
+        for i in (0..20u32).rev() {
+            elements.extend([0, 2 * i + 2, 2 * i + 1, 0]);
+        }
+        let g = Graph::from_elements(&elements, 4, 41).unwrap();
+        assert_eq!(g.neighbors(0), &(1..41).collect::<Vec<u32>>()[..]);
+        assert_eq!(g.neighbors(7), &[0, 8]);
+        assert_eq!(g.edge_count(), 60);
     }
 
     #[test]
