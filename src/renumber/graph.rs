@@ -380,12 +380,17 @@ impl Components {
 
 /// A rooted level structure: level 0 is the root, level `k + 1` holds the nodes first reached
 /// from level `k` (no node appears twice). Reusable: [`Levels::build`] overwrites it in time
-/// proportional to the root's component, using a stamp array instead of clearing.
+/// proportional to the root's component, without clearing: one array holds `base + level` for
+/// the nodes reached by the current build, where `base` passes every value an earlier build
+/// wrote.
 #[derive(Clone, Debug, Default)]
 pub struct Levels {
-    stamp: Vec<u32>,
-    current: u32,
-    level: Vec<u32>,
+    /// `base + level` for the nodes the current build reached; anything below `base` is older.
+    mark: Vec<u32>,
+    /// The current build's base (0: nothing built yet).
+    base: u32,
+    /// The largest mark written so far.
+    top: u32,
     /// The reached nodes, level by level.
     order: Vec<u32>,
     /// Level `k` is `order[starts[k]..starts[k + 1]]`.
@@ -398,9 +403,9 @@ impl Levels {
     /// A workspace for graphs of up to `n` nodes (it grows when needed).
     pub fn new(n: usize) -> Levels {
         Levels {
-            stamp: vec![0; n],
-            current: 0,
-            level: vec![0; n],
+            mark: vec![0; n],
+            base: 0,
+            top: 0,
             order: Vec::with_capacity(n),
             starts: Vec::new(),
             work: 0,
@@ -413,15 +418,16 @@ impl Levels {
     /// structure.
     pub fn build(&mut self, graph: &Graph, root: u32, width_limit: u32) -> bool {
         let n = graph.node_count();
-        if self.stamp.len() < n {
-            self.stamp.resize(n, 0);
-            self.level.resize(n, 0);
+        if self.mark.len() < n {
+            self.mark.resize(n, 0);
         }
-        self.current = self.current.wrapping_add(1);
-        if self.current == 0 {
-            self.stamp.iter_mut().for_each(|s| *s = 0);
-            self.current = 1;
+        // Levels stay below n, so marks up to top + n must fit; otherwise start over.
+        if self.top as u64 + n as u64 + 1 >= u32::MAX as u64 {
+            self.mark.iter_mut().for_each(|m| *m = 0);
+            self.top = 0;
         }
+        self.base = self.top + 1;
+        self.top = self.base;
         self.order.clear();
         self.starts.clear();
         self.work = 0;
@@ -429,9 +435,8 @@ impl Levels {
             self.starts.push(0);
             return true;
         }
-        let cur = self.current;
-        self.stamp[root as usize] = cur;
-        self.level[root as usize] = 0;
+        let base = self.base;
+        self.mark[root as usize] = base;
         self.order.push(root);
         self.starts.push(0);
         let mut head = 0usize;
@@ -440,11 +445,13 @@ impl Levels {
             let end = self.order.len();
             self.starts.push(end as u32);
             if end - head >= width_limit as usize && width_limit != u32::MAX {
+                self.top = base + k;
                 return false;
             }
             if head == end {
                 // The last pushed start duplicates the previous one: drop the empty level.
                 self.starts.pop();
+                self.top = base + k;
                 return true;
             }
             k += 1;
@@ -455,9 +462,8 @@ impl Levels {
                 self.work += row.len() as u64 + 1;
                 for &w in row {
                     let wi = w as usize;
-                    if self.stamp[wi] != cur {
-                        self.stamp[wi] = cur;
-                        self.level[wi] = k;
+                    if self.mark[wi] < base {
+                        self.mark[wi] = base + k;
                         self.order.push(w);
                     }
                 }
@@ -492,10 +498,9 @@ impl Levels {
     #[inline]
     pub fn level_of(&self, v: u32) -> Option<u32> {
         let vi = v as usize;
-        if vi < self.stamp.len() && self.stamp[vi] == self.current && self.current != 0 {
-            Some(self.level[vi])
-        } else {
-            None
+        match self.mark.get(vi) {
+            Some(&m) if self.base != 0 && m >= self.base => Some(m - self.base),
+            _ => None,
         }
     }
 
@@ -575,5 +580,24 @@ mod tests {
         assert_eq!(lv.depth(), 4);
         assert!(!lv.build(&g, 2, 2));
         assert!(lv.build(&g, 4, 2));
+    }
+
+    #[test]
+    fn levels_forget_earlier_builds_and_survive_mark_overflow() {
+        // Two components: 0-1-2 and 3-4.
+        let g = Graph::from_edges(5, &[[0, 1], [1, 2], [3, 4]]).unwrap();
+        let mut lv = Levels::new(5);
+        assert_eq!(lv.level_of(0), None);
+        assert!(lv.build(&g, 0, u32::MAX));
+        assert_eq!(lv.level_of(2), Some(2));
+        assert!(lv.build(&g, 4, u32::MAX));
+        assert_eq!((lv.level_of(4), lv.level_of(3)), (Some(0), Some(1)));
+        assert_eq!((lv.level_of(0), lv.level_of(2)), (None, None));
+        // Marks near u32::MAX: the next build starts over from cleared marks.
+        lv.top = u32::MAX - 3;
+        assert!(lv.build(&g, 2, u32::MAX));
+        assert_eq!((lv.level_of(2), lv.level_of(0), lv.level_of(4)), (Some(0), Some(2), None));
+        assert!(lv.build(&g, 1, u32::MAX));
+        assert_eq!((lv.level_of(1), lv.level_of(0), lv.level_of(3)), (Some(0), Some(1), None));
     }
 }
