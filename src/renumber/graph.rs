@@ -89,8 +89,22 @@ impl Graph {
 
     /// Rows from the node → element incidence: the other nodes of the incident elements,
     /// deduplicated with a marker array (a node marks itself first, so no self-loop test), then
-    /// sorted.
+    /// sorted. The common element sizes get a copy with the size fixed at compile time.
     fn from_incidence(elements: &[u32], nodes_per_element: usize, incidence: &Incidence) -> Result<Graph> {
+        match nodes_per_element {
+            3 => Graph::rows::<3>(elements, 3, incidence),
+            6 => Graph::rows::<6>(elements, 6, incidence),
+            k => Graph::rows::<0>(elements, k, incidence),
+        }
+    }
+
+    /// [`Graph::from_incidence`] for `K` nodes per element (`K = 0`: `nodes_per_element`).
+    fn rows<const K: usize>(
+        elements: &[u32],
+        nodes_per_element: usize,
+        incidence: &Incidence,
+    ) -> Result<Graph> {
+        let k = if K == 0 { nodes_per_element } else { K };
         let n_nodes = incidence.node_count();
         let mut mark = vec![u32::MAX; n_nodes];
         let mut offsets = Vec::with_capacity(n_nodes + 1);
@@ -101,8 +115,8 @@ impl Graph {
             let stamp = v as u32;
             mark[v] = stamp;
             for &e in incidence.of(v) {
-                let first = e as usize * nodes_per_element;
-                for &u in &elements[first..first + nodes_per_element] {
+                let first = e as usize * k;
+                for &u in &elements[first..first + k] {
                     let m = &mut mark[u as usize];
                     if *m != stamp {
                         *m = stamp;
@@ -110,7 +124,7 @@ impl Graph {
                     }
                 }
             }
-            adjacency[row_start..].sort_unstable();
+            sort_short(&mut adjacency[row_start..]);
             if adjacency.len() > u32::MAX as usize {
                 check_entries(adjacency.len() as u64)?;
             }
@@ -233,18 +247,17 @@ impl Graph {
         Graph { offsets, adjacency }
     }
 
-    /// Mean `|u − v|` over the adjacency entries of every 16th row (a sample is enough to tell
-    /// whether neighbours sit far apart in memory, and costs a sixteenth of a pass).
-    pub(crate) fn mean_span(&self) -> f64 {
-        let (mut sum, mut count) = (0u64, 0u64);
+    /// The share of the adjacency entries `u` of every 16th row `v` with `|u − v| > span` (a
+    /// sample is enough to tell whether neighbours sit far apart in memory, and costs a
+    /// sixteenth of a pass); 0 for no entries.
+    pub(crate) fn far_share(&self, span: u32) -> f64 {
+        let (mut far, mut count) = (0u64, 0u64);
         for v in (0..self.node_count()).step_by(16) {
             let row = self.neighbors(v as u32);
             count += row.len() as u64;
-            for &u in row {
-                sum += (u as i64 - v as i64).unsigned_abs();
-            }
+            far += row.iter().filter(|&&u| u.abs_diff(v as u32) > span).count() as u64;
         }
-        sum as f64 / count.max(1) as f64
+        far as f64 / count.max(1) as f64
     }
 
     /// The connected components, each listed in breadth-first order from its smallest id, the
@@ -274,6 +287,24 @@ impl Graph {
             starts.push(nodes.len() as u32);
         }
         Components { nodes, starts }
+    }
+}
+
+/// Sorts a slice of distinct ids; insertion sort for the short rows of a mesh graph (cheaper
+/// than the general sort's setup at a handful of entries).
+fn sort_short(row: &mut [u32]) {
+    if row.len() > 16 {
+        row.sort_unstable();
+        return;
+    }
+    for i in 1..row.len() {
+        let x = row[i];
+        let mut j = i;
+        while j > 0 && row[j - 1] > x {
+            row[j] = row[j - 1];
+            j -= 1;
+        }
+        row[j] = x;
     }
 }
 
@@ -349,12 +380,17 @@ impl Components {
 
 /// A rooted level structure: level 0 is the root, level `k + 1` holds the nodes first reached
 /// from level `k` (no node appears twice). Reusable: [`Levels::build`] overwrites it in time
-/// proportional to the root's component, using a stamp array instead of clearing.
+/// proportional to the root's component, without clearing: one array holds `base + level` for
+/// the nodes reached by the current build, where `base` passes every value an earlier build
+/// wrote.
 #[derive(Clone, Debug, Default)]
 pub struct Levels {
-    stamp: Vec<u32>,
-    current: u32,
-    level: Vec<u32>,
+    /// `base + level` for the nodes the current build reached; anything below `base` is older.
+    mark: Vec<u32>,
+    /// The current build's base (0: nothing built yet).
+    base: u32,
+    /// The largest mark written so far.
+    top: u32,
     /// The reached nodes, level by level.
     order: Vec<u32>,
     /// Level `k` is `order[starts[k]..starts[k + 1]]`.
@@ -367,9 +403,9 @@ impl Levels {
     /// A workspace for graphs of up to `n` nodes (it grows when needed).
     pub fn new(n: usize) -> Levels {
         Levels {
-            stamp: vec![0; n],
-            current: 0,
-            level: vec![0; n],
+            mark: vec![0; n],
+            base: 0,
+            top: 0,
             order: Vec::with_capacity(n),
             starts: Vec::new(),
             work: 0,
@@ -382,15 +418,16 @@ impl Levels {
     /// structure.
     pub fn build(&mut self, graph: &Graph, root: u32, width_limit: u32) -> bool {
         let n = graph.node_count();
-        if self.stamp.len() < n {
-            self.stamp.resize(n, 0);
-            self.level.resize(n, 0);
+        if self.mark.len() < n {
+            self.mark.resize(n, 0);
         }
-        self.current = self.current.wrapping_add(1);
-        if self.current == 0 {
-            self.stamp.iter_mut().for_each(|s| *s = 0);
-            self.current = 1;
+        // Levels stay below n, so marks up to top + n must fit; otherwise start over.
+        if self.top as u64 + n as u64 + 1 >= u32::MAX as u64 {
+            self.mark.iter_mut().for_each(|m| *m = 0);
+            self.top = 0;
         }
+        self.base = self.top + 1;
+        self.top = self.base;
         self.order.clear();
         self.starts.clear();
         self.work = 0;
@@ -398,9 +435,8 @@ impl Levels {
             self.starts.push(0);
             return true;
         }
-        let cur = self.current;
-        self.stamp[root as usize] = cur;
-        self.level[root as usize] = 0;
+        let base = self.base;
+        self.mark[root as usize] = base;
         self.order.push(root);
         self.starts.push(0);
         let mut head = 0usize;
@@ -409,11 +445,13 @@ impl Levels {
             let end = self.order.len();
             self.starts.push(end as u32);
             if end - head >= width_limit as usize && width_limit != u32::MAX {
+                self.top = base + k;
                 return false;
             }
             if head == end {
                 // The last pushed start duplicates the previous one: drop the empty level.
                 self.starts.pop();
+                self.top = base + k;
                 return true;
             }
             k += 1;
@@ -424,9 +462,8 @@ impl Levels {
                 self.work += row.len() as u64 + 1;
                 for &w in row {
                     let wi = w as usize;
-                    if self.stamp[wi] != cur {
-                        self.stamp[wi] = cur;
-                        self.level[wi] = k;
+                    if self.mark[wi] < base {
+                        self.mark[wi] = base + k;
                         self.order.push(w);
                     }
                 }
@@ -461,10 +498,9 @@ impl Levels {
     #[inline]
     pub fn level_of(&self, v: u32) -> Option<u32> {
         let vi = v as usize;
-        if vi < self.stamp.len() && self.stamp[vi] == self.current && self.current != 0 {
-            Some(self.level[vi])
-        } else {
-            None
+        match self.mark.get(vi) {
+            Some(&m) if self.base != 0 && m >= self.base => Some(m - self.base),
+            _ => None,
         }
     }
 
@@ -501,6 +537,20 @@ mod tests {
     }
 
     #[test]
+    fn any_element_size_and_long_rows_come_out_sorted() {
+        // 4-node elements (the size-generic path) fanning around node 0: its row has 40
+        // entries (past the insertion sort), given in decreasing order.
+        let mut elements = Vec::new();
+        for i in (0..20u32).rev() {
+            elements.extend([0, 2 * i + 2, 2 * i + 1, 0]);
+        }
+        let g = Graph::from_elements(&elements, 4, 41).unwrap();
+        assert_eq!(g.neighbors(0), &(1..41).collect::<Vec<u32>>()[..]);
+        assert_eq!(g.neighbors(7), &[0, 8]);
+        assert_eq!(g.edge_count(), 60);
+    }
+
+    #[test]
     fn bad_input_is_an_error() {
         assert!(Graph::from_elements(&[0, 1, 5], 3, 3).is_err());
         assert!(Graph::from_elements(&[0, 1], 3, 3).is_err());
@@ -530,5 +580,24 @@ mod tests {
         assert_eq!(lv.depth(), 4);
         assert!(!lv.build(&g, 2, 2));
         assert!(lv.build(&g, 4, 2));
+    }
+
+    #[test]
+    fn levels_forget_earlier_builds_and_survive_mark_overflow() {
+        // Two components: 0-1-2 and 3-4.
+        let g = Graph::from_edges(5, &[[0, 1], [1, 2], [3, 4]]).unwrap();
+        let mut lv = Levels::new(5);
+        assert_eq!(lv.level_of(0), None);
+        assert!(lv.build(&g, 0, u32::MAX));
+        assert_eq!(lv.level_of(2), Some(2));
+        assert!(lv.build(&g, 4, u32::MAX));
+        assert_eq!((lv.level_of(4), lv.level_of(3)), (Some(0), Some(1)));
+        assert_eq!((lv.level_of(0), lv.level_of(2)), (None, None));
+        // Marks near u32::MAX: the next build starts over from cleared marks.
+        lv.top = u32::MAX - 3;
+        assert!(lv.build(&g, 2, u32::MAX));
+        assert_eq!((lv.level_of(2), lv.level_of(0), lv.level_of(4)), (Some(0), Some(2), None));
+        assert!(lv.build(&g, 1, u32::MAX));
+        assert_eq!((lv.level_of(1), lv.level_of(0), lv.level_of(3)), (Some(0), Some(1), None));
     }
 }

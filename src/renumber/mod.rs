@@ -119,12 +119,17 @@ fn choose(graph: &Graph, method: Method, boundary: Option<&[bool]>) -> (Method, 
     }
     let local = local::Local::new(graph);
     let flags = boundary.map(|b| local.flags(b));
-    let run = |m: Method| -> Vec<u32> {
-        let (g, key) = (&*local.graph, &local.key[..]);
+    let (g, key) = (&*local.graph, &local.key[..]);
+    // Components and pseudo-diameter ends, computed once for Rcm and Sloan (Best runs both).
+    let mut ends: Option<diameter::ComponentEnds> = None;
+    let mut run = |m: Method| -> Vec<u32> {
+        if m == Method::Paper {
+            return paper::paper_order(g, key, flags.as_deref());
+        }
+        let ends = ends.get_or_insert_with(|| diameter::ComponentEnds::new(g, key));
         match m {
-            Method::Paper => paper::paper_order(g, key, flags.as_deref()),
-            Method::Rcm => rcm::rcm(g, key),
-            _ => sloan::sloan_order(g, key),
+            Method::Rcm => rcm::rcm_with(g, key, ends),
+            _ => sloan::sloan_order_with(g, key, ends),
         }
     };
     let (used, order) = match method {
@@ -148,17 +153,20 @@ fn choose(graph: &Graph, method: Method, boundary: Option<&[bool]>) -> (Method, 
     (used, local.to_original(order))
 }
 
-/// Whether `order` lists each of `0..n` exactly once.
-fn is_permutation(order: &[u32], n: usize) -> bool {
-    let mut seen = vec![false; n];
-    order.len() == n
-        && order.iter().all(|&v| match seen.get_mut(v as usize) {
-            Some(s) if !*s => {
-                *s = true;
-                true
-            }
-            _ => false,
-        })
+/// The inverse (old-to-new) of `order` (new-to-old), or `None` unless `order` lists each of
+/// `0..n` exactly once.
+fn inverse_permutation(order: &[u32], n: usize) -> Option<Vec<u32>> {
+    if order.len() != n {
+        return None;
+    }
+    let mut pos = vec![u32::MAX; n];
+    for (new, &old) in order.iter().enumerate() {
+        match pos.get_mut(old as usize) {
+            Some(p) if *p == u32::MAX => *p = new as u32,
+            _ => return None,
+        }
+    }
+    Some(pos)
 }
 
 fn invalid(message: String) -> Error {
@@ -220,10 +228,10 @@ pub(crate) fn renumber_with_orders(
     let any_boundary = boundary.iter().any(|&b| b);
     let (used, node_new_to_old) = choose(&graph, method, any_boundary.then_some(&boundary[..]));
     drop(boundary);
-    if !is_permutation(&node_new_to_old, n) {
-        return Err(Error::Internal { message: format!("{} order is not a permutation", used.as_str()) });
-    }
-    let node_old_to_new = metrics::positions(n, &node_new_to_old);
+    let not_permutation =
+        |what: &str| Error::Internal { message: format!("{what} order is not a permutation") };
+    let node_old_to_new =
+        inverse_permutation(&node_new_to_old, n).ok_or_else(|| not_permutation(used.as_str()))?;
     let before = metrics::metrics_of_positions(&graph, None);
     let after = metrics::metrics_of_positions(&graph, Some(&node_old_to_new));
     drop(graph);
@@ -233,7 +241,6 @@ pub(crate) fn renumber_with_orders(
         elements::order_from_incidence(&incidence, ne, &node_new_to_old)
     };
     drop(incidence);
-    let elem_old_to_new = metrics::positions(ne, &elem_new_to_old);
     let map_node = |v: u32| node_old_to_new[v as usize];
 
     let mut coords = Vec::with_capacity(mesh.coords.len());
@@ -253,6 +260,8 @@ pub(crate) fn renumber_with_orders(
     }
     let mut neighbors = Vec::with_capacity(mesh.neighbors.len());
     if !mesh.neighbors.is_empty() {
+        let elem_old_to_new =
+            inverse_permutation(&elem_new_to_old, ne).ok_or_else(|| not_permutation("element"))?;
         for &old in &elem_new_to_old {
             let o = old as usize;
             neighbors.extend(mesh.neighbors[3 * o..3 * o + 3].iter().map(|&e| {
@@ -277,7 +286,7 @@ pub(crate) fn renumber_with_orders(
         report: mesh.report.clone(),
     };
 
-    let front = element_front(&out.elements, k, n, &(0..ne as u32).collect::<Vec<_>>());
+    let front = elements::front_in_stored_order(&out.elements, k, n);
     let report = Renumbering { method: used, before, after, max_front: front.max, rms_front: front.rms };
     Ok((out, report, node_old_to_new, elem_new_to_old))
 }
@@ -286,12 +295,12 @@ pub(crate) fn renumber_with_orders(
 mod tests {
     use super::*;
 
-    /// A `side × side` triangle grid with shuffled labels (far-apart neighbours).
-    fn shuffled_grid(side: u32) -> Graph {
+    /// A `side × side` triangle grid, row by row or with shuffled labels (far-apart neighbours).
+    fn grid(side: u32, shuffled: bool) -> Graph {
         let n = (side * side) as usize;
         let mut label: Vec<u32> = (0..n as u32).collect();
         let mut state = 17u64;
-        for i in (1..n).rev() {
+        for i in (1..n).rev().filter(|_| shuffled) {
             state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
             label.swap(i, ((state >> 33) % (i as u64 + 1)) as usize);
         }
@@ -312,13 +321,23 @@ mod tests {
 
     #[test]
     fn relabelled_runs_give_the_same_orders() {
-        let g = shuffled_grid(190);
+        let g = grid(190, true);
         let n = g.node_count();
-        assert!(n >= local::MIN_NODES && g.mean_span() > local::MAX_SPAN);
+        assert!(n >= local::MIN_NODES && g.far_share(local::MAX_SPAN) > local::MAX_FAR_SHARE);
+        assert!(matches!(local::Local::new(&g).graph, std::borrow::Cow::Owned(_)));
         let key: Vec<u32> = (0..n as u32).collect();
         let flags: Vec<bool> = (0..n).map(|v| v % 7 == 0).collect();
         assert_eq!(node_order(&g, Method::Rcm, None), rcm::rcm(&g, &key));
         assert_eq!(node_order(&g, Method::Sloan, None), sloan::sloan_order(&g, &key));
         assert_eq!(node_order(&g, Method::Paper, Some(&flags)), paper::paper_order(&g, &key, Some(&flags)));
+    }
+
+    #[test]
+    fn ordered_graphs_are_not_relabelled() {
+        // Row by row, every neighbour is within one row (191 ids) of a node.
+        let g = grid(190, false);
+        assert!(g.node_count() >= local::MIN_NODES);
+        assert_eq!(g.far_share(local::MAX_SPAN), 0.0);
+        assert!(matches!(local::Local::new(&g).graph, std::borrow::Cow::Borrowed(_)));
     }
 }
