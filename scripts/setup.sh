@@ -29,6 +29,11 @@ if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   rustup target add wasm32-unknown-unknown
 fi
 
+if [ "$DEMO_ONLY" = 0 ] && ! rustup component list --installed | grep -q '^rustfmt'; then
+  say "adding rustfmt (the test command checks the formatting)"
+  rustup component add rustfmt
+fi
+
 if [ "$(wasm-pack --version 2>/dev/null || true)" != "wasm-pack $WASM_PACK_VERSION" ]; then
   say "installing wasm-pack $WASM_PACK_VERSION (several minutes)"
   cargo install wasm-pack --version "=$WASM_PACK_VERSION" --locked

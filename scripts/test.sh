@@ -2,6 +2,7 @@
 # The one test command of p2mesh (named in the README; .ci/run calls it):
 #   bash scripts/test.sh
 # Sets up the toolchain (idempotent), then runs every test, building the wasm package once:
+#      format        cargo fmt --check (rustfmt.toml)
 #   1. native        cargo test (profile `ci`: optimised, overflow checks and debug assertions on)
 #      no-render     the wasm library without the renderer feature still compiles
 #      fuzz          scripts/fuzz.sh --ci: every fuzz target for a fixed number of inputs (about
@@ -46,6 +47,7 @@ if [ "${P2MESH_SKIP_SETUP:-0}" != 1 ]; then
   fi
 fi
 
+step format cargo fmt --check
 step native cargo test --profile ci
 # The package without the renderer (cargo feature `render` off) must keep compiling for wasm.
 step no-render cargo check --quiet --lib --no-default-features --target wasm32-unknown-unknown

@@ -164,7 +164,11 @@ fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
                 let f = f as usize;
                 match mesh.neighbors[3 * f..3 * f + 3].iter().position(|&g| g as usize == e) {
                     Some(s) => elements[6 * f + 3 + s],
-                    None => return Err(Error::Internal { message: format!("element {e} side {i} got no mid-node") }),
+                    None => {
+                        return Err(Error::Internal {
+                            message: format!("element {e} side {i} got no mid-node"),
+                        })
+                    }
                 }
             };
         }

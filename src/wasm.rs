@@ -13,9 +13,9 @@
 //! - option objects are checked key by key: a misspelt key is an `UNKNOWN_OPTION` error, never
 //!   silently ignored.
 
-use js_sys::{Array, Float64Array, Function, Int32Array, Object, Reflect, Uint32Array};
 #[cfg(feature = "render")]
 use js_sys::Uint8ClampedArray;
+use js_sys::{Array, Float64Array, Function, Int32Array, Object, Reflect, Uint32Array};
 use serde_json::{Map, Value};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;

@@ -329,7 +329,9 @@ fn mesh_limits_from_the_command_line() {
     std::fs::write(&path, r#"{ "boundary": ["M 0 0 H 1 V 1 H 0 Z"], "h": 0.05 }"#).unwrap();
     let d = path.to_str().unwrap();
     // The square at h = 0.05 needs a few hundred nodes and a few thousand operations.
-    for (args, code) in [(&["--max-nodes", "50"][..], "TOO_LARGE"), (&["--max-work", "100"][..], "WORK_BUDGET")] {
+    for (args, code) in
+        [(&["--max-nodes", "50"][..], "TOO_LARGE"), (&["--max-work", "100"][..], "WORK_BUDGET")]
+    {
         let o = p2mesh(&[&["mesh", d][..], args].concat());
         assert_eq!(o.status.code(), Some(1), "{args:?}: {}", stderr(&o));
         assert!(stderr(&o).starts_with(&format!("p2mesh: error {code}: ")), "{args:?}: {}", stderr(&o));

@@ -63,9 +63,14 @@ impl Generator<'_> {
                         && tri.seg[e as usize] == NONE
                         && tri.alive(e / 3)
                         && tri.inside[(e / 3) as usize]
-                        && [tri.tri[e as usize], tri.tri[f as usize], tri.tri[prev(e) as usize], tri.tri[prev(f) as usize]]
-                            .iter()
-                            .any(|&v| moved_node[v as usize])
+                        && [
+                            tri.tri[e as usize],
+                            tri.tri[f as usize],
+                            tri.tri[prev(e) as usize],
+                            tri.tri[prev(f) as usize],
+                        ]
+                        .iter()
+                        .any(|&v| moved_node[v as usize])
                 })
                 .collect();
             self.report.smoothing_flips += self.tri.legalize(&mut stack);
