@@ -19,6 +19,21 @@ pub fn dist2(a: Point, b: Point) -> f64 {
     dx * dx + dy * dy
 }
 
+/// The squared sides of triangle abc as `(shortest, other, other)`: the smallest angle lies
+/// opposite the shortest side, and by the law of cosines its cosine is
+/// `(o1 + o2 − s) / (2 √(o1 o2))`, a numerator that suffers no cancellation.
+#[inline]
+pub fn sides_shortest_first(a: Point, b: Point, c: Point) -> (f64, f64, f64) {
+    let (la, lb, lc) = (dist2(b, c), dist2(c, a), dist2(a, b));
+    if la <= lb && la <= lc {
+        (la, lb, lc)
+    } else if lb <= lc {
+        (lb, lc, la)
+    } else {
+        (lc, la, lb)
+    }
+}
+
 /// Distance.
 #[inline]
 pub fn dist(a: Point, b: Point) -> f64 {

@@ -12,7 +12,7 @@
 
 use super::Generator;
 use crate::error::Result;
-use crate::geometry::{circumcenter, dist2, midpoint, Point};
+use crate::geometry::{circumcenter, dist2, midpoint, sides_shortest_first, Point};
 use crate::mesh::NONE;
 use crate::triangulation::{next, prev, Located, Subsegment};
 
@@ -185,16 +185,8 @@ impl Generator<'_> {
         if self.options.min_angle <= 0.0 {
             return false;
         }
-        // Smallest angle is opposite the shortest side: cos² of it vs the bound.
-        let (la, lb, lc) = (dist2(pb, pc), dist2(pc, pa), dist2(pa, pb));
-        let (s, o1, o2) = if la <= lb && la <= lc {
-            (la, lb, lc)
-        } else if lb <= lc {
-            (lb, lc, la)
-        } else {
-            (lc, la, lb)
-        };
-        // Law of cosines: cos A = (o1 + o2 − s) / (2 √(o1 o2)).
+        // cos² of the smallest angle against the bound's, without the square root.
+        let (s, o1, o2) = sides_shortest_first(pa, pb, pc);
         let num = o1 + o2 - s;
         num > 0.0 && num * num > cos2 * 4.0 * o1 * o2
     }

@@ -10,7 +10,7 @@
 //! the barycentre between its two boundary neighbours.
 
 use super::Generator;
-use crate::geometry::{area2, dist2, orient, Orientation, Point};
+use crate::geometry::{area2, dist2, orient, sides_shortest_first, Orientation, Point};
 use crate::mesh::NONE;
 use crate::quality::triangle_quality as quality;
 use crate::triangulation::{next, prev};
@@ -230,18 +230,10 @@ impl Generator<'_> {
     }
 }
 
-/// Cosine of the smallest angle of triangle abc (opposite its shortest side), from the law of
-/// cosines; NaN for a degenerate triangle. Its numerator is at least the longer of the two other
-/// squared sides, so it suffers no cancellation.
+/// Cosine of the smallest angle of triangle abc (see [`sides_shortest_first`]); NaN for a
+/// degenerate triangle.
 fn min_angle_cos(a: Point, b: Point, c: Point) -> f64 {
-    let (la, lb, lc) = (dist2(b, c), dist2(c, a), dist2(a, b));
-    let (s, o1, o2) = if la <= lb && la <= lc {
-        (la, lb, lc)
-    } else if lb <= lc {
-        (lb, lc, la)
-    } else {
-        (lc, la, lb)
-    };
+    let (s, o1, o2) = sides_shortest_first(a, b, c);
     (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt())
 }
 
