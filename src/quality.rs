@@ -4,7 +4,7 @@
 //! 1 for an equilateral triangle, 0 for a degenerate one, negative for a clockwise (inverted) one.
 //! A 6-node element is measured by its corner triangle. Angles are in degrees.
 
-use crate::geometry::{area2, dist2, Point};
+use crate::geometry::{area2, dist2, max, Point};
 use crate::mesh::Mesh;
 use serde::Serialize;
 
@@ -33,7 +33,7 @@ pub struct QualityStats {
 
 /// The quality index of triangle abc (eq. 5): 1 when equilateral, ≤ 0 when degenerate or clockwise.
 pub fn triangle_quality(a: Point, b: Point, c: Point) -> f64 {
-    let l2 = dist2(a, b).max(dist2(b, c)).max(dist2(c, a));
+    let l2 = max(max(dist2(a, b), dist2(b, c)), dist2(c, a));
     if l2.is_nan() || l2 <= 0.0 {
         return 0.0;
     }

@@ -11,6 +11,28 @@ pub use predicates::{in_circle, orient, orient_value, Orientation};
 /// A point or vector in the plane, `[x, y]`.
 pub type Point = [f64; 2];
 
+/// `a.min(b)` (the other value when one is NaN) as two comparisons. `f64::min` becomes a call to
+/// libm's `fmin` in WebAssembly, whose own `f64.min` propagates NaN; in the mesher's inner loops
+/// that call was ~3 % of the time.
+#[inline(always)]
+pub fn min(a: f64, b: f64) -> f64 {
+    if b < a || a.is_nan() {
+        b
+    } else {
+        a
+    }
+}
+
+/// `a.max(b)` (the other value when one is NaN) as two comparisons; see [`min`].
+#[inline(always)]
+pub fn max(a: f64, b: f64) -> f64 {
+    if b > a || a.is_nan() {
+        b
+    } else {
+        a
+    }
+}
+
 /// Squared distance.
 #[inline]
 pub fn dist2(a: Point, b: Point) -> f64 {

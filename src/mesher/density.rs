@@ -23,7 +23,7 @@
 
 use super::Generator;
 use crate::error::Result;
-use crate::geometry::{circumcenter, dist2, Point};
+use crate::geometry::{circumcenter, dist2, min, Point};
 use crate::mesh::NONE;
 use crate::triangulation::Located;
 
@@ -110,7 +110,7 @@ impl Generator<'_> {
             // cavity of q, so q nearer to one of them than dd/α fails the space test whatever
             // the cavity (checked before opening it, which costs far more).
             let near =
-                self.tri.corners(home).iter().map(|&v| dist2(self.tri.p(v), q)).fold(f64::INFINITY, f64::min);
+                self.tri.corners(home).iter().map(|&v| dist2(self.tri.p(v), q)).fold(f64::INFINITY, min);
             if alpha * near.sqrt() < dd {
                 self.report.space_rejections += 1;
                 continue;
@@ -156,7 +156,7 @@ impl Generator<'_> {
         let (pa, pb, pc) = (self.tri.p(a), self.tri.p(b), self.tri.p(c));
         let cc = circumcenter(pa, pb, pc)?;
         let r = crate::geometry::dist(cc, pa);
-        let h_here = self.h[a as usize].min(self.h[b as usize]).min(self.h[c as usize]);
+        let h_here = min(min(self.h[a as usize], self.h[b as usize]), self.h[c as usize]);
         // (min(h, s)·0.999 = min(h·0.999, s·0.999) exactly, so the interpolation is only
         // needed when the corners' spacing alone would reject. Without a size field it is a
         // convex combination of the corners' spacings, at least their minimum up to rounding,
@@ -173,7 +173,7 @@ impl Generator<'_> {
         self.tri
             .corners(t)
             .iter()
-            .fold(h, |h, &v| h.min(self.h[v as usize] + GRADING * crate::geometry::dist(q, self.tri.p(v))))
+            .fold(h, |h, &v| min(h, self.h[v as usize] + GRADING * crate::geometry::dist(q, self.tri.p(v))))
     }
 
     /// True when `q` lies inside the diametral circle of a fixed edge of the opened cavity.

@@ -10,7 +10,7 @@
 //! the barycentre between its two boundary neighbours.
 
 use super::Generator;
-use crate::geometry::{area2, dist2, orient, sides_shortest_first, Orientation, Point};
+use crate::geometry::{area2, dist2, max, min, orient, sides_shortest_first, Orientation, Point};
 use crate::mesh::NONE;
 use crate::quality::triangle_quality as quality;
 use crate::triangulation::{next, prev};
@@ -178,12 +178,12 @@ impl Generator<'_> {
                 return false;
             }
             if self.tri.inside[(e / 3) as usize] {
-                worst = worst.min(quality(p, b, c));
-                new_worst = new_worst.min(quality(target, b, c));
+                worst = min(worst, quality(p, b, c));
+                new_worst = min(new_worst, quality(target, b, c));
                 let (before, after) = (min_angle_cos(p, b, c), min_angle_cos(target, b, c));
                 degenerate |= !(before.is_finite() && after.is_finite());
-                sharpest_cos = sharpest_cos.max(before);
-                new_sharpest_cos = new_sharpest_cos.max(after);
+                sharpest_cos = max(sharpest_cos, before);
+                new_sharpest_cos = max(new_sharpest_cos, after);
             }
         }
         if new_worst < worst {
@@ -192,7 +192,7 @@ impl Generator<'_> {
         // Neither the angle bound that refinement reached nor the smallest angle around `v` may
         // suffer. Decided on the cosines; when they are too close to call (or degenerate), on
         // the angles themselves, so the decision is the one the angles give.
-        let margin = new_sharpest_cos - sharpest_cos.max(bound_cos);
+        let margin = new_sharpest_cos - max(sharpest_cos, bound_cos);
         let sharper = if !degenerate && margin.abs() > 1e-9 {
             margin > 0.0
         } else {

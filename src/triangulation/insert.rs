@@ -222,7 +222,7 @@ impl Triangulation {
         cav.boundary
             .iter()
             .map(|&e| dist2(self.p(self.tri[e as usize]), p))
-            .fold(f64::INFINITY, f64::min)
+            .fold(f64::INFINITY, crate::geometry::min)
             .sqrt()
     }
 
