@@ -33,11 +33,17 @@ pub struct QualityStats {
 
 /// The quality index of triangle abc (eq. 5): 1 when equilateral, ≤ 0 when degenerate or clockwise.
 pub fn triangle_quality(a: Point, b: Point, c: Point) -> f64 {
-    let l2 = max(max(dist2(a, b), dist2(b, c)), dist2(c, a));
+    quality_of(area2(a, b, c), max(max(dist2(a, b), dist2(b, c)), dist2(c, a)))
+}
+
+/// [`triangle_quality`] from twice the signed area and the squared longest side (for callers that
+/// already have the sides).
+#[inline]
+pub(crate) fn quality_of(area2: f64, l2: f64) -> f64 {
     if l2.is_nan() || l2 <= 0.0 {
         return 0.0;
     }
-    let q = F * 0.5 * area2(a, b, c) / l2;
+    let q = F * 0.5 * area2 / l2;
     if q.is_finite() {
         q
     } else {

@@ -46,7 +46,13 @@ pub fn dist2(a: Point, b: Point) -> f64 {
 /// `(o1 + o2 − s) / (2 √(o1 o2))`, a numerator that suffers no cancellation.
 #[inline]
 pub fn sides_shortest_first(a: Point, b: Point, c: Point) -> (f64, f64, f64) {
-    let (la, lb, lc) = (dist2(b, c), dist2(c, a), dist2(a, b));
+    shortest_first(dist2(b, c), dist2(c, a), dist2(a, b))
+}
+
+/// The squared sides `la, lb, lc` (opposite corners a, b, c) as `(shortest, other, other)`, in
+/// the order [`sides_shortest_first`] gives.
+#[inline]
+pub fn shortest_first(la: f64, lb: f64, lc: f64) -> (f64, f64, f64) {
     if la <= lb && la <= lc {
         (la, lb, lc)
     } else if lb <= lc {

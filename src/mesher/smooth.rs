@@ -10,9 +10,9 @@
 //! the barycentre between its two boundary neighbours.
 
 use super::Generator;
-use crate::geometry::{area2, dist2, max, min, orient, sides_shortest_first, Orientation, Point};
+use crate::geometry::{area2, dist2, max, min, orient, shortest_first, Orientation, Point};
 use crate::mesh::NONE;
-use crate::quality::triangle_quality as quality;
+use crate::quality::quality_of;
 use crate::triangulation::{next, prev};
 
 impl Generator<'_> {
@@ -178,9 +178,11 @@ impl Generator<'_> {
                 return false;
             }
             if self.tri.inside[(e / 3) as usize] {
-                worst = min(worst, quality(p, b, c));
-                new_worst = min(new_worst, quality(target, b, c));
-                let (before, after) = (min_angle_cos(p, b, c), min_angle_cos(target, b, c));
+                let bc = dist2(b, c);
+                let (q, before) = shape(p, b, c, bc);
+                let (new_q, after) = shape(target, b, c, bc);
+                worst = min(worst, q);
+                new_worst = min(new_worst, new_q);
                 degenerate |= !(before.is_finite() && after.is_finite());
                 sharpest_cos = max(sharpest_cos, before);
                 new_sharpest_cos = max(new_sharpest_cos, after);
@@ -230,11 +232,15 @@ impl Generator<'_> {
     }
 }
 
-/// Cosine of the smallest angle of triangle abc (see [`sides_shortest_first`]); NaN for a
-/// degenerate triangle.
-fn min_angle_cos(a: Point, b: Point, c: Point) -> f64 {
-    let (s, o1, o2) = sides_shortest_first(a, b, c);
-    (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt())
+/// The quality index Q of triangle abc ([`crate::triangle_quality`]) and the cosine of its
+/// smallest angle (law of cosines, see [`crate::geometry::sides_shortest_first`]; NaN for a
+/// degenerate triangle), from one computation of the sides (`bc` = |bc|²).
+#[inline]
+fn shape(a: Point, b: Point, c: Point, bc: f64) -> (f64, f64) {
+    let (ca, ab) = (dist2(c, a), dist2(a, b));
+    let q = quality_of(area2(a, b, c), max(max(ab, bc), ca));
+    let (s, o1, o2) = shortest_first(bc, ca, ab);
+    (q, (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt()))
 }
 
 /// Smallest angle of triangle abc in degrees.
