@@ -44,6 +44,11 @@ impl Generator<'_> {
         let mut queue: Vec<u32> = (0..self.tri.slots() as u32)
             .filter(|&t| self.tri.alive(t) && self.tri.inside[t as usize])
             .collect();
+        // Per slot: may the element in it be a candidate? Decided when the element is created
+        // (the decision depends on the element alone, and corners and spacings do not change
+        // during density insertion), so the many queue entries whose slot was reused by a
+        // non-candidate element are skipped without a second look. Unknown (true) at the start.
+        let mut maybe = vec![true; self.tri.slots()];
         let mut head = 0usize;
         // The queue is processed in generations (the elements pending when the previous one
         // ended), each sorted along a Hilbert curve of the element centroids: consecutive
@@ -92,7 +97,7 @@ impl Generator<'_> {
             }
             let t = queue[head];
             head += 1;
-            if !self.tri.alive(t) || !self.tri.inside[t as usize] {
+            if !self.tri.alive(t) || !self.tri.inside[t as usize] || !maybe[t as usize] {
                 continue;
             }
             let Some(cc) = self.candidate(t, alpha) else { continue };
@@ -135,8 +140,11 @@ impl Generator<'_> {
             self.report.density_nodes += 1;
             // New elements too small for a node are refused now, while they are in the cache
             // (the decision depends on the element alone, so it would be the same later).
+            maybe.resize(self.tri.slots(), false);
             for &t in &self.cav.created {
-                if self.tri.inside[t as usize] && self.candidate(t, alpha).is_some() {
+                let pending = self.tri.inside[t as usize] && self.candidate(t, alpha).is_some();
+                maybe[t as usize] = pending;
+                if pending {
                     queue.push(t);
                 }
             }
