@@ -274,10 +274,17 @@ impl Generator<'_> {
         if let Some(r) = self.trace.as_deref_mut() {
             r.insertion(&self.tri, &self.cav, v, curve != NONE)?;
         }
-        self.grow_vertex_arrays();
-        self.h[v as usize] = h;
-        self.vcurve[v as usize] = curve;
-        self.vt[v as usize] = t;
+        if self.h.len() == v as usize {
+            self.h.push(h);
+            self.vcurve.push(curve);
+            self.vt.push(t);
+            self.sharp.push(false);
+        } else {
+            self.grow_vertex_arrays();
+            self.h[v as usize] = h;
+            self.vcurve[v as usize] = curve;
+            self.vt[v as usize] = t;
+        }
         Ok(v)
     }
 }

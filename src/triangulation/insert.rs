@@ -233,46 +233,45 @@ impl Triangulation {
         // Record each boundary edge before overwriting the slots.
         let mut edges = std::mem::take(&mut cav.edges);
         edges.clear();
-        for &e in &cav.boundary {
-            let a = self.tri[e as usize];
-            let b = self.tri[next(e) as usize];
-            edges.push((a, b, self.twin[e as usize], self.seg[e as usize], self.inside[(e / 3) as usize]));
-        }
+        edges.extend(cav.boundary.iter().map(|&e| {
+            let i = e as usize;
+            (self.tri[i], self.tri[next(e) as usize], self.twin[i], self.seg[i], self.inside[i / 3])
+        }));
         for &t in &cav.triangles {
             let i = 3 * t as usize;
-            self.tri[i] = NONE;
-            self.tri[i + 1] = NONE;
-            self.tri[i + 2] = NONE;
+            self.tri[i..i + 3].fill(NONE);
         }
         let g = self.generation;
-        cav.created.clear();
         // The fan reuses the cavity's slots, last first (as if they had gone through the free
         // list), then free or new ones; a fan always has two triangles more than its cavity.
-        let m = cav.triangles.len();
-        self.free.extend_from_slice(&cav.triangles[..m.saturating_sub(edges.len())]);
-        for (k, &(a, b, outer, s, ins)) in edges.iter().enumerate() {
-            let t = if k < m { cav.triangles[m - 1 - k] } else { self.alloc_triangle() };
+        let (m, n) = (cav.triangles.len(), edges.len());
+        self.free.extend_from_slice(&cav.triangles[..m.saturating_sub(n)]);
+        cav.created.clear();
+        cav.created.extend(cav.triangles.iter().rev().take(n));
+        for _ in m.min(n)..n {
+            let t = self.alloc_triangle();
             cav.created.push(t);
-            let i = 3 * t;
-            self.tri[i as usize] = a;
-            self.tri[i as usize + 1] = b;
-            self.tri[i as usize + 2] = v;
-            self.twin[i as usize + 1] = NONE;
-            self.twin[i as usize + 2] = NONE;
-            self.seg[i as usize + 1] = NONE;
-            self.seg[i as usize + 2] = NONE;
-            self.link(i, outer, s);
+        }
+        for (&t, &(a, b, outer, s, ins)) in cav.created.iter().zip(&edges) {
+            let i = 3 * t as usize;
+            self.tri[i..i + 3].copy_from_slice(&[a, b, v]);
+            self.twin[i..i + 3].copy_from_slice(&[outer, NONE, NONE]);
+            self.seg[i..i + 3].copy_from_slice(&[s, NONE, NONE]);
+            if outer != NONE {
+                self.twin[outer as usize] = i as u32;
+                self.seg[outer as usize] = s;
+            }
             self.inside[t as usize] = ins;
             self.stamp[t as usize] = g.wrapping_sub(1);
             self.fan_of[a as usize] = t;
-            self.vert_edge[a as usize] = i;
-            self.vert_edge[v as usize] = i + 2;
+            self.vert_edge[a as usize] = i as u32;
+        }
+        if let Some(&t) = cav.created.last() {
+            self.vert_edge[v as usize] = 3 * t + 2;
         }
         // Link the fan: edge b→v of the triangle on (a, b) is the twin of v→b of the triangle
         // whose boundary edge starts at b.
-        for k in 0..edges.len() {
-            let (_, b, _, _, _) = edges[k];
-            let t = self.fan_of[edges[k].0 as usize];
+        for (&t, &(_, b, _, _, _)) in cav.created.iter().zip(&edges) {
             let u = self.fan_of[b as usize];
             let e = 3 * t + 1; // b → v
             let f = 3 * u + 2; // v → b
