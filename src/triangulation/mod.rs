@@ -142,7 +142,9 @@ impl Triangulation {
     #[inline]
     pub fn corners(&self, t: u32) -> [u32; 3] {
         let i = 3 * t as usize;
-        [self.tri[i], self.tri[i + 1], self.tri[i + 2]]
+        // One range check instead of three.
+        let c = &self.tri[i..i + 3];
+        [c[0], c[1], c[2]]
     }
 
     /// True for one of the three enclosing vertices.
