@@ -11,22 +11,23 @@ pub use predicates::{in_circle, orient, orient_value, Orientation};
 /// A point or vector in the plane, `[x, y]`.
 pub type Point = [f64; 2];
 
-/// `a.min(b)` (the other value when one is NaN) as two comparisons. `f64::min` becomes a call to
-/// libm's `fmin` in WebAssembly, whose own `f64.min` propagates NaN; in the mesher's inner loops
-/// that call was ~3 % of the time.
+/// `a.min(b)` for an `a` that is not NaN (a NaN `b` is ignored, as `f64::min` does), as one
+/// comparison. `f64::min` becomes a call to libm's `fmin` in WebAssembly (whose own `f64.min`
+/// propagates NaN): ~3 % of the wasm mesh time. Every caller passes an accumulator or a value
+/// that cannot be NaN first.
 #[inline(always)]
 pub fn min(a: f64, b: f64) -> f64 {
-    if b < a || a.is_nan() {
+    if b < a {
         b
     } else {
         a
     }
 }
 
-/// `a.max(b)` (the other value when one is NaN) as two comparisons; see [`min`].
+/// `a.max(b)` for an `a` that is not NaN (a NaN `b` is ignored), as one comparison; see [`min`].
 #[inline(always)]
 pub fn max(a: f64, b: f64) -> f64 {
-    if b > a || a.is_nan() {
+    if b > a {
         b
     } else {
         a

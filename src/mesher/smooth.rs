@@ -18,7 +18,7 @@ use crate::triangulation::{next, prev};
 impl Generator<'_> {
     pub(super) fn smooth(&mut self) {
         let sweeps = self.options.smooth;
-        let mut ring: Vec<u32> = Vec::new();
+        let mut ring = Ring::default();
         let n = self.tri.pts.len() as u32;
         let bound_cos = self.options.min_angle.to_radians().cos();
         // Nodes moved by any sweep: only edges next to them can have stopped being Delaunay.
@@ -30,13 +30,13 @@ impl Generator<'_> {
                 if on_curve && !self.options.smooth_boundary {
                     continue;
                 }
-                if !self.tri.ring(v, &mut ring) {
+                if !self.gather_ring(v, &mut ring) {
                     continue;
                 }
                 let Some((target, t_new)) = self.smoothing_target(v, &ring, on_curve) else { continue };
                 if self.try_move(v, &ring, target, bound_cos) {
                     if let Some(t) = t_new {
-                        self.slide_parameters(v, &ring, t);
+                        self.slide_parameters(v, &ring.edges, t);
                     }
                     moved += 1;
                     moved_node[v as usize] = true;
@@ -77,19 +77,33 @@ impl Generator<'_> {
         }
     }
 
+    /// Collects the ring of interior vertex `v` (false when it touches the hull).
+    fn gather_ring(&self, v: u32, ring: &mut Ring) -> bool {
+        if !self.tri.ring(v, &mut ring.edges) {
+            return false;
+        }
+        let tri = &self.tri;
+        ring.far.clear();
+        ring.far.extend(ring.edges.iter().map(|&e| tri.p(tri.tri[next(e) as usize])));
+        ring.far.push(ring.far[0]);
+        ring.inside.clear();
+        ring.inside.extend(ring.edges.iter().map(|&e| tri.inside[(e / 3) as usize]));
+        ring.outer_fixed.clear();
+        ring.outer_fixed.extend(ring.edges.iter().map(|&e| tri.seg[next(e) as usize] != NONE));
+        true
+    }
+
     /// Where eq. (4) would put `v`, and for a sliding boundary node its new curve parameter.
-    fn smoothing_target(&self, v: u32, ring: &[u32], on_curve: bool) -> Option<(Point, Option<f64>)> {
+    fn smoothing_target(&self, v: u32, ring: &Ring, on_curve: bool) -> Option<(Point, Option<f64>)> {
         let p = self.tri.p(v);
         let (mut sx, mut sy, mut sa) = (0.0, 0.0, 0.0);
-        for &e in ring {
-            if !self.tri.inside[(e / 3) as usize] {
+        for (k, [b, c]) in ring.triangles().enumerate() {
+            if !ring.inside[k] {
                 if on_curve {
                     continue;
                 }
                 return None;
             }
-            let b = self.tri.p(self.tri.tri[next(e) as usize]);
-            let c = self.tri.p(self.tri.tri[prev(e) as usize]);
             let a = 0.5 * area2(p, b, c);
             sx += a * (p[0] + b[0] + c[0]) / 3.0;
             sy += a * (p[1] + b[1] + c[1]) / 3.0;
@@ -109,7 +123,7 @@ impl Generator<'_> {
         let curve = self.vcurve[v as usize];
         let t = self.vt[v as usize];
         let mut range = (f64::NAN, f64::NAN);
-        for &e in ring {
+        for &e in &ring.edges {
             let s = self.tri.seg[e as usize];
             if s == NONE {
                 continue;
@@ -159,25 +173,21 @@ impl Generator<'_> {
 
     /// Moves `v` to `target` when every triangle around it stays valid and the worst quality of
     /// the domain elements around it does not drop (`bound_cos`: cosine of the angle bound).
-    fn try_move(&mut self, v: u32, ring: &[u32], target: Point, bound_cos: f64) -> bool {
+    fn try_move(&mut self, v: u32, ring: &Ring, target: Point, bound_cos: f64) -> bool {
         let p = self.tri.p(v);
         let (mut worst, mut new_worst) = (f64::INFINITY, f64::INFINITY);
         // Cosines of the smallest angles (larger = sharper), before and after the move.
         let (mut sharpest_cos, mut new_sharpest_cos) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
         let mut degenerate = false;
-        for &e in ring {
-            let bv = self.tri.tri[next(e) as usize];
-            let b = self.tri.p(bv);
-            let c = self.tri.p(self.tri.tri[prev(e) as usize]);
+        for (k, [b, c]) in ring.triangles().enumerate() {
             if orient(target, b, c) != Orientation::Ccw {
                 return false;
             }
             // Never into the lens between a boundary edge and its curve.
-            let opposite = next(e);
-            if self.tri.seg[opposite as usize] != NONE && self.inside_diametral(opposite, target) {
+            if ring.outer_fixed[k] && self.inside_diametral(next(ring.edges[k]), target) {
                 return false;
             }
-            if self.tri.inside[(e / 3) as usize] {
+            if ring.inside[k] {
                 let bc = dist2(b, c);
                 let (q, before) = shape(p, b, c, bc);
                 let (new_q, after) = shape(target, b, c, bc);
@@ -199,9 +209,7 @@ impl Generator<'_> {
             margin > 0.0
         } else {
             let (mut sharpest, mut new_sharpest) = (f64::INFINITY, f64::INFINITY);
-            for &e in ring.iter().filter(|&&e| self.tri.inside[(e / 3) as usize]) {
-                let b = self.tri.p(self.tri.tri[next(e) as usize]);
-                let c = self.tri.p(self.tri.tri[prev(e) as usize]);
+            for (_, [b, c]) in ring.triangles().enumerate().filter(|&(k, _)| ring.inside[k]) {
                 sharpest = sharpest.min(min_angle(p, b, c));
                 new_sharpest = new_sharpest.min(min_angle(target, b, c));
             }
@@ -229,6 +237,26 @@ impl Generator<'_> {
                 sub.tb = t;
             }
         }
+    }
+}
+
+/// The elements around a vertex `v`: element k is (v, far[k], far[k + 1]), CCW.
+#[derive(Default)]
+struct Ring {
+    /// The halfedges leaving `v`, counter-clockwise.
+    edges: Vec<u32>,
+    /// The far end of each of them, and the first one again at the end.
+    far: Vec<Point>,
+    /// Per element: in the domain.
+    inside: Vec<bool>,
+    /// Per element: its side opposite `v` is a boundary edge.
+    outer_fixed: Vec<bool>,
+}
+
+impl Ring {
+    /// The two far corners of each element, in ring order.
+    fn triangles(&self) -> impl Iterator<Item = [Point; 2]> + '_ {
+        self.far.windows(2).map(|w| [w[0], w[1]])
     }
 }
 
