@@ -147,15 +147,19 @@ impl Triangulation {
             }
         }
         let crossable_twin = if crossable == NONE { NONE } else { self.twin[crossable as usize] };
+        let mut fixed_boundary = false;
         let mut k = 0;
         while k < cav.triangles.len() {
             let t = cav.triangles[k];
             k += 1;
-            for i in 0..3 {
-                let e = 3 * t + i;
-                let f = self.twin[e as usize];
-                let fixed = self.seg[e as usize] != NONE && e != crossable && e != crossable_twin;
+            let i = 3 * t as usize;
+            let (twins, segs) = (&self.twin[i..i + 3], &self.seg[i..i + 3]);
+            for j in 0..3 {
+                let e = i as u32 + j as u32;
+                let f = twins[j];
+                let fixed = segs[j] != NONE && e != crossable && e != crossable_twin;
                 if f == NONE || fixed {
+                    fixed_boundary |= fixed;
                     cav.boundary.push(e);
                     continue;
                 }
@@ -173,22 +177,17 @@ impl Triangulation {
             }
         }
         self.work += cav.triangles.len() as u64;
-        // Drop boundary entries whose twin triangle joined the cavity later; a fixed edge inside
-        // the cavity would be lost, so such a cavity is refused.
-        let mut j = 0;
-        for k in 0..cav.boundary.len() {
-            let e = cav.boundary[k];
-            let f = self.twin[e as usize];
-            if f != NONE && self.stamp[(f / 3) as usize] == g {
-                if self.seg[e as usize] != NONE && e != crossable && e != crossable_twin {
+        // A boundary entry whose twin triangle is in the cavity can only be a fixed edge (the
+        // in-circle test of a triangle does not change, so one found outside stays outside): such
+        // an edge would be lost inside the cavity, which is then refused.
+        if fixed_boundary {
+            for &e in &cav.boundary {
+                let f = self.twin[e as usize];
+                if f != NONE && self.stamp[(f / 3) as usize] == g {
                     return false;
                 }
-                continue;
             }
-            cav.boundary[j] = e;
-            j += 1;
         }
-        cav.boundary.truncate(j);
         // A disk triangulated without interior vertices has two more boundary edges than
         // triangles; anything else would orphan a vertex or leave a hole.
         if cav.boundary.len() != cav.triangles.len() + 2 {
