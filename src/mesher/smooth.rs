@@ -55,24 +55,24 @@ impl Generator<'_> {
             // Restore Delaunay from the flippable inside edges (each once, by its lower
             // halfedge) whose quad has a moved node; all others kept their incircle test.
             let tri = &self.tri;
-            let mut stack: Vec<u32> = (0..tri.tri.len() as u32)
-                .filter(|&e| {
+            let mut stack: Vec<u32> = Vec::new();
+            for t in 0..tri.slots() as u32 {
+                if !tri.alive(t) || !tri.inside[t as usize] {
+                    continue;
+                }
+                // Each side's quad holds the element's three corners and the far apex.
+                let own = tri.corners(t).iter().any(|&v| moved_node[v as usize]);
+                for e in 3 * t..3 * t + 3 {
                     let f = tri.twin[e as usize];
-                    f != NONE
+                    if f != NONE
                         && e < f
                         && tri.seg[e as usize] == NONE
-                        && tri.alive(e / 3)
-                        && tri.inside[(e / 3) as usize]
-                        && [
-                            tri.tri[e as usize],
-                            tri.tri[f as usize],
-                            tri.tri[prev(e) as usize],
-                            tri.tri[prev(f) as usize],
-                        ]
-                        .iter()
-                        .any(|&v| moved_node[v as usize])
-                })
-                .collect();
+                        && (own || moved_node[tri.tri[prev(f) as usize] as usize])
+                    {
+                        stack.push(e);
+                    }
+                }
+            }
             self.report.smoothing_flips += self.tri.legalize(&mut stack);
         }
     }
