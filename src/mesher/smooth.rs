@@ -84,12 +84,15 @@ impl Generator<'_> {
         }
         let tri = &self.tri;
         ring.far.clear();
-        ring.far.extend(ring.edges.iter().map(|&e| tri.p(tri.tri[next(e) as usize])));
-        ring.far.push(ring.far[0]);
         ring.inside.clear();
-        ring.inside.extend(ring.edges.iter().map(|&e| tri.inside[(e / 3) as usize]));
         ring.outer_fixed.clear();
-        ring.outer_fixed.extend(ring.edges.iter().map(|&e| tri.seg[next(e) as usize] != NONE));
+        for &e in &ring.edges {
+            let n = next(e) as usize;
+            ring.far.push(tri.p(tri.tri[n]));
+            ring.inside.push(tri.inside[(e / 3) as usize]);
+            ring.outer_fixed.push(tri.seg[n] != NONE);
+        }
+        ring.far.push(ring.far[0]);
         true
     }
 
