@@ -100,3 +100,31 @@ pub fn circumcenter(a: Point, b: Point, c: Point) -> Option<Point> {
 pub fn midpoint(a: Point, b: Point) -> Point {
     [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn min_max_agree_with_f64_for_a_first_operand_that_is_not_nan() {
+        let values = [f64::NEG_INFINITY, -2.5, -0.0, 0.0, 1e-300, 1.0, 3.0, f64::INFINITY];
+        for &a in &values {
+            for &b in values.iter().chain(&[f64::NAN]) {
+                assert_eq!(min(a, b), a.min(b), "min({a}, {b})");
+                assert_eq!(max(a, b), a.max(b), "max({a}, {b})");
+            }
+        }
+        // Folds from an infinite start skip NaN entries, as f64::min / f64::max folds do.
+        let xs = [2.0, f64::NAN, -1.0];
+        assert_eq!(xs.iter().fold(f64::INFINITY, |m, &x| min(m, x)), -1.0);
+        assert_eq!(xs.iter().fold(f64::NEG_INFINITY, |m, &x| max(m, x)), 2.0);
+    }
+
+    #[test]
+    fn shortest_first_matches_the_point_form() {
+        let (a, b, c) = ([0.0, 0.0], [3.0, 0.0], [0.0, 1.0]);
+        let sides = (dist2(b, c), dist2(c, a), dist2(a, b));
+        assert_eq!(shortest_first(sides.0, sides.1, sides.2), sides_shortest_first(a, b, c));
+        assert_eq!(sides_shortest_first(a, b, c), (1.0, 9.0, 10.0));
+    }
+}
