@@ -51,10 +51,12 @@ impl Generator<'_> {
         let mut maybe = vec![true; self.tri.slots()];
         let mut head = 0usize;
         // The queue is processed in generations (the elements pending when the previous one
-        // ended), each sorted along a Hilbert curve of the element centroids: consecutive
+        // ended), each sorted along a Hilbert curve of the elements' first corners: consecutive
         // insertions then touch neighbouring nodes and slots, which keeps the time per element
         // flat as meshes grow past the caches (a plain FIFO sweeps the whole domain per
-        // generation and misses the cache on almost every access beyond ~10^5 elements).
+        // generation and misses the cache on almost every access beyond ~10^5 elements). One
+        // corner locates an element as well as its centroid at this grid's resolution, for one
+        // scattered point read instead of three.
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
         for p in &self.tri.pts[3..] {
             for k in 0..2 {
@@ -77,10 +79,9 @@ impl Generator<'_> {
                 let scale = scale * cells / 65535.0;
                 for &t in &queue[head..] {
                     let key = if self.tri.alive(t) {
-                        let [a, b, c] = self.tri.corners(t);
-                        let (pa, pb, pc) = (self.tri.p(a), self.tri.p(b), self.tri.p(c));
-                        let x = (((pa[0] + pb[0] + pc[0]) / 3.0 - lo[0]) * scale).clamp(0.0, cells) as u32;
-                        let y = (((pa[1] + pb[1] + pc[1]) / 3.0 - lo[1]) * scale).clamp(0.0, cells) as u32;
+                        let pa = self.tri.p(self.tri.tri[3 * t as usize]);
+                        let x = ((pa[0] - lo[0]) * scale).clamp(0.0, cells) as u32;
+                        let y = ((pa[1] - lo[1]) * scale).clamp(0.0, cells) as u32;
                         crate::delaunay::hilbert_index(x, y, bits)
                     } else {
                         0
