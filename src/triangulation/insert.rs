@@ -240,9 +240,9 @@ impl Triangulation {
             let i = 3 * t as usize;
             self.tri[i..i + 3].fill(NONE);
         }
-        let g = self.generation;
         // The fan reuses the cavity's slots, last first (as if they had gone through the free
         // list), then free or new ones; a fan always has two triangles more than its cavity.
+        // Their cavity stamps stay: every cavity search starts a new generation.
         let (m, n) = (cav.triangles.len(), edges.len());
         self.free.extend_from_slice(&cav.triangles[..m.saturating_sub(n)]);
         cav.created.clear();
@@ -261,7 +261,6 @@ impl Triangulation {
                 self.seg[outer as usize] = s;
             }
             self.inside[t as usize] = ins;
-            self.stamp[t as usize] = g.wrapping_sub(1);
             self.fan_of[a as usize] = t;
             self.vert_edge[a as usize] = i as u32;
         }
