@@ -74,12 +74,15 @@ impl Generator<'_> {
             if elem_id[t as usize] == NONE {
                 continue;
             }
-            for i in 0..3 {
+            let corners = tri.corners(t);
+            elements.extend_from_slice(&corners.map(|v| node_id[v as usize]));
+            let i = 3 * t as usize;
+            let twins = &tri.twin[i..i + 3];
+            let nbs =
+                [0, 1, 2].map(|k| if twins[k] == NONE { NONE } else { elem_id[(twins[k] / 3) as usize] });
+            neighbors.extend_from_slice(&nbs);
+            for (i, &nb) in (0..3).zip(&nbs) {
                 let e = 3 * t + i;
-                elements.push(node_id[tri.tri[e as usize] as usize]);
-                let f = tri.twin[e as usize];
-                let nb = if f == NONE { NONE } else { elem_id[(f / 3) as usize] };
-                neighbors.push(nb);
                 if nb == NONE {
                     let (a, b) = (tri.tri[e as usize], tri.tri[next(e) as usize]);
                     boundary_edges.push(node_id[a as usize]);
