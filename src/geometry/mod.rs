@@ -11,6 +11,29 @@ pub use predicates::{in_circle, orient, orient_value, Orientation};
 /// A point or vector in the plane, `[x, y]`.
 pub type Point = [f64; 2];
 
+/// `a.min(b)` for an `a` that is not NaN (a NaN `b` is ignored, as `f64::min` does), as one
+/// comparison. `f64::min` becomes a call to libm's `fmin` in WebAssembly (whose own `f64.min`
+/// propagates NaN): ~3 % of the wasm mesh time. Every caller passes an accumulator or a value
+/// that cannot be NaN first.
+#[inline(always)]
+pub fn min(a: f64, b: f64) -> f64 {
+    if b < a {
+        b
+    } else {
+        a
+    }
+}
+
+/// `a.max(b)` for an `a` that is not NaN (a NaN `b` is ignored), as one comparison; see [`min`].
+#[inline(always)]
+pub fn max(a: f64, b: f64) -> f64 {
+    if b > a {
+        b
+    } else {
+        a
+    }
+}
+
 /// Squared distance.
 #[inline]
 pub fn dist2(a: Point, b: Point) -> f64 {
@@ -24,7 +47,13 @@ pub fn dist2(a: Point, b: Point) -> f64 {
 /// `(o1 + o2 − s) / (2 √(o1 o2))`, a numerator that suffers no cancellation.
 #[inline]
 pub fn sides_shortest_first(a: Point, b: Point, c: Point) -> (f64, f64, f64) {
-    let (la, lb, lc) = (dist2(b, c), dist2(c, a), dist2(a, b));
+    shortest_first(dist2(b, c), dist2(c, a), dist2(a, b))
+}
+
+/// The squared sides `la, lb, lc` (opposite corners a, b, c) as `(shortest, other, other)`, in
+/// the order [`sides_shortest_first`] gives.
+#[inline]
+pub fn shortest_first(la: f64, lb: f64, lc: f64) -> (f64, f64, f64) {
     if la <= lb && la <= lc {
         (la, lb, lc)
     } else if lb <= lc {
@@ -70,4 +99,32 @@ pub fn circumcenter(a: Point, b: Point, c: Point) -> Option<Point> {
 #[inline]
 pub fn midpoint(a: Point, b: Point) -> Point {
     [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn min_max_agree_with_f64_for_a_first_operand_that_is_not_nan() {
+        let values = [f64::NEG_INFINITY, -2.5, -0.0, 0.0, 1e-300, 1.0, 3.0, f64::INFINITY];
+        for &a in &values {
+            for &b in values.iter().chain(&[f64::NAN]) {
+                assert_eq!(min(a, b), a.min(b), "min({a}, {b})");
+                assert_eq!(max(a, b), a.max(b), "max({a}, {b})");
+            }
+        }
+        // Folds from an infinite start skip NaN entries, as f64::min / f64::max folds do.
+        let xs = [2.0, f64::NAN, -1.0];
+        assert_eq!(xs.iter().fold(f64::INFINITY, |m, &x| min(m, x)), -1.0);
+        assert_eq!(xs.iter().fold(f64::NEG_INFINITY, |m, &x| max(m, x)), 2.0);
+    }
+
+    #[test]
+    fn shortest_first_matches_the_point_form() {
+        let (a, b, c) = ([0.0, 0.0], [3.0, 0.0], [0.0, 1.0]);
+        let sides = (dist2(b, c), dist2(c, a), dist2(a, b));
+        assert_eq!(shortest_first(sides.0, sides.1, sides.2), sides_shortest_first(a, b, c));
+        assert_eq!(sides_shortest_first(a, b, c), (1.0, 9.0, 10.0));
+    }
 }

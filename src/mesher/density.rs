@@ -23,7 +23,7 @@
 
 use super::Generator;
 use crate::error::Result;
-use crate::geometry::{circumcenter, dist2, Point};
+use crate::geometry::{circumcenter, dist2, min, Point};
 use crate::mesh::NONE;
 use crate::triangulation::Located;
 
@@ -44,12 +44,19 @@ impl Generator<'_> {
         let mut queue: Vec<u32> = (0..self.tri.slots() as u32)
             .filter(|&t| self.tri.alive(t) && self.tri.inside[t as usize])
             .collect();
+        // Per slot: may the element in it be a candidate? Decided when the element is created
+        // (the decision depends on the element alone, and corners and spacings do not change
+        // during density insertion), so the many queue entries whose slot was reused by a
+        // non-candidate element are skipped without a second look. Unknown (true) at the start.
+        let mut maybe = vec![true; self.tri.slots()];
         let mut head = 0usize;
         // The queue is processed in generations (the elements pending when the previous one
-        // ended), each sorted along a Hilbert curve of the element centroids: consecutive
+        // ended), each sorted along a Hilbert curve of the elements' first corners: consecutive
         // insertions then touch neighbouring nodes and slots, which keeps the time per element
         // flat as meshes grow past the caches (a plain FIFO sweeps the whole domain per
-        // generation and misses the cache on almost every access beyond ~10^5 elements).
+        // generation and misses the cache on almost every access beyond ~10^5 elements). One
+        // corner locates an element as well as its centroid at this grid's resolution, for one
+        // scattered point read instead of three.
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
         for p in &self.tri.pts[3..] {
             for k in 0..2 {
@@ -72,10 +79,9 @@ impl Generator<'_> {
                 let scale = scale * cells / 65535.0;
                 for &t in &queue[head..] {
                     let key = if self.tri.alive(t) {
-                        let [a, b, c] = self.tri.corners(t);
-                        let (pa, pb, pc) = (self.tri.p(a), self.tri.p(b), self.tri.p(c));
-                        let x = (((pa[0] + pb[0] + pc[0]) / 3.0 - lo[0]) * scale).clamp(0.0, cells) as u32;
-                        let y = (((pa[1] + pb[1] + pc[1]) / 3.0 - lo[1]) * scale).clamp(0.0, cells) as u32;
+                        let pa = self.tri.p(self.tri.tri[3 * t as usize]);
+                        let x = ((pa[0] - lo[0]) * scale).clamp(0.0, cells) as u32;
+                        let y = ((pa[1] - lo[1]) * scale).clamp(0.0, cells) as u32;
                         crate::delaunay::hilbert_index(x, y, bits)
                     } else {
                         0
@@ -92,7 +98,7 @@ impl Generator<'_> {
             }
             let t = queue[head];
             head += 1;
-            if !self.tri.alive(t) || !self.tri.inside[t as usize] {
+            if !self.tri.alive(t) || !self.tri.inside[t as usize] || !maybe[t as usize] {
                 continue;
             }
             let Some(cc) = self.candidate(t, alpha) else { continue };
@@ -110,7 +116,7 @@ impl Generator<'_> {
             // cavity of q, so q nearer to one of them than dd/α fails the space test whatever
             // the cavity (checked before opening it, which costs far more).
             let near =
-                self.tri.corners(home).iter().map(|&v| dist2(self.tri.p(v), q)).fold(f64::INFINITY, f64::min);
+                self.tri.corners(home).iter().map(|&v| dist2(self.tri.p(v), q)).fold(f64::INFINITY, min);
             if alpha * near.sqrt() < dd {
                 self.report.space_rejections += 1;
                 continue;
@@ -135,8 +141,11 @@ impl Generator<'_> {
             self.report.density_nodes += 1;
             // New elements too small for a node are refused now, while they are in the cache
             // (the decision depends on the element alone, so it would be the same later).
+            maybe.resize(self.tri.slots(), false);
             for &t in &self.cav.created {
-                if self.tri.inside[t as usize] && self.candidate(t, alpha).is_some() {
+                let pending = self.tri.inside[t as usize] && self.candidate(t, alpha).is_some();
+                maybe[t as usize] = pending;
+                if pending {
                     queue.push(t);
                 }
             }
@@ -156,7 +165,7 @@ impl Generator<'_> {
         let (pa, pb, pc) = (self.tri.p(a), self.tri.p(b), self.tri.p(c));
         let cc = circumcenter(pa, pb, pc)?;
         let r = crate::geometry::dist(cc, pa);
-        let h_here = self.h[a as usize].min(self.h[b as usize]).min(self.h[c as usize]);
+        let h_here = min(min(self.h[a as usize], self.h[b as usize]), self.h[c as usize]);
         // (min(h, s)·0.999 = min(h·0.999, s·0.999) exactly, so the interpolation is only
         // needed when the corners' spacing alone would reject. Without a size field it is a
         // convex combination of the corners' spacings, at least their minimum up to rounding,
@@ -173,7 +182,7 @@ impl Generator<'_> {
         self.tri
             .corners(t)
             .iter()
-            .fold(h, |h, &v| h.min(self.h[v as usize] + GRADING * crate::geometry::dist(q, self.tri.p(v))))
+            .fold(h, |h, &v| min(h, self.h[v as usize] + GRADING * crate::geometry::dist(q, self.tri.p(v))))
     }
 
     /// True when `q` lies inside the diametral circle of a fixed edge of the opened cavity.

@@ -10,15 +10,15 @@
 //! the barycentre between its two boundary neighbours.
 
 use super::Generator;
-use crate::geometry::{area2, dist2, orient, sides_shortest_first, Orientation, Point};
+use crate::geometry::{area2, dist2, max, min, orient, shortest_first, Orientation, Point};
 use crate::mesh::NONE;
-use crate::quality::triangle_quality as quality;
+use crate::quality::quality_of;
 use crate::triangulation::{next, prev};
 
 impl Generator<'_> {
     pub(super) fn smooth(&mut self) {
         let sweeps = self.options.smooth;
-        let mut ring: Vec<u32> = Vec::new();
+        let mut ring = Ring::default();
         let n = self.tri.pts.len() as u32;
         let bound_cos = self.options.min_angle.to_radians().cos();
         // Nodes moved by any sweep: only edges next to them can have stopped being Delaunay.
@@ -30,13 +30,13 @@ impl Generator<'_> {
                 if on_curve && !self.options.smooth_boundary {
                     continue;
                 }
-                if !self.tri.ring(v, &mut ring) {
+                if !self.gather_ring(v, &mut ring) {
                     continue;
                 }
                 let Some((target, t_new)) = self.smoothing_target(v, &ring, on_curve) else { continue };
                 if self.try_move(v, &ring, target, bound_cos) {
                     if let Some(t) = t_new {
-                        self.slide_parameters(v, &ring, t);
+                        self.slide_parameters(v, &ring.edges, t);
                     }
                     moved += 1;
                     moved_node[v as usize] = true;
@@ -55,41 +55,58 @@ impl Generator<'_> {
             // Restore Delaunay from the flippable inside edges (each once, by its lower
             // halfedge) whose quad has a moved node; all others kept their incircle test.
             let tri = &self.tri;
-            let mut stack: Vec<u32> = (0..tri.tri.len() as u32)
-                .filter(|&e| {
+            let mut stack: Vec<u32> = Vec::new();
+            for t in 0..tri.slots() as u32 {
+                if !tri.alive(t) || !tri.inside[t as usize] {
+                    continue;
+                }
+                // Each side's quad holds the element's three corners and the far apex.
+                let own = tri.corners(t).iter().any(|&v| moved_node[v as usize]);
+                for e in 3 * t..3 * t + 3 {
                     let f = tri.twin[e as usize];
-                    f != NONE
+                    if f != NONE
                         && e < f
                         && tri.seg[e as usize] == NONE
-                        && tri.alive(e / 3)
-                        && tri.inside[(e / 3) as usize]
-                        && [
-                            tri.tri[e as usize],
-                            tri.tri[f as usize],
-                            tri.tri[prev(e) as usize],
-                            tri.tri[prev(f) as usize],
-                        ]
-                        .iter()
-                        .any(|&v| moved_node[v as usize])
-                })
-                .collect();
+                        && (own || moved_node[tri.tri[prev(f) as usize] as usize])
+                    {
+                        stack.push(e);
+                    }
+                }
+            }
             self.report.smoothing_flips += self.tri.legalize(&mut stack);
         }
     }
 
+    /// Collects the ring of interior vertex `v` (false when it touches the hull).
+    fn gather_ring(&self, v: u32, ring: &mut Ring) -> bool {
+        if !self.tri.ring(v, &mut ring.edges) {
+            return false;
+        }
+        let tri = &self.tri;
+        ring.far.clear();
+        ring.inside.clear();
+        ring.outer_fixed.clear();
+        for &e in &ring.edges {
+            let n = next(e) as usize;
+            ring.far.push(tri.p(tri.tri[n]));
+            ring.inside.push(tri.inside[(e / 3) as usize]);
+            ring.outer_fixed.push(tri.seg[n] != NONE);
+        }
+        ring.far.push(ring.far[0]);
+        true
+    }
+
     /// Where eq. (4) would put `v`, and for a sliding boundary node its new curve parameter.
-    fn smoothing_target(&self, v: u32, ring: &[u32], on_curve: bool) -> Option<(Point, Option<f64>)> {
+    fn smoothing_target(&self, v: u32, ring: &Ring, on_curve: bool) -> Option<(Point, Option<f64>)> {
         let p = self.tri.p(v);
         let (mut sx, mut sy, mut sa) = (0.0, 0.0, 0.0);
-        for &e in ring {
-            if !self.tri.inside[(e / 3) as usize] {
+        for (k, [b, c]) in ring.triangles().enumerate() {
+            if !ring.inside[k] {
                 if on_curve {
                     continue;
                 }
                 return None;
             }
-            let b = self.tri.p(self.tri.tri[next(e) as usize]);
-            let c = self.tri.p(self.tri.tri[prev(e) as usize]);
             let a = 0.5 * area2(p, b, c);
             sx += a * (p[0] + b[0] + c[0]) / 3.0;
             sy += a * (p[1] + b[1] + c[1]) / 3.0;
@@ -109,7 +126,7 @@ impl Generator<'_> {
         let curve = self.vcurve[v as usize];
         let t = self.vt[v as usize];
         let mut range = (f64::NAN, f64::NAN);
-        for &e in ring {
+        for &e in &ring.edges {
             let s = self.tri.seg[e as usize];
             if s == NONE {
                 continue;
@@ -159,31 +176,29 @@ impl Generator<'_> {
 
     /// Moves `v` to `target` when every triangle around it stays valid and the worst quality of
     /// the domain elements around it does not drop (`bound_cos`: cosine of the angle bound).
-    fn try_move(&mut self, v: u32, ring: &[u32], target: Point, bound_cos: f64) -> bool {
+    fn try_move(&mut self, v: u32, ring: &Ring, target: Point, bound_cos: f64) -> bool {
         let p = self.tri.p(v);
         let (mut worst, mut new_worst) = (f64::INFINITY, f64::INFINITY);
         // Cosines of the smallest angles (larger = sharper), before and after the move.
         let (mut sharpest_cos, mut new_sharpest_cos) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
         let mut degenerate = false;
-        for &e in ring {
-            let bv = self.tri.tri[next(e) as usize];
-            let b = self.tri.p(bv);
-            let c = self.tri.p(self.tri.tri[prev(e) as usize]);
+        for (k, [b, c]) in ring.triangles().enumerate() {
             if orient(target, b, c) != Orientation::Ccw {
                 return false;
             }
             // Never into the lens between a boundary edge and its curve.
-            let opposite = next(e);
-            if self.tri.seg[opposite as usize] != NONE && self.inside_diametral(opposite, target) {
+            if ring.outer_fixed[k] && self.inside_diametral(next(ring.edges[k]), target) {
                 return false;
             }
-            if self.tri.inside[(e / 3) as usize] {
-                worst = worst.min(quality(p, b, c));
-                new_worst = new_worst.min(quality(target, b, c));
-                let (before, after) = (min_angle_cos(p, b, c), min_angle_cos(target, b, c));
+            if ring.inside[k] {
+                let bc = dist2(b, c);
+                let (q, before) = shape(p, b, c, bc);
+                let (new_q, after) = shape(target, b, c, bc);
+                worst = min(worst, q);
+                new_worst = min(new_worst, new_q);
                 degenerate |= !(before.is_finite() && after.is_finite());
-                sharpest_cos = sharpest_cos.max(before);
-                new_sharpest_cos = new_sharpest_cos.max(after);
+                sharpest_cos = max(sharpest_cos, before);
+                new_sharpest_cos = max(new_sharpest_cos, after);
             }
         }
         if new_worst < worst {
@@ -192,14 +207,12 @@ impl Generator<'_> {
         // Neither the angle bound that refinement reached nor the smallest angle around `v` may
         // suffer. Decided on the cosines; when they are too close to call (or degenerate), on
         // the angles themselves, so the decision is the one the angles give.
-        let margin = new_sharpest_cos - sharpest_cos.max(bound_cos);
+        let margin = new_sharpest_cos - max(sharpest_cos, bound_cos);
         let sharper = if !degenerate && margin.abs() > 1e-9 {
             margin > 0.0
         } else {
             let (mut sharpest, mut new_sharpest) = (f64::INFINITY, f64::INFINITY);
-            for &e in ring.iter().filter(|&&e| self.tri.inside[(e / 3) as usize]) {
-                let b = self.tri.p(self.tri.tri[next(e) as usize]);
-                let c = self.tri.p(self.tri.tri[prev(e) as usize]);
+            for (_, [b, c]) in ring.triangles().enumerate().filter(|&(k, _)| ring.inside[k]) {
                 sharpest = sharpest.min(min_angle(p, b, c));
                 new_sharpest = new_sharpest.min(min_angle(target, b, c));
             }
@@ -230,11 +243,35 @@ impl Generator<'_> {
     }
 }
 
-/// Cosine of the smallest angle of triangle abc (see [`sides_shortest_first`]); NaN for a
-/// degenerate triangle.
-fn min_angle_cos(a: Point, b: Point, c: Point) -> f64 {
-    let (s, o1, o2) = sides_shortest_first(a, b, c);
-    (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt())
+/// The elements around a vertex `v`: element k is (v, far[k], far[k + 1]), CCW.
+#[derive(Default)]
+struct Ring {
+    /// The halfedges leaving `v`, counter-clockwise.
+    edges: Vec<u32>,
+    /// The far end of each of them, and the first one again at the end.
+    far: Vec<Point>,
+    /// Per element: in the domain.
+    inside: Vec<bool>,
+    /// Per element: its side opposite `v` is a boundary edge.
+    outer_fixed: Vec<bool>,
+}
+
+impl Ring {
+    /// The two far corners of each element, in ring order.
+    fn triangles(&self) -> impl Iterator<Item = [Point; 2]> + '_ {
+        self.far.windows(2).map(|w| [w[0], w[1]])
+    }
+}
+
+/// The quality index Q of triangle abc ([`crate::triangle_quality`]) and the cosine of its
+/// smallest angle (law of cosines, see [`crate::geometry::sides_shortest_first`]; NaN for a
+/// degenerate triangle), from one computation of the sides (`bc` = |bc|²).
+#[inline]
+fn shape(a: Point, b: Point, c: Point, bc: f64) -> (f64, f64) {
+    let (ca, ab) = (dist2(c, a), dist2(a, b));
+    let q = quality_of(area2(a, b, c), max(max(ab, bc), ca));
+    let (s, o1, o2) = shortest_first(bc, ca, ab);
+    (q, (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt()))
 }
 
 /// Smallest angle of triangle abc in degrees.
