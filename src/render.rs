@@ -34,6 +34,17 @@ const BATCH: usize = 20_000;
 /// Largest image side accepted by [`render_rgba`] and [`render_sparsity`] (so at most 8192² pixels).
 pub const MAX_SIDE: u32 = 8192;
 
+/// The quality fill takes Q in steps of 1/`QUALITY_LEVELS` (65 colours from Q = 0 to 1), so that
+/// all elements of one colour are one tiny-skia fill instead of one fill per distinct Q. A step
+/// moves a channel by at most 6 of 255, below what the eye tells apart between neighbours.
+pub const QUALITY_LEVELS: u32 = 64;
+
+/// Up to this many visible interior sides are stroked anti-aliased; beyond it they are drawn
+/// without anti-aliasing, as solid spans that tiny-skia writes directly instead of running its
+/// blending pipeline for every pixel of every side (6× faster at 20 000 elements). Sides that
+/// many are short, so the lost smoothing is barely visible; the boundary and node dots keep it.
+pub const ANTI_ALIASED_SIDES: usize = 6_000;
+
 /// An sRGB colour with alpha. In JSON / JS it is a CSS hex string: `"#rgb"`, `"#rrggbb"` or
 /// `"#rrggbbaa"`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -270,6 +281,13 @@ pub fn quality_color(q: f64) -> Rgba {
     Rgba([c[0], c[1], c[2], 255])
 }
 
+/// The step of quality `q` in the quality fill, `0..=QUALITY_LEVELS` (the nearest; clamped, NaN
+/// counts as 0): element colour `quality_color(step / QUALITY_LEVELS)`.
+pub fn quality_step(q: f64) -> usize {
+    let q = if q.is_nan() { 0.0 } else { q.clamp(0.0, 1.0) };
+    (q * QUALITY_LEVELS as f64).round() as usize
+}
+
 /// The map from world to image pixels that [`render_rgba`] uses: `px = sx + s·x`,
 /// `py = sy − s·y`, returned as `[s, sx, sy]`.
 pub fn view_transform(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) -> Result<[f64; 3]> {
@@ -434,9 +452,12 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
         FillMode::None => {}
         FillMode::Solid => (0..ne).for_each(|e| add_fill(style.fill_color, e)),
         FillMode::Quality => {
+            // The colours of the QUALITY_LEVELS + 1 steps, once.
+            let steps: Vec<Rgba> =
+                (0..=QUALITY_LEVELS).map(|i| quality_color(i as f64 / QUALITY_LEVELS as f64)).collect();
             for (e, v) in elements().enumerate() {
                 let q = triangle_quality(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]));
-                add_fill(quality_color(q), e);
+                add_fill(steps[quality_step(q)], e);
             }
         }
         FillMode::Marker => {
@@ -477,12 +498,12 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
         }
     }
 
-    // Element sides, each shared side once (the element with the smaller id draws it).
+    // Element sides, each shared side once (the element with the smaller id draws it), as
+    // `3 e + i` for side i of element e; anti-aliased only when there are few (ANTI_ALIASED_SIDES).
     if style.edge_width > 0.0 {
         let min_side2 = style.min_side_pixels * style.min_side_pixels;
-        let mut pb = PathBuilder::new();
-        let mut batched = 0;
         let consistent = mesh.neighbors.len() == 3 * ne;
+        let mut sides: Vec<u32> = Vec::new();
         for (e, v) in elements().enumerate() {
             for i in 0..3 {
                 let nb = if consistent { mesh.neighbors[3 * e + i] } else { NONE };
@@ -494,17 +515,22 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
                 if (min_side2 > 0.0 && (a.0 - b.0).powi(2) + (a.1 - b.1).powi(2) < min_side2) || !seen(&pts) {
                     continue;
                 }
-                pb.move_to(a.0, a.1);
-                push_side(&mut pb, v, i);
-                batched += 1;
-                if batched == BATCH {
-                    let full = std::mem::replace(&mut pb, PathBuilder::new());
-                    stroke(&mut pixmap, full, style.edge_color, style.edge_width * style.pixel_ratio, false);
-                    batched = 0;
-                }
+                sides.push((3 * e + i) as u32);
             }
         }
-        stroke(&mut pixmap, pb, style.edge_color, style.edge_width * style.pixel_ratio, false);
+        let anti_alias = sides.len() <= ANTI_ALIASED_SIDES;
+        let width = style.edge_width * style.pixel_ratio;
+        for chunk in sides.chunks(BATCH) {
+            let mut pb = PathBuilder::new();
+            for &side in chunk {
+                let (e, i) = (side as usize / 3, side as usize % 3);
+                let v = mesh.element(e);
+                let a = to_px(v[i]);
+                pb.move_to(a.0, a.1);
+                push_side(&mut pb, v, i);
+            }
+            stroke_sides(&mut pixmap, pb, style.edge_color, width, anti_alias);
+        }
     }
 
     // Boundary edges, one stroke per marker (in marker order, for determinism).
@@ -554,7 +580,7 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
         }
     }
 
-    Ok(unpremultiply(pixmap.pixels()))
+    Ok(unpremultiply(pixmap))
 }
 
 /// Strokes `pb`. Round caps join the separate boundary edges smoothly; the many thin interior
@@ -565,6 +591,20 @@ fn stroke(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgba, width: f32, round: 
             if round { (LineCap::Round, LineJoin::Round) } else { (LineCap::Butt, LineJoin::Bevel) };
         let stroke = Stroke { width, line_cap, line_join, ..Stroke::default() };
         pixmap.stroke_path(&path, &color.paint(true), &stroke, Transform::identity(), None);
+    }
+}
+
+/// Strokes interior sides (butt caps). Anti-aliased as [`stroke`]; otherwise a hairline
+/// (`width` ≤ 1) or a stroke outline filled without anti-aliasing, both written as solid spans.
+fn stroke_sides(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgba, width: f32, anti_alias: bool) {
+    if anti_alias {
+        return stroke(pixmap, pb, color, width, false);
+    }
+    if let Some(path) = pb.finish() {
+        let width = if width <= 1.0 { 0.0 } else { width };
+        let stroke =
+            Stroke { width, line_cap: LineCap::Butt, line_join: LineJoin::Bevel, ..Stroke::default() };
+        pixmap.stroke_path(&path, &color.paint(false), &stroke, Transform::identity(), None);
     }
 }
 
@@ -588,13 +628,19 @@ fn pale(c: Rgba, bg: Rgba) -> Rgba {
     Rgba([mix(0), mix(1), mix(2), 255])
 }
 
-fn unpremultiply(pixels: &[PremultipliedColorU8]) -> Vec<u8> {
-    let mut out = Vec::with_capacity(pixels.len() * 4);
-    for p in pixels {
-        let c = p.demultiply();
-        out.extend_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
+/// The pixmap's bytes, unpremultiplied in place (opaque pixels, nearly all of a mesh view, are
+/// already unpremultiplied).
+fn unpremultiply(pixmap: Pixmap) -> Vec<u8> {
+    let mut data = pixmap.take();
+    for p in data.chunks_exact_mut(4) {
+        if p[3] != 255 {
+            if let Some(c) = PremultipliedColorU8::from_rgba(p[0], p[1], p[2], p[3]) {
+                let c = c.demultiply();
+                p.copy_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
+            }
+        }
     }
-    out
+    data
 }
 
 /// Colours of [`render_sparsity`]: background and non-zero entries.
@@ -778,6 +824,54 @@ mod tests {
             .flat_map(|y| (11..109).map(move |x| (x, y)))
             .filter(|&(x, y)| px(&img, 120, x, y)[0] < 128);
         assert!(dark.count() > 98 * 98 * 9 / 10);
+    }
+
+    #[test]
+    fn many_sides_are_solid_spans_few_are_anti_aliased() {
+        // Sides only, black on white: each pixel is exactly one of the two colours when the sides
+        // are drawn without anti-aliasing, and some are grey when they are anti-aliased.
+        let style = RenderStyle { edge_color: Rgba([0, 0, 0, 255]), ..plain() };
+        let greys = |m: &Mesh| {
+            let img = render_rgba(m, 120, 120, &style).unwrap();
+            img.chunks_exact(4).filter(|p| p[0] != 0 && p[0] != 255).count()
+        };
+        let dense = grid(60); // 7 200 elements, 10 920 sides
+        assert!(3 * dense.element_count() / 2 > ANTI_ALIASED_SIDES);
+        assert_eq!(greys(&dense), 0);
+        let coarse = grid(10); // 320 sides
+        assert!(greys(&coarse) > 100);
+        // Wider than one pixel (HiDPI) the dense sides are still solid, and thicker.
+        let hidpi = RenderStyle { pixel_ratio: 2.0, ..style.clone() };
+        let img = render_rgba(&dense, 600, 600, &hidpi).unwrap();
+        assert!(img.chunks_exact(4).all(|p| p[0] == 0 || p[0] == 255));
+        let dark = |img: &[u8]| img.chunks_exact(4).filter(|p| p[0] == 0).count();
+        assert!(dark(&img) > dark(&render_rgba(&dense, 600, 600, &style).unwrap()) * 3 / 2);
+    }
+
+    #[test]
+    fn quality_fill_in_steps() {
+        assert_eq!(quality_step(0.0), 0);
+        assert_eq!(quality_step(f64::NAN), 0);
+        assert_eq!(quality_step(0.5), QUALITY_LEVELS as usize / 2);
+        assert_eq!(quality_step(2.0), QUALITY_LEVELS as usize);
+        // The right isosceles triangle (Q = 1/√3 = 0.577…) takes the colour of step 37 of 64.
+        let m = Mesh {
+            coords: vec![0.0, 0.0, 1.0, 0.0, 0.0, 1.0],
+            order: 1,
+            elements: vec![0, 1, 2],
+            ..Mesh::default()
+        };
+        assert_eq!(quality_step(1.0 / 3f64.sqrt()), 37);
+        let style = RenderStyle { fill: FillMode::Quality, edge_width: 0.0, ..plain() };
+        let img = render_rgba(&m, 120, 120, &style).unwrap();
+        assert_eq!(px(&img, 120, 30, 90), quality_color(37.0 / QUALITY_LEVELS as f64).0);
+    }
+
+    #[test]
+    fn translucent_pixels_come_out_unpremultiplied() {
+        let style = RenderStyle { background: Rgba([255, 0, 0, 128]), ..plain() };
+        let img = render_rgba(&square(), 20, 20, &style).unwrap();
+        assert_eq!(px(&img, 20, 0, 0), [255, 0, 0, 128]);
     }
 
     #[test]

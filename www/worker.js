@@ -217,22 +217,27 @@ async function handle(msg) {
   await ready;
   if (!lib) throw { code: "LOAD", message: "the p2mesh WebAssembly module is not available" };
   if (type === "mesh") {
-    // The previous mesh stays current (renderable) until the new one exists.
+    // The previous mesh stays current (renderable) until the new one exists. The mesh is made in
+    // the generator's order and then renumbered: the same mesh as `mesh()` with the method gives
+    // (tests/js/api.test.mjs checks it), in less time than the pipeline's renumbering, and the generator's
+    // order is the "before" of the Sparsity tab, kept while that tab shows.
     const method = msg.options.renumber || "none";
     const t0 = performance.now();
-    const m = callMesh(msg.domain, msg.options, progress);
-    const seconds = (performance.now() - t0) / 1000;
+    const generated = callMesh(msg.domain, method === "none" ? msg.options : { ...msg.options, renumber: "none" }, progress);
+    let m = generated;
     let before = null;
-    if (method !== "none" && msg.withBefore) {
-      // The same mesh in the generator's own numbering, for the "before" sparsity pattern.
-      progress({ stage: "before renumbering" });
+    if (method !== "none") {
+      progress({ stage: "renumber" });
       try {
-        before = callMesh(msg.domain, { ...msg.options, renumber: "none" }, null);
+        m = lib.renumber(generated, method);
       } catch (e) {
-        m.free?.();
+        generated.free?.();
         throw e;
       }
+      if (msg.withBefore) before = generated;
+      else generated.free?.();
     }
+    const seconds = (performance.now() - t0) / 1000;
     freeCurrent();
     current = { m, before, domain: msg.domain, options: msg.options };
     progress({ stage: "analysis" });

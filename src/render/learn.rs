@@ -107,7 +107,7 @@ pub fn render_step(
                 dots(&mut pixmap, points.iter().map(|&p| view.px(p)), 3.0 * r, color);
             }
         }
-        return Ok(unpremultiply(pixmap.pixels()));
+        return Ok(unpremultiply(pixmap));
     }
 
     draw_domain(&mut pixmap, &replay, &view, r);
@@ -165,7 +165,7 @@ pub fn render_step(
         }
         _ => {}
     }
-    Ok(unpremultiply(pixmap.pixels()))
+    Ok(unpremultiply(pixmap))
 }
 
 /// World (meshing coordinates) to pixels, fitted to the boundary nodes.

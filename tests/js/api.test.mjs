@@ -218,3 +218,22 @@ test("trace() records the generator's steps in the paper's order and meshes like
   throwsCode(() => p2.steps(SQUARE, { minAngel: 3 }), "UNKNOWN_OPTION");
   assert.ok(p2.steps(SQUARE).length > 3, "steps() gives the summaries");
 });
+
+test("renumber(mesh(d, none), method) is mesh(d, method): the demo worker meshes then renumbers", () => {
+  const same = (a, b) => a.length === b.length && a.every((v, i) => v === b[i]);
+  for (const order of [1, 2]) {
+    const plain = p2.mesh(README_DOMAIN, { order, renumber: "none" });
+    for (const method of ["paper", "rcm", "sloan", "best"]) {
+      const direct = p2.mesh(README_DOMAIN, { order, renumber: method });
+      const after = p2.renumber(plain, method);
+      for (const key of ["coords", "elements", "neighbors", "nodeMarkers", "boundaryEdges", "boundaryMarkers"]) {
+        assert.ok(same(after[key], direct[key]), `order ${order}, ${method}: ${key}`);
+      }
+      assert.deepEqual(after.report, direct.report);
+      assert.ok(!same(after.elements, plain.elements), `order ${order}, ${method} changes the numbering`);
+      direct.free();
+      after.free();
+    }
+    plain.free();
+  }
+});
