@@ -397,7 +397,7 @@ async function renderView() {
       canvas.width = r.width;
       canvas.height = r.height;
     }
-    // r.pixels is a JS-owned Uint8ClampedArray copy made in the worker.
+    // r.pixels is a JS-owned Uint8ClampedArray (the binding's copy, transferred by the worker).
     canvas.getContext("2d").putImageData(new ImageData(r.pixels, r.width, r.height), 0, 0);
     drawOverlay();
     const drawStat = document.querySelector('#stats dd[data-stat="draw"]');

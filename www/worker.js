@@ -289,8 +289,8 @@ async function handle(msg) {
     if (!current) throw { code: "NO_MESH", message: "there is no mesh to draw yet" };
     const t0 = performance.now();
     const bytes = current.m.render(msg.width, msg.height, msg.style);
-    // A JS-owned copy: a view of wasm memory could be detached when memory grows.
-    const pixels = new Uint8ClampedArray(bytes);
+    // The binding returns a JS-owned copy (never a view of wasm memory), so it is transferred as is.
+    const pixels = bytes instanceof Uint8ClampedArray ? bytes : new Uint8ClampedArray(bytes);
     const ms = performance.now() - t0;
     postMessage({ id, type: "result", pixels, width: msg.width, height: msg.height, ms }, [pixels.buffer]);
     return;
