@@ -486,15 +486,7 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
             for &e in chunk {
                 element_path(&mut pb, mesh.element(e));
             }
-            if let Some(path) = pb.finish() {
-                pixmap.fill_path(
-                    &path,
-                    &Rgba(*c).paint(false),
-                    FillRule::Winding,
-                    Transform::identity(),
-                    None,
-                );
-            }
+            fill(&mut pixmap, pb, Rgba(*c), false);
         }
     }
 
@@ -565,7 +557,6 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
 
     if style.nodes && style.node_radius > 0.0 {
         let r = style.node_radius * style.pixel_ratio;
-        let paint = style.node_color.paint(true);
         // Dots inside the image (zoomed views skip the rest), BATCH per path.
         let inside: Vec<(f32, f32)> =
             pixels.iter().copied().filter(|&(x, y)| x > -r && y > -r && x < wf + r && y < hf + r).collect();
@@ -574,24 +565,36 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
             for &(x, y) in chunk {
                 pb.push_circle(x, y, r);
             }
-            if let Some(path) = pb.finish() {
-                pixmap.fill_path(&path, &paint, FillRule::Winding, Transform::identity(), None);
-            }
+            fill(&mut pixmap, pb, style.node_color, true);
         }
     }
 
     Ok(unpremultiply(pixmap))
 }
 
-/// Strokes `pb`. Round caps join the separate boundary edges smoothly; the many thin interior
-/// sides take butt caps, which stroke about twice as fast.
-fn stroke(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgba, width: f32, round: bool) {
+/// Fills `pb` (non-zero winding). Every fill of the renderers goes through here, and every
+/// stroke through [`stroke_path`], so that tiny-skia's drawing code is in the wasm file once
+/// rather than inlined into each caller.
+#[inline(never)]
+pub(crate) fn fill(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgba, anti_alias: bool) {
     if let Some(path) = pb.finish() {
-        let (line_cap, line_join) =
-            if round { (LineCap::Round, LineJoin::Round) } else { (LineCap::Butt, LineJoin::Bevel) };
-        let stroke = Stroke { width, line_cap, line_join, ..Stroke::default() };
-        pixmap.stroke_path(&path, &color.paint(true), &stroke, Transform::identity(), None);
+        pixmap.fill_path(&path, &color.paint(anti_alias), FillRule::Winding, Transform::identity(), None);
     }
+}
+
+#[inline(never)]
+fn stroke_path(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgba, stroke: &Stroke, anti_alias: bool) {
+    if let Some(path) = pb.finish() {
+        pixmap.stroke_path(&path, &color.paint(anti_alias), stroke, Transform::identity(), None);
+    }
+}
+
+/// Strokes `pb`, anti-aliased. Round caps join the separate boundary edges smoothly; the many
+/// thin interior sides take butt caps, which stroke about twice as fast.
+fn stroke(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgba, width: f32, round: bool) {
+    let (line_cap, line_join) =
+        if round { (LineCap::Round, LineJoin::Round) } else { (LineCap::Butt, LineJoin::Bevel) };
+    stroke_path(pixmap, pb, color, &Stroke { width, line_cap, line_join, ..Stroke::default() }, true);
 }
 
 /// Strokes interior sides (butt caps). Anti-aliased as [`stroke`]; otherwise a hairline
@@ -600,12 +603,9 @@ fn stroke_sides(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgba, width: f32, a
     if anti_alias {
         return stroke(pixmap, pb, color, width, false);
     }
-    if let Some(path) = pb.finish() {
-        let width = if width <= 1.0 { 0.0 } else { width };
-        let stroke =
-            Stroke { width, line_cap: LineCap::Butt, line_join: LineJoin::Bevel, ..Stroke::default() };
-        pixmap.stroke_path(&path, &color.paint(false), &stroke, Transform::identity(), None);
-    }
+    let width = if width <= 1.0 { 0.0 } else { width };
+    let stroke = Stroke { width, line_cap: LineCap::Butt, line_join: LineJoin::Bevel, ..Stroke::default() };
+    stroke_path(pixmap, pb, color, &stroke, false);
 }
 
 /// Sorted `(a, b, element)` for every directed element side, to find the element of a boundary

@@ -9,9 +9,11 @@
 
 use std::collections::HashSet;
 
-use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Transform};
+use tiny_skia::{Color, PathBuilder, Pixmap};
 
-use super::{check_size, render_rgba, render_sparsity, stroke, unpremultiply, FillMode, RenderStyle, Rgba};
+use super::{
+    check_size, fill, render_rgba, render_sparsity, stroke, unpremultiply, FillMode, RenderStyle, Rgba,
+};
 use crate::error::{Error, Result};
 use crate::geometry::Point;
 use crate::mesh::Mesh;
@@ -132,7 +134,7 @@ pub fn render_step(
             for t in &shown {
                 triangle(&mut pb, &view, &replay, t);
             }
-            fill(&mut pixmap, pb, CAVITY);
+            fill(&mut pixmap, pb, CAVITY, false);
             let mut pb = PathBuilder::new();
             for t in &shown {
                 triangle(&mut pb, &view, &replay, t);
@@ -235,21 +237,12 @@ fn triangle(pb: &mut PathBuilder, view: &View, replay: &Replay, t: &Tri) {
     pb.close();
 }
 
-fn fill(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgba) {
-    if let Some(path) = pb.finish() {
-        let paint: Paint = color.paint(false);
-        pixmap.fill_path(&path, &paint, FillRule::Winding, Transform::identity(), None);
-    }
-}
-
 fn dots(pixmap: &mut Pixmap, centres: impl Iterator<Item = (f32, f32)>, radius: f32, color: Rgba) {
     let mut pb = PathBuilder::new();
     for (x, y) in centres {
         pb.push_circle(x, y, radius);
     }
-    if let Some(path) = pb.finish() {
-        pixmap.fill_path(&path, &color.paint(true), FillRule::Winding, Transform::identity(), None);
-    }
+    fill(pixmap, pb, color, true);
 }
 
 /// The domain's triangles of a replayed state: filled, sides, and the boundary (sides whose
@@ -260,7 +253,7 @@ fn draw_domain(pixmap: &mut Pixmap, replay: &Replay, view: &View, r: f32) {
     for t in &inside {
         triangle(&mut pb, view, replay, t);
     }
-    fill(pixmap, pb, DOMAIN);
+    fill(pixmap, pb, DOMAIN, false);
     let mut pb = PathBuilder::new();
     for t in &inside {
         triangle(&mut pb, view, replay, t);
