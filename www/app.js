@@ -157,14 +157,17 @@ async function runMesh() {
   try {
     await workerReady;
     // The sparsity images only while their tab shows (ensureBefore fetches them when it is).
+    // Otherwise the renumbering waits until the mesh is drawn (its pixels do not depend on the
+    // numbering); the figures that do follow right after.
     const withBefore = !$("panel-sparsity").hidden;
-    const r = await request({ type: "mesh", domain, options, sparsitySize: withBefore ? 320 : 0, withBefore }, (stage) => {
+    const r = await request({ type: "mesh", domain, options, sparsitySize: withBefore ? 320 : 0, withBefore, deferRenumber: true }, (stage) => {
       if (seq === meshSeq) setBusy(true, `${stage}… ${((performance.now() - t0) / 1000).toFixed(1)} s`);
     });
     if (seq !== meshSeq) return;
     state.mesh = r.mesh;
     state.before = r.before;
     state.mesh.seconds = r.seconds;
+    state.mesh.renumberPending = r.renumberPending;
     state.lastGood = { domain, options };
     clearError();
     if (!$("panel-learn").hidden && state.features && state.features.learn) loadLearn();
@@ -174,6 +177,18 @@ async function runMesh() {
     updateLegend();
     setBusy(false);
     if (!(await renderView())) return;
+    if (r.renumberPending) {
+      const n = await request({ type: "renumber" });
+      if (seq !== meshSeq) return;
+      if (n.mesh) {
+        n.mesh.seconds = r.seconds + n.seconds;
+        state.mesh = n.mesh;
+        showStats(true);
+        drawSparsity();
+        drawOverlay();
+        if (!$("panel-sparsity").hidden) ensureBefore(); // the tab was opened meanwhile
+      }
+    }
     document.body.dataset.status = "meshed";
     document.body.dataset.meshes = String((Number(document.body.dataset.meshes) || 0) + 1);
   } catch (e) {
@@ -698,9 +713,11 @@ function splitLoops(d) {
 // ---------------------------------------------------------------------------------------------
 // Stats, charts, sparsity, legend
 
-function showStats() {
+/** The stats list of the current mesh; `keepDraw` keeps the draw time shown (same picture). */
+function showStats(keepDraw = false) {
   const m = state.mesh;
   const dl = $("stats");
+  const drawn = keepDraw ? dl.querySelector('dd[data-stat="draw"]')?.textContent : null;
   dl.replaceChildren();
   const q = m.quality;
   let qmin = Infinity, qsum = 0;
@@ -721,10 +738,11 @@ function showStats() {
     ["mean Q", (qsum / Math.max(1, q.length)).toFixed(3)],
     ["min angle", `${amin.toFixed(1)}°`],
     ["max angle", `${amax.toFixed(1)}°`],
-    ["bandwidth", m.figures.bandwidth],
-    ["profile", m.figures.profile],
+    // Figures of the numbering: pending while a deferred renumbering runs.
+    ["bandwidth", m.renumberPending ? "…" : m.figures.bandwidth],
+    ["profile", m.renumberPending ? "…" : m.figures.profile],
     ["time", `${(m.seconds * 1000).toFixed(0)} ms`],
-    ["draw", "…"],
+    ["draw", drawn || "…"],
   ];
   const r = m.report;
   if (r && typeof r === "object") {

@@ -1,7 +1,10 @@
 // The meshing worker: owns the wasm instance and the current mesh, so that the page never
 // freezes. The page cancels a long run by terminating this worker and starting a new one.
 //
-// Messages in:  { id, type: "mesh", domain, options, sparsitySize, withBefore } → mesh + analysis
+// Messages in:  { id, type: "mesh", domain, options, sparsitySize, withBefore, deferRenumber }
+//                 → mesh + analysis (with `deferRenumber`, of the mesh in the generator's order:
+//                 its renumbering waits for the next request, so the page can draw first)
+//               { id, type: "renumber" }                          → the analysis once renumbered
 //               { id, type: "before", sparsitySize, withAfter, withBefore } → Sparsity tab data
 //               { id, type: "render", width, height, style }   → RGBA pixels of the mesh view
 //               { id, type: "export", format }                  → file text
@@ -15,7 +18,8 @@ const params = new URL(self.location.href).searchParams;
 const pkgUrl = params.get("pkg") || "./pkg/p2mesh.js";
 
 let lib = null; // the wasm module's exports
-let current = null; // { m, before } : the current mesh and, when renumbered, the generator order
+let current = null; // { m, before, pending } : the current mesh, when renumbered the generator order,
+// and the renumbering method still to apply to `m` (a deferred renumbering, see settle())
 let currentTrace = null; // learning mode: the last trace()
 const ready = import(pkgUrl)
   .then(async (mod) => {
@@ -211,6 +215,17 @@ function analyse(m, sparsitySize) {
   };
 }
 
+// Applies a deferred renumbering to the current mesh (the same mesh `mesh()` gives with that
+// method; tests/js/api.test.mjs checks it). Returns whether there was one.
+function settle() {
+  if (!current || !current.pending) return false;
+  const m = lib.renumber(current.m, current.pending);
+  current.m.free?.();
+  current.m = m;
+  current.pending = null;
+  return true;
+}
+
 async function handle(msg) {
   const { id, type } = msg;
   const progress = (p) => postMessage({ id, type: "progress", stage: p && p.stage ? p.stage : String(p) });
@@ -226,7 +241,10 @@ async function handle(msg) {
     const generated = callMesh(msg.domain, method === "none" ? msg.options : { ...msg.options, renumber: "none" }, progress);
     let m = generated;
     let before = null;
-    if (method !== "none") {
+    let pending = null;
+    if (method !== "none" && msg.deferRenumber && !msg.withBefore) {
+      pending = method;
+    } else if (method !== "none") {
       progress({ stage: "renumber" });
       try {
         m = lib.renumber(generated, method);
@@ -239,7 +257,7 @@ async function handle(msg) {
     }
     const seconds = (performance.now() - t0) / 1000;
     freeCurrent();
-    current = { m, before, domain: msg.domain, options: msg.options };
+    current = { m, before, pending, domain: msg.domain, options: msg.options };
     progress({ stage: "analysis" });
     const after = analyse(m, msg.sparsitySize || 0);
     const beforeData = before ? analyse(before, msg.sparsitySize || 0) : null;
@@ -253,11 +271,29 @@ async function handle(msg) {
         mesh: after,
         before: beforeData ? { figures: beforeData.figures, sparsity: beforeData.sparsity } : null,
         seconds,
+        renumberPending: !!pending,
       },
       transfer,
     );
     return;
   }
+  if (type === "renumber") {
+    if (!current) throw { code: "NO_MESH", message: "there is no mesh yet" };
+    const t0 = performance.now();
+    const done = settle();
+    const seconds = (performance.now() - t0) / 1000;
+    if (!done) {
+      postMessage({ id, type: "result", mesh: null, seconds });
+      return;
+    }
+    const after = analyse(current.m, 0);
+    const transfer = [after.coords.buffer, after.elements.buffer, after.quality.buffer, after.angles.buffer];
+    postMessage({ id, type: "result", mesh: after, seconds }, transfer);
+    return;
+  }
+  // Every other request but drawing (whose pixels do not depend on the numbering) sees the mesh
+  // as asked for: a deferred renumbering is done first.
+  if (current && type !== "render") settle();
   if (type === "before") {
     // What the Sparsity tab needs when it is shown: the current mesh's pattern (`withAfter`) and,
     // unless `withBefore` is false, the same mesh in the generator's own numbering.

@@ -13,8 +13,8 @@ const root = fileURLToPath(new URL("../../", import.meta.url));
 // The README's quick-start plate with a hole; h = 0.042 gives about 20 000 elements.
 const DOMAIN = { boundary: ["M0 0 H4 V4 H0 Z", "M3 2 A1 1 0 1 0 1 2 A1 1 0 1 0 3 2 Z"], h: 0.042 };
 const CONFIGS = [
-  // The demo's defaults (www/app.js): three smoothing sweeps, the paper's renumbering (the worker
-  // meshes in the generator's order, then renumbers).
+  // The demo's defaults (www/app.js): three smoothing sweeps, the paper's renumbering (deferred by
+  // the page until the picture is drawn).
   { name: "demo defaults", options: { order: 1, minAngle: 25, smooth: 3, alpha: Math.SQRT2, renumber: "paper" } },
   // What a live slider could ask for while it moves: one sweep, no renumbering.
   { name: "one sweep, no renumbering", options: { order: 1, minAngle: 25, smooth: 1, alpha: Math.SQRT2, renumber: "none" } },
