@@ -4,7 +4,7 @@
 //! 1 for an equilateral triangle, 0 for a degenerate one, negative for a clockwise (inverted) one.
 //! A 6-node element is measured by its corner triangle. Angles are in degrees.
 
-use crate::geometry::{area2, dist2, max, Point};
+use crate::geometry::{area2, dist2, math, max, Point};
 use crate::mesh::Mesh;
 use serde::Serialize;
 
@@ -60,7 +60,7 @@ pub fn triangle_angles(a: Point, b: Point, c: Point) -> [f64; 3] {
         let v = [r[0] - p[0], r[1] - p[1]];
         let cross = (u[0] * v[1] - u[1] * v[0]).abs();
         let dot = u[0] * v[0] + u[1] * v[1];
-        let t = cross.atan2(dot).to_degrees();
+        let t = math::atan2(cross, dot).to_degrees();
         if t.is_finite() {
             t
         } else {

@@ -7,6 +7,7 @@
 //! bracket, falling back to bisection, with a fixed iteration cap.
 
 use super::Curve;
+use crate::geometry::math;
 
 /// Positive Gauss–Legendre nodes on [-1, 1] (10 points, symmetric) and their weights.
 const GL_X: [f64; 5] =
@@ -21,7 +22,7 @@ const MAX_INTERVALS: usize = 2048;
 
 fn speed(c: &Curve, t: f64) -> f64 {
     let d = c.tangent(t);
-    d[0].hypot(d[1])
+    math::hypot(d[0], d[1])
 }
 
 fn gauss(c: &Curve, a: f64, b: f64) -> f64 {
@@ -130,7 +131,7 @@ impl Curve {
             return 0.0;
         }
         match *self {
-            Curve::Line { a, b } => (b[0] - a[0]).hypot(b[1] - a[1]) * (t1 - t0),
+            Curve::Line { a, b } => math::hypot(b[0] - a[0], b[1] - a[1]) * (t1 - t0),
             Curve::Arc { rx, ry, dtheta, .. } if rx == ry => rx * dtheta.abs() * (t1 - t0),
             _ => {
                 // Split where the speed is smallest: a cusp's kink in |dp/dt| can hide between

@@ -2,7 +2,7 @@
 //! end point; boundary nodes, refinement splits and 6-node mid-nodes are all evaluated here, never
 //! on a flattened copy.
 
-use crate::geometry::Point;
+use crate::geometry::{math, Point};
 
 /// One piece of a boundary loop.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -31,8 +31,8 @@ impl Curve {
             }
             Curve::Arc { center, rx, ry, phi, theta0, dtheta } => {
                 let th = theta0 + t * dtheta;
-                let (s, c) = th.sin_cos();
-                let (sp, cp) = phi.sin_cos();
+                let (s, c) = math::sin_cos(th);
+                let (sp, cp) = math::sin_cos(phi);
                 let x = rx * c;
                 let y = ry * s;
                 [center[0] + cp * x - sp * y, center[1] + sp * x + cp * y]
@@ -59,8 +59,8 @@ impl Curve {
             Curve::Line { a, b } => [b[0] - a[0], b[1] - a[1]],
             Curve::Arc { rx, ry, phi, theta0, dtheta, .. } => {
                 let th = theta0 + t * dtheta;
-                let (s, c) = th.sin_cos();
-                let (sp, cp) = phi.sin_cos();
+                let (s, c) = math::sin_cos(th);
+                let (sp, cp) = math::sin_cos(phi);
                 let x = -rx * s * dtheta;
                 let y = ry * c * dtheta;
                 [cp * x - sp * y, sp * x + cp * y]
@@ -177,9 +177,9 @@ impl Curve {
     /// For an arc, the parameters in (0, 1) where x or y is extreme (at most 8); empty otherwise.
     pub(crate) fn arc_extremes(&self) -> Vec<f64> {
         let Curve::Arc { rx, ry, phi, theta0, dtheta, .. } = *self else { return Vec::new() };
-        let (sp, cp) = phi.sin_cos();
+        let (sp, cp) = math::sin_cos(phi);
         // dx/dθ = 0 at θ = atan2(−sinφ ry, cosφ rx) + kπ; dy/dθ = 0 at atan2(cosφ ry, sinφ rx) + kπ.
-        let bases = [(-sp * ry).atan2(cp * rx), (cp * ry).atan2(sp * rx)];
+        let bases = [math::atan2(-sp * ry, cp * rx), math::atan2(cp * ry, sp * rx)];
         let mut out = Vec::new();
         if !(dtheta != 0.0 && dtheta.is_finite() && theta0.is_finite()) {
             return out;
@@ -223,8 +223,8 @@ impl Curve {
                 quadratic_roots(a, b, c)
             }
             Curve::Arc { rx, ry, phi, theta0, dtheta, .. } => {
-                let (sp, cp) = phi.sin_cos();
-                let base = (cp * ry).atan2(sp * rx);
+                let (sp, cp) = math::sin_cos(phi);
+                let base = math::atan2(cp * ry, sp * rx);
                 let mut v = Vec::new();
                 if dtheta != 0.0 && dtheta.is_finite() {
                     let (lo, hi) = (theta0.min(theta0 + dtheta), theta0.max(theta0 + dtheta));

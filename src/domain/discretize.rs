@@ -16,7 +16,7 @@ use super::crossings::find_contacts;
 use super::gaps::curve_contact;
 use super::{Curve, Domain, Segment, SizeGrid};
 use crate::error::{Error, Result};
-use crate::geometry::{dist, Point};
+use crate::geometry::{dist, math, Point};
 use std::f64::consts::FRAC_PI_4;
 
 /// A boundary node: where it is, on which curve and at which parameter, and the spacing wanted
@@ -98,7 +98,7 @@ impl Spacing<'_> {
         if (h1 - h0).abs() <= 1e-12 * h0.max(h1) {
             2.0 * self.len / (h0 + h1)
         } else {
-            self.len * (h1 / h0).ln() / (h1 - h0)
+            self.len * math::ln(h1 / h0) / (h1 - h0)
         }
     }
 
@@ -165,7 +165,7 @@ fn turning(c: &Curve, t0: f64, t1: f64, k: usize) -> f64 {
                     continue;
                 }
                 if let Some(p) = prev {
-                    total += (p[0] * d[1] - p[1] * d[0]).atan2(p[0] * d[0] + p[1] * d[1]).abs();
+                    total += math::atan2(p[0] * d[1] - p[1] * d[0], p[0] * d[0] + p[1] * d[1]).abs();
                 }
                 prev = Some(d);
             }
@@ -276,7 +276,7 @@ pub fn discretize(domain: &Domain, max_nodes: u32) -> Result<Boundary> {
     domain.validate()?;
     let grid = domain.size_field.as_ref();
     let bb = domain.bbox().unwrap_or([0.0; 4]);
-    let diag = (bb[2] - bb[0]).hypot(bb[3] - bb[1]);
+    let diag = math::hypot(bb[2] - bb[0], bb[3] - bb[1]);
     let limit = max_nodes as u64;
     let spacing = |s: &Segment| {
         let curve = s.curve;

@@ -12,7 +12,7 @@
 use super::crossings::{overlapping_boxes, segment_contact};
 use super::discretize::Boundary;
 use super::Curve;
-use crate::geometry::{dist, Point};
+use crate::geometry::{dist, math, Point};
 
 /// Samples per piece and zoom level.
 const K: usize = 8;
@@ -46,7 +46,7 @@ impl Piece {
 /// Distance from `p` to the line through `a` and `b` (to `a` when they coincide).
 fn line_distance(a: Point, b: Point, p: Point) -> f64 {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let len = dx.hypot(dy);
+    let len = math::hypot(dx, dy);
     if len > 0.0 {
         ((p[0] - a[0]) * dy - (p[1] - a[1]) * dx).abs() / len
     } else {

@@ -30,7 +30,7 @@
 use super::path::{parse_path, PathSegment, Subpath};
 use super::{Curve, Domain, Loop, Segment, SizeGrid, SizePoint};
 use crate::error::{Error, Result};
-use crate::geometry::Point;
+use crate::geometry::{math, Point};
 use serde_json::{Map, Value};
 
 pub(crate) fn domain_from_json(text: &str) -> Result<Domain> {
@@ -267,7 +267,7 @@ pub(crate) fn domain_from_value(v: &Value) -> Result<Domain> {
     let default_h = match domain_h {
         Some(h) => h,
         None => {
-            let d = (bb[2] - bb[0]).hypot(bb[3] - bb[1]) / 20.0;
+            let d = math::hypot(bb[2] - bb[0], bb[3] - bb[1]) / 20.0;
             if d > 0.0 && d.is_finite() {
                 d
             } else {

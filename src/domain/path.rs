@@ -9,7 +9,7 @@
 
 use super::Curve;
 use crate::error::{Error, Result};
-use crate::geometry::Point;
+use crate::geometry::{math, Point};
 
 /// One kept segment of a parsed path.
 #[derive(Clone, Debug, PartialEq)]
@@ -148,7 +148,7 @@ pub(crate) fn arc_from_endpoints(
         return Some(Curve::Line { a: p1, b: p2 });
     }
     let phi = (rotation_deg % 360.0).to_radians();
-    let (sp, cp) = phi.sin_cos();
+    let (sp, cp) = math::sin_cos(phi);
     let hx = 0.5 * (p1[0] - p2[0]);
     let hy = 0.5 * (p1[1] - p2[1]);
     let x1 = cp * hx + sp * hy;
@@ -176,8 +176,8 @@ pub(crate) fn arc_from_endpoints(
     // Start and end directions on the unit circle.
     let (vx0, vy0) = ((x1 - cx1) / rx, (y1 - cy1) / ry);
     let (vx1, vy1) = ((-x1 - cx1) / rx, (-y1 - cy1) / ry);
-    let theta0 = vy0.atan2(vx0);
-    let mut dtheta = (vx0 * vy1 - vy0 * vx1).atan2(vx0 * vx1 + vy0 * vy1);
+    let theta0 = math::atan2(vy0, vx0);
+    let mut dtheta = math::atan2(vx0 * vy1 - vy0 * vx1, vx0 * vx1 + vy0 * vy1);
     let two_pi = 2.0 * std::f64::consts::PI;
     if !sweep && dtheta > 0.0 {
         dtheta -= two_pi;

@@ -4,6 +4,7 @@
 //! [`orient`] and [`in_circle`] and gets an answer that is exact (Shewchuk's adaptive
 //! arithmetic, via the `robust` crate), never a float sign that rounding could flip.
 
+pub mod math;
 mod predicates;
 
 pub use predicates::{in_circle, orient, orient_value, Orientation};

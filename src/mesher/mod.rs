@@ -15,7 +15,7 @@ mod smooth;
 
 use crate::domain::{Boundary, SizeGrid, SizePoint};
 use crate::error::{Error, Result};
-use crate::geometry::Point;
+use crate::geometry::{math, Point};
 use crate::mesh::{Mesh, Report, NONE};
 use crate::options::Options;
 use crate::trace::{Recorder, Stage};
@@ -77,7 +77,7 @@ impl<'a> Generator<'a> {
             vcurve: vec![NONE; 3],
             vt: vec![0.0; 3],
             sharp: vec![false; 3],
-            unit: 2f64.powi(radius.log2().floor() as i32),
+            unit: 2f64.powi(math::log2(radius).floor() as i32),
             min_edge: 1024.0 * f64::EPSILON * (shift[0].abs().max(shift[1].abs()) + radius),
             shift,
             curves: &boundary.curves,

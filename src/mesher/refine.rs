@@ -12,7 +12,7 @@
 
 use super::Generator;
 use crate::error::Result;
-use crate::geometry::{circumcenter, dist2, midpoint, sides_shortest_first, Point};
+use crate::geometry::{circumcenter, dist2, math, midpoint, sides_shortest_first, Point};
 use crate::mesh::NONE;
 use crate::triangulation::{next, prev, Located, Subsegment};
 
@@ -23,7 +23,7 @@ impl Generator<'_> {
             return Ok(());
         }
         let cos2 = {
-            let c = bound.to_radians().cos();
+            let c = math::cos(bound.to_radians());
             c * c
         };
         let budget = (4 * self.node_count() + 10_000).min(self.options.max_nodes as usize);

@@ -10,7 +10,7 @@
 //! the barycentre between its two boundary neighbours.
 
 use super::Generator;
-use crate::geometry::{area2, dist2, max, min, orient, shortest_first, Orientation, Point};
+use crate::geometry::{area2, dist2, math, max, min, orient, shortest_first, Orientation, Point};
 use crate::mesh::NONE;
 use crate::quality::quality_of;
 use crate::triangulation::{next, prev};
@@ -20,7 +20,7 @@ impl Generator<'_> {
         let sweeps = self.options.smooth;
         let mut ring = Ring::default();
         let n = self.tri.pts.len() as u32;
-        let bound_cos = self.options.min_angle.to_radians().cos();
+        let bound_cos = math::cos(self.options.min_angle.to_radians());
         // Nodes moved by any sweep: only edges next to them can have stopped being Delaunay.
         let mut moved_node = vec![false; if sweeps > 0 { n as usize } else { 0 }];
         for _ in 0..sweeps {

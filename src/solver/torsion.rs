@@ -5,7 +5,7 @@
 
 use super::poisson::{gauss6, physical_gradients, poisson, shape};
 use crate::error::Result;
-use crate::geometry::Point;
+use crate::geometry::{math, Point};
 use crate::mesh::Mesh;
 
 /// What [`torsion`] computes.
@@ -55,7 +55,7 @@ pub fn torsion(mesh: &Mesh) -> Result<TorsionResult> {
                 g[0] += grad[a][0] * sol.u[ids[a] as usize];
                 g[1] += grad[a][1] * sol.u[ids[a] as usize];
             }
-            max_stress = max_stress.max(g[0].hypot(g[1]));
+            max_stress = max_stress.max(math::hypot(g[0], g[1]));
         }
     }
     Ok(TorsionResult { j: 2.0 * integral, phi: sol.u, max_stress, profile_storage: sol.profile_storage })
