@@ -9,8 +9,6 @@
 //! variables a frontal solver must keep). We report its maximum and its RMS over the `NEL`
 //! positions.
 
-use super::graph::Incidence;
-
 /// The element order, new-to-old (`order[new] = old element`), following `node_new_to_old`.
 /// Never fails: ids of nodes the node order does not list (or out of its range) are numbered
 /// last, in old order, so the result is always a permutation of the elements. A trailing
@@ -19,38 +17,58 @@ pub fn element_order(elements: &[u32], nodes_per_element: usize, node_new_to_old
     if nodes_per_element == 0 {
         return Vec::new();
     }
-    let ne = elements.len() / nodes_per_element;
-    let elements = &elements[..ne * nodes_per_element];
-    let incidence = Incidence::new(elements, nodes_per_element, node_new_to_old.len());
-    order_from_incidence(&incidence, ne, node_new_to_old)
+    // A node's position is its first one in the order; nodes not listed (or past the order's
+    // length, like the incidence the order was defined on) have none.
+    let listed = node_new_to_old.len();
+    let mut pos = vec![UNLISTED; listed];
+    for (new, &old) in node_new_to_old.iter().enumerate() {
+        if let Some(p) = pos.get_mut(old as usize) {
+            if *p == UNLISTED {
+                *p = new as u32;
+            }
+        }
+    }
+    order_by_first_node(elements, nodes_per_element, &pos, listed).0
 }
 
-/// [`element_order`] from a node → element incidence of the `ne` elements (its node count is the
-/// length of `node_new_to_old`).
-pub(crate) fn order_from_incidence(incidence: &Incidence, ne: usize, node_new_to_old: &[u32]) -> Vec<u32> {
-    let n = incidence.node_count();
-    let mut numbered = vec![false; ne];
-    let mut out = Vec::with_capacity(ne);
-    for &node in node_new_to_old {
-        let node = node as usize;
-        if node >= n {
-            continue;
-        }
-        for &e in incidence.of(node) {
-            if !numbered[e as usize] {
-                numbered[e as usize] = true;
-                out.push(e);
-            }
-        }
+/// A node without a position in [`order_by_first_node`].
+const UNLISTED: u32 = u32::MAX;
+
+/// The §5.2 element order from the nodes' new positions `pos` (old id → position below
+/// `positions`, or [`UNLISTED`]; ids past `pos` count as unlisted), as new-to-old and
+/// old-to-new. Numbering node by node in new order, an element gets its number at the first of
+/// its nodes, and the elements of one node go in increasing old id: so the order is the
+/// elements sorted by the smallest position of their nodes, stably, which one counting sort
+/// does (elements with no listed node last). `nodes_per_element` must be > 0; a trailing
+/// partial element is ignored.
+pub(crate) fn order_by_first_node(
+    elements: &[u32],
+    nodes_per_element: usize,
+    pos: &[u32],
+    positions: usize,
+) -> (Vec<u32>, Vec<u32>) {
+    let first_position = |ids: &[u32]| {
+        ids.iter().map(|&v| pos.get(v as usize).copied().unwrap_or(UNLISTED)).min().unwrap_or(UNLISTED)
+    };
+    // Bucket `positions` holds the elements with no listed node.
+    let bucket = |p: u32| if p == UNLISTED { positions } else { p as usize };
+    let first: Vec<u32> = elements.chunks_exact(nodes_per_element).map(first_position).collect();
+    let mut start = vec![0u32; positions + 2];
+    for &p in &first {
+        start[bucket(p) + 1] += 1;
     }
-    if out.len() < ne {
-        for (e, done) in numbered.iter().enumerate() {
-            if !done {
-                out.push(e as u32);
-            }
-        }
+    for i in 0..=positions {
+        start[i + 1] += start[i];
     }
-    out
+    let mut new_to_old = vec![0u32; first.len()];
+    let mut old_to_new = vec![0u32; first.len()];
+    for (old, (&p, new)) in first.iter().zip(old_to_new.iter_mut()).enumerate() {
+        let slot = &mut start[bucket(p)];
+        *new = *slot;
+        new_to_old[*slot as usize] = old as u32;
+        *slot += 1;
+    }
+    (new_to_old, old_to_new)
 }
 
 /// Size of the frontal-solver front.

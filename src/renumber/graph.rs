@@ -43,6 +43,51 @@ fn check_entries(entries: u64) -> Result<()> {
     Ok(())
 }
 
+/// The checks of [`Graph::from_elements`]: node count, whole elements, ids in range, entries.
+fn check_elements(elements: &[u32], nodes_per_element: usize, n_nodes: usize) -> Result<()> {
+    check_node_count(n_nodes)?;
+    if nodes_per_element == 0 {
+        if elements.is_empty() {
+            return Ok(());
+        }
+        return Err(bad("zero nodes per element".into()));
+    }
+    if elements.len() % nodes_per_element != 0 {
+        return Err(bad(format!(
+            "{} element node ids are not a multiple of {nodes_per_element} per element",
+            elements.len()
+        )));
+    }
+    if let Some(pos) = elements.iter().position(|&v| v as usize >= n_nodes) {
+        return Err(bad(format!(
+            "element {} uses node {}, but there are only {n_nodes} nodes",
+            pos / nodes_per_element,
+            elements[pos]
+        )));
+    }
+    check_entries(elements.len() as u64)
+}
+
+/// Whether side `i` of element `e` (nodes `ids`) is also a side of element `f` that names `e`
+/// as its neighbour, with the corners reversed and, for 6 nodes, the same mid-node.
+#[inline]
+fn same_side<const K: usize>(
+    elements: &[u32],
+    neighbors: &[u32],
+    ids: &[u32],
+    i: usize,
+    e: u32,
+    f: usize,
+) -> bool {
+    let (Some(other), Some(back)) = (elements.get(K * f..K * f + K), neighbors.get(3 * f..3 * f + 3)) else {
+        return false;
+    };
+    let (a, b) = (ids[i], ids[(i + 1) % 3]);
+    (0..3).any(|j| {
+        back[j] == e && other[j] == b && other[(j + 1) % 3] == a && (K != 6 || other[3 + j] == ids[3 + i])
+    })
+}
+
 impl Graph {
     /// The graph of a mesh: `elements` holds `nodes_per_element` node ids per element, every id
     /// below `n_nodes`. Nodes that no element uses are isolated.
@@ -51,40 +96,128 @@ impl Graph {
     /// ([`Error::InvalidMesh`]), or more nodes or adjacency entries than `u32` ids can address
     /// ([`Error::TooLarge`]).
     pub fn from_elements(elements: &[u32], nodes_per_element: usize, n_nodes: usize) -> Result<Graph> {
-        Graph::with_incidence(elements, nodes_per_element, n_nodes).map(|(g, _)| g)
+        Graph::of_mesh(elements, nodes_per_element, &[], n_nodes)
     }
 
-    /// [`Graph::from_elements`] and the node → element incidence it was built from (renumbering
-    /// reuses it for the element order).
-    pub(crate) fn with_incidence(
+    /// The graph of a mesh whose `neighbors` (3 per element, [`crate::mesh::NONE`] or an element
+    /// id; empty if unknown) say which elements share a side: for 3- and 6-node triangles the
+    /// rows come straight from the sides ([`Graph::from_sides`]), otherwise, or when the
+    /// neighbours do not describe the elements, through the node → element incidence. The graph
+    /// is the same either way. Errors as for [`Graph::from_elements`].
+    pub(crate) fn of_mesh(
         elements: &[u32],
         nodes_per_element: usize,
+        neighbors: &[u32],
         n_nodes: usize,
-    ) -> Result<(Graph, Incidence)> {
-        check_node_count(n_nodes)?;
+    ) -> Result<Graph> {
+        check_elements(elements, nodes_per_element, n_nodes)?;
         if nodes_per_element == 0 {
-            if elements.is_empty() {
-                return Ok((Graph::isolated(n_nodes), Incidence::new(&[], 1, n_nodes)));
+            return Ok(Graph::isolated(n_nodes));
+        }
+        if neighbors.len() == 3 * (elements.len() / nodes_per_element) {
+            let from_sides = match nodes_per_element {
+                3 => Graph::from_sides::<3>(elements, neighbors, n_nodes),
+                6 => Graph::from_sides::<6>(elements, neighbors, n_nodes),
+                _ => None,
+            };
+            if let Some(graph) = from_sides {
+                return Ok(graph);
             }
-            return Err(bad("zero nodes per element".into()));
         }
-        if elements.len() % nodes_per_element != 0 {
-            return Err(bad(format!(
-                "{} element node ids are not a multiple of {nodes_per_element} per element",
-                elements.len()
-            )));
-        }
-        if let Some(pos) = elements.iter().position(|&v| v as usize >= n_nodes) {
-            return Err(bad(format!(
-                "element {} uses node {}, but there are only {n_nodes} nodes",
-                pos / nodes_per_element,
-                elements[pos]
-            )));
-        }
-        check_entries(elements.len() as u64)?;
         let incidence = Incidence::new(elements, nodes_per_element, n_nodes);
-        let graph = Graph::from_incidence(elements, nodes_per_element, &incidence)?;
-        Ok((graph, incidence))
+        Graph::from_incidence(elements, nodes_per_element, &incidence)
+    }
+
+    /// Rows from the sides of `K`-node triangles (3 or 6), each shared side once: side `i` of
+    /// element `e` (corners `i`, `i + 1`, mid-node `3 + i`) is skipped when its neighbour
+    /// `f < e` has a side back to `e` with the same nodes (then `f` writes it), and written
+    /// otherwise; a 6-node element also writes its six pairs that lie on no side. One pass
+    /// counts the row sizes, one fills the rows (counting sort), then each short row is sorted.
+    /// `None` when the neighbours do not match the elements (a row then holds a duplicate or its
+    /// own node): the caller falls back to the incidence. Ids must be below `n_nodes` and
+    /// `neighbors` hold 3 entries per element, each [`crate::mesh::NONE`] or below the element
+    /// count.
+    fn from_sides<const K: usize>(elements: &[u32], neighbors: &[u32], n_nodes: usize) -> Option<Graph> {
+        let sides: Vec<u8> = elements
+            .chunks_exact(K)
+            .zip(neighbors.chunks_exact(3))
+            .enumerate()
+            .map(|(e, (ids, nbrs))| {
+                let mut written = 0u8;
+                for i in 0..3 {
+                    let f = nbrs[i] as usize;
+                    if f >= e || !same_side::<K>(elements, neighbors, ids, i, e as u32, f) {
+                        written |= 1 << i;
+                    }
+                }
+                written
+            })
+            .collect();
+        // end[v]: one past the last slot of row v, then moved down to its first while filling.
+        let mut end = vec![0u32; n_nodes];
+        let mut total = 0u64;
+        for (ids, &written) in elements.chunks_exact(K).zip(&sides) {
+            for i in 0..3 {
+                if written & (1 << i) != 0 {
+                    let per_node = if K == 6 { 2 } else { 1 };
+                    end[ids[i] as usize] += per_node;
+                    end[ids[(i + 1) % 3] as usize] += per_node;
+                    if K == 6 {
+                        end[ids[3 + i] as usize] += 2;
+                    }
+                }
+            }
+            if K == 6 {
+                // Corner i and the opposite mid-node 3 + (i + 1) % 3; the three mid-node pairs.
+                for i in 0..3 {
+                    end[ids[i] as usize] += 1;
+                    end[ids[3 + i] as usize] += 3;
+                }
+            }
+        }
+        for e in end.iter_mut() {
+            total += *e as u64;
+            *e = total.min(u32::MAX as u64) as u32;
+        }
+        check_entries(total).ok()?;
+        let mut adjacency = vec![0u32; total as usize];
+        let mut put = |a: u32, b: u32| {
+            let slot = &mut end[a as usize];
+            *slot -= 1;
+            adjacency[*slot as usize] = b;
+            let slot = &mut end[b as usize];
+            *slot -= 1;
+            adjacency[*slot as usize] = a;
+        };
+        for (ids, &written) in elements.chunks_exact(K).zip(&sides) {
+            for i in 0..3 {
+                if written & (1 << i) != 0 {
+                    let (a, b) = (ids[i], ids[(i + 1) % 3]);
+                    put(a, b);
+                    if K == 6 {
+                        put(a, ids[3 + i]);
+                        put(b, ids[3 + i]);
+                    }
+                }
+            }
+            if K == 6 {
+                for i in 0..3 {
+                    put(ids[i], ids[3 + (i + 1) % 3]);
+                    put(ids[3 + i], ids[3 + (i + 1) % 3]);
+                }
+            }
+        }
+        drop(sides);
+        let mut offsets = end;
+        offsets.push(total as u32);
+        for (v, w) in offsets.windows(2).enumerate() {
+            let row = &mut adjacency[w[0] as usize..w[1] as usize];
+            sort_short(row);
+            if row.windows(2).any(|p| p[0] == p[1]) || row.binary_search(&(v as u32)).is_ok() {
+                return None;
+            }
+        }
+        Some(Graph { offsets, adjacency })
     }
 
     /// Rows from the node → element incidence: the other nodes of the incident elements,
@@ -548,6 +681,101 @@ mod tests {
         assert_eq!(g.neighbors(0), &(1..41).collect::<Vec<u32>>()[..]);
         assert_eq!(g.neighbors(7), &[0, 8]);
         assert_eq!(g.edge_count(), 60);
+    }
+
+    /// An `nx × ny` grid of cells split along alternating diagonals, as 3-node triangles (CCW)
+    /// with their neighbours, or as 6-node triangles with one mid-node per side.
+    fn grid_mesh(nx: u32, ny: u32, six: bool) -> (Vec<u32>, Vec<u32>, usize) {
+        let id = |i: u32, j: u32| j * (nx + 1) + i;
+        let mut tris = Vec::new();
+        for j in 0..ny {
+            for i in 0..nx {
+                let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+                if (i + j) % 2 == 0 {
+                    tris.extend([[a, b, c], [a, c, d]]);
+                } else {
+                    tris.extend([[a, b, d], [b, c, d]]);
+                }
+            }
+        }
+        let side = |t: &[u32; 3], s: usize| (t[s], t[(s + 1) % 3]);
+        let mut neighbors = vec![crate::mesh::NONE; 3 * tris.len()];
+        for (e, t) in tris.iter().enumerate() {
+            for s in 0..3 {
+                let (a, b) = side(t, s);
+                if let Some(f) = tris.iter().position(|u| (0..3).any(|r| side(u, r) == (b, a))) {
+                    neighbors[3 * e + s] = f as u32;
+                }
+            }
+        }
+        let mut n = ((nx + 1) * (ny + 1)) as usize;
+        let mut elements = Vec::new();
+        let mut mids = std::collections::BTreeMap::new();
+        for t in &tris {
+            elements.extend_from_slice(t);
+            for s in (0..3).filter(|_| six) {
+                let (a, b) = side(t, s);
+                let m = *mids.entry((a.min(b), a.max(b))).or_insert_with(|| {
+                    n += 1;
+                    n as u32 - 1
+                });
+                elements.push(m);
+            }
+        }
+        (elements, neighbors, n)
+    }
+
+    #[test]
+    fn sides_give_the_graph_of_the_elements() {
+        for six in [false, true] {
+            let k = if six { 6 } else { 3 };
+            let (elements, neighbors, n) = grid_mesh(5, 4, six);
+            let by_incidence = Graph::from_incidence(&elements, k, &Incidence::new(&elements, k, n)).unwrap();
+            let by_sides = match six {
+                false => Graph::from_sides::<3>(&elements, &neighbors, n),
+                true => Graph::from_sides::<6>(&elements, &neighbors, n),
+            };
+            assert_eq!(by_sides.as_ref(), Some(&by_incidence), "{k} nodes");
+            assert_eq!(Graph::of_mesh(&elements, k, &neighbors, n).unwrap(), by_incidence);
+            // Interior corners of the alternating grid have 4 or 8 corner neighbours.
+            assert!(by_incidence.degree(7) >= 4);
+        }
+    }
+
+    #[test]
+    fn neighbours_that_lie_fall_back_to_the_incidence() {
+        for six in [false, true] {
+            let k = if six { 6 } else { 3 };
+            let (elements, neighbors, n) = grid_mesh(4, 3, six);
+            let truth = Graph::from_elements(&elements, k, n).unwrap();
+            let from_sides = |nb: &[u32]| match six {
+                false => Graph::from_sides::<3>(&elements, nb, n),
+                true => Graph::from_sides::<6>(&elements, nb, n),
+            };
+            // No neighbours at all: every shared side is written twice.
+            let none = vec![crate::mesh::NONE; neighbors.len()];
+            assert_eq!(from_sides(&none), None);
+            assert_eq!(Graph::of_mesh(&elements, k, &none, n).unwrap(), truth);
+            // Wrong, one-sided and rotated neighbours, and a degenerate element: the graph is
+            // the elements' whichever way it is built.
+            let ne = neighbors.len() / 3;
+            let mut cases = Vec::new();
+            for e in 0..neighbors.len() {
+                let mut nb = neighbors.clone();
+                nb[e] = ((e * 7 + 3) % ne) as u32;
+                cases.push((elements.clone(), nb));
+            }
+            let mut rotated = neighbors.clone();
+            rotated.rotate_left(1);
+            cases.push((elements.clone(), rotated));
+            let mut degenerate = elements.clone();
+            degenerate[k + 1] = degenerate[k];
+            cases.push((degenerate, neighbors.clone()));
+            for (els, nb) in cases {
+                let expected = Graph::from_elements(&els, k, n).unwrap();
+                assert_eq!(Graph::of_mesh(&els, k, &nb, n).unwrap(), expected);
+            }
+        }
     }
 
     #[test]

@@ -214,7 +214,7 @@ pub(crate) fn renumber_with_orders(
     if let Some(&bad) = mesh.boundary_edges.iter().find(|&&v| v as usize >= n) {
         return Err(invalid(format!("boundary edge node {bad} out of range ({n} nodes)")));
     }
-    let (graph, incidence) = Graph::with_incidence(&mesh.elements, k, n)?;
+    let graph = Graph::of_mesh(&mesh.elements, k, &mesh.neighbors, n)?;
 
     let mut boundary = vec![false; n];
     for &v in &mesh.boundary_edges {
@@ -235,12 +235,11 @@ pub(crate) fn renumber_with_orders(
     let before = metrics::metrics_of_positions(&graph, None);
     let after = metrics::metrics_of_positions(&graph, Some(&node_old_to_new));
     drop(graph);
-    let elem_new_to_old: Vec<u32> = if used == Method::None {
-        (0..ne as u32).collect()
+    let (elem_new_to_old, elem_old_to_new) = if used == Method::None {
+        ((0..ne as u32).collect(), (0..ne as u32).collect())
     } else {
-        elements::order_from_incidence(&incidence, ne, &node_new_to_old)
+        elements::order_by_first_node(&mesh.elements, k, &node_old_to_new, n)
     };
-    drop(incidence);
     let map_node = |v: u32| node_old_to_new[v as usize];
 
     let mut coords = Vec::with_capacity(mesh.coords.len());
@@ -260,8 +259,6 @@ pub(crate) fn renumber_with_orders(
     }
     let mut neighbors = Vec::with_capacity(mesh.neighbors.len());
     if !mesh.neighbors.is_empty() {
-        let elem_old_to_new =
-            inverse_permutation(&elem_new_to_old, ne).ok_or_else(|| not_permutation("element"))?;
         for &old in &elem_new_to_old {
             let o = old as usize;
             neighbors.extend(mesh.neighbors[3 * o..3 * o + 3].iter().map(|&e| {
