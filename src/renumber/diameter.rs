@@ -32,8 +32,21 @@ pub fn pseudo_diameter(
     spare: &mut Levels,
     candidates: &mut Vec<u32>,
 ) -> Option<(u32, u32)> {
-    let mut start = min_degree_node(graph, key, nodes)?;
+    let start = min_degree_node(graph, key, nodes)?;
     root.build(graph, start, u32::MAX);
+    Some(pseudo_diameter_from(graph, key, start, root, spare, candidates))
+}
+
+/// [`pseudo_diameter`] once `root` holds the level structure of the component's node of
+/// smallest degree, `start`.
+fn pseudo_diameter_from(
+    graph: &Graph,
+    key: &[u32],
+    mut start: u32,
+    root: &mut Levels,
+    spare: &mut Levels,
+    candidates: &mut Vec<u32>,
+) -> (u32, u32) {
     for _ in 0..=MAX_RESTARTS {
         shrink(graph, key, root.last(), candidates);
         let mut best: Option<(u32, u32)> = None; // (width, node)
@@ -57,12 +70,12 @@ pub fn pseudo_diameter(
         if !deeper {
             // The first candidate is never cut short, so `best` is set unless the list is empty.
             let end = best.map(|b| b.1).or_else(|| root.last().first().copied()).unwrap_or(start);
-            return Some((start, end));
+            return (start, end);
         }
     }
     // Restart cap reached: the deepest root found, and its smallest-degree last node.
     let end = min_degree_node(graph, key, root.last()).unwrap_or(start);
-    Some((start, end))
+    (start, end)
 }
 
 /// The components of `graph` and the pseudo-diameter ends of each (`None` only for an empty
@@ -74,12 +87,26 @@ pub struct ComponentEnds {
 }
 
 impl ComponentEnds {
+    /// A connected graph (a mesh, usually) needs no separate search for its components: the
+    /// level structure of the node of smallest degree, which the pseudo-diameter search starts
+    /// from, reaches every node, and it is the component (its nodes listed in that order). Only
+    /// when it does not are the components searched and each one's ends found in turn.
     pub fn new(graph: &Graph, key: &[u32]) -> ComponentEnds {
         let n = graph.node_count();
-        let components = graph.components();
         let mut root = Levels::new(n);
         let mut spare = Levels::new(n);
         let mut cand = Vec::new();
+        // The node of smallest degree (ties: smallest key), as `min_degree_node` of all nodes.
+        if let Some(start) = (0..n as u32).min_by_key(|&v| (graph.degree(v), key[v as usize])) {
+            root.build(graph, start, u32::MAX);
+            if root.reached() == n {
+                let components =
+                    Components { nodes: root.reached_nodes().to_vec(), starts: vec![0, n as u32] };
+                let pair = pseudo_diameter_from(graph, key, start, &mut root, &mut spare, &mut cand);
+                return ComponentEnds { components, ends: vec![Some(pair)] };
+            }
+        }
+        let components = graph.components();
         let ends = components
             .iter()
             .map(|nodes| pseudo_diameter(graph, key, nodes, &mut root, &mut spare, &mut cand))

@@ -604,6 +604,16 @@ impl Levels {
         }
     }
 
+    /// The number of nodes the last build reached (all levels, also when it stopped early).
+    pub fn reached(&self) -> usize {
+        self.order.len()
+    }
+
+    /// The nodes the last build reached, level by level.
+    pub fn reached_nodes(&self) -> &[u32] {
+        &self.order
+    }
+
     /// The depth `p`: index of the last level (0 for a lone root).
     pub fn depth(&self) -> usize {
         self.starts.len().saturating_sub(2)
