@@ -138,27 +138,17 @@ impl Graph {
     /// `neighbors` hold 3 entries per element, each [`crate::mesh::NONE`] or below the element
     /// count.
     fn from_sides<const K: usize>(elements: &[u32], neighbors: &[u32], n_nodes: usize) -> Option<Graph> {
-        let sides: Vec<u8> = elements
-            .chunks_exact(K)
-            .zip(neighbors.chunks_exact(3))
-            .enumerate()
-            .map(|(e, (ids, nbrs))| {
-                let mut written = 0u8;
-                for i in 0..3 {
-                    let f = nbrs[i] as usize;
-                    if f >= e || !same_side::<K>(elements, neighbors, ids, i, e as u32, f) {
-                        written |= 1 << i;
-                    }
-                }
-                written
-            })
-            .collect();
-        // end[v]: one past the last slot of row v, then moved down to its first while filling.
+        // end[v]: first the size of row v, then one past its last slot, then (moved down while
+        // filling) its first slot.
         let mut end = vec![0u32; n_nodes];
         let mut total = 0u64;
-        for (ids, &written) in elements.chunks_exact(K).zip(&sides) {
+        let mut sides = Vec::with_capacity(neighbors.len() / 3);
+        for (e, (ids, nbrs)) in elements.chunks_exact(K).zip(neighbors.chunks_exact(3)).enumerate() {
+            let mut written = 0u8;
             for i in 0..3 {
-                if written & (1 << i) != 0 {
+                let f = nbrs[i] as usize;
+                if f >= e || !same_side::<K>(elements, neighbors, ids, i, e as u32, f) {
+                    written |= 1 << i;
                     let per_node = if K == 6 { 2 } else { 1 };
                     end[ids[i] as usize] += per_node;
                     end[ids[(i + 1) % 3] as usize] += per_node;
@@ -174,6 +164,7 @@ impl Graph {
                     end[ids[3 + i] as usize] += 3;
                 }
             }
+            sides.push(written);
         }
         for e in end.iter_mut() {
             total += *e as u64;
@@ -211,9 +202,7 @@ impl Graph {
         let mut offsets = end;
         offsets.push(total as u32);
         for (v, w) in offsets.windows(2).enumerate() {
-            let row = &mut adjacency[w[0] as usize..w[1] as usize];
-            sort_short(row);
-            if row.windows(2).any(|p| p[0] == p[1]) || row.binary_search(&(v as u32)).is_ok() {
+            if !sort_row_checked(&mut adjacency[w[0] as usize..w[1] as usize], v as u32) {
                 return None;
             }
         }
@@ -439,6 +428,29 @@ fn sort_short(row: &mut [u32]) {
         }
         row[j] = x;
     }
+}
+
+/// Sorts the row of node `own` in a graph built from sides, returning false when it holds an id
+/// twice or `own` itself. Rows of up to 16 entries are placed by rank (each entry goes to the
+/// count of smaller entries), which has no data-dependent branch to mispredict; distinct
+/// entries have the ranks `0..len`, so a smaller sum of ranks means a repeat.
+fn sort_row_checked(row: &mut [u32], own: u32) -> bool {
+    let len = row.len();
+    if len > 16 {
+        row.sort_unstable();
+        return row.windows(2).all(|p| p[0] < p[1]) && row.binary_search(&own).is_err();
+    }
+    let mut copy = [0u32; 16];
+    copy[..len].copy_from_slice(row);
+    let copy = &copy[..len];
+    let (mut rank_sum, mut has_own) = (0usize, false);
+    for &x in copy {
+        let rank = copy.iter().filter(|&&y| y < x).count();
+        rank_sum += rank;
+        has_own |= x == own;
+        row[rank] = x;
+    }
+    !has_own && 2 * rank_sum == len * len.saturating_sub(1)
 }
 
 /// Node → element incidence in compressed rows: the elements using node `v`, in increasing id,
