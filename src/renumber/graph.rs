@@ -536,8 +536,10 @@ pub struct Levels {
     base: u32,
     /// The largest mark written so far.
     top: u32,
-    /// The reached nodes, level by level.
+    /// The reached nodes, level by level: `order[..reached]` (then scratch).
     order: Vec<u32>,
+    /// How many nodes the last build reached.
+    reached: usize,
     /// Level `k` is `order[starts[k]..starts[k + 1]]`.
     starts: Vec<u32>,
     /// Sum of the degrees of the reached nodes (work done).
@@ -551,7 +553,8 @@ impl Levels {
             mark: vec![0; n],
             base: 0,
             top: 0,
-            order: Vec::with_capacity(n),
+            order: vec![0; n + 1],
+            reached: 0,
             starts: Vec::new(),
             work: 0,
         }
@@ -566,6 +569,11 @@ impl Levels {
         if self.mark.len() < n {
             self.mark.resize(n, 0);
         }
+        // The inner loop writes every neighbour one slot past the reached nodes and keeps it only
+        // if it is new (no branch on a coin flip), so `order` needs one slot more than nodes.
+        if self.order.len() <= n {
+            self.order.resize(n + 1, 0);
+        }
         // Levels stay below n, so marks up to top + n must fit; otherwise start over.
         if self.top as u64 + n as u64 + 1 >= u32::MAX as u64 {
             self.mark.iter_mut().for_each(|m| *m = 0);
@@ -573,7 +581,7 @@ impl Levels {
         }
         self.base = self.top + 1;
         self.top = self.base;
-        self.order.clear();
+        self.reached = 0;
         self.starts.clear();
         self.work = 0;
         if root as usize >= n {
@@ -581,49 +589,55 @@ impl Levels {
             return true;
         }
         let base = self.base;
-        self.mark[root as usize] = base;
-        self.order.push(root);
+        let (mark, order) = (&mut self.mark[..], &mut self.order[..]);
+        mark[root as usize] = base;
+        order[0] = root;
+        let mut len = 1usize;
         self.starts.push(0);
         let mut head = 0usize;
         let mut k = 0u32;
         loop {
-            let end = self.order.len();
+            let end = len;
             self.starts.push(end as u32);
             if end - head >= width_limit as usize && width_limit != u32::MAX {
+                self.reached = len;
                 self.top = base + k;
                 return false;
             }
             if head == end {
                 // The last pushed start duplicates the previous one: drop the empty level.
                 self.starts.pop();
+                self.reached = len;
                 self.top = base + k;
                 return true;
             }
             k += 1;
+            let mut work = 0u64;
             while head < end {
-                let u = self.order[head];
+                let u = order[head];
                 head += 1;
                 let row = graph.neighbors(u);
-                self.work += row.len() as u64 + 1;
+                work += row.len() as u64 + 1;
                 for &w in row {
-                    let wi = w as usize;
-                    if self.mark[wi] < base {
-                        self.mark[wi] = base + k;
-                        self.order.push(w);
-                    }
+                    let m = &mut mark[w as usize];
+                    let new = *m < base;
+                    *m = if new { base + k } else { *m };
+                    order[len] = w;
+                    len += new as usize;
                 }
             }
+            self.work += work;
         }
     }
 
     /// The number of nodes the last build reached (all levels, also when it stopped early).
     pub fn reached(&self) -> usize {
-        self.order.len()
+        self.reached
     }
 
     /// The nodes the last build reached, level by level.
     pub fn reached_nodes(&self) -> &[u32] {
-        &self.order
+        &self.order[..self.reached]
     }
 
     /// The depth `p`: index of the last level (0 for a lone root).
