@@ -9,36 +9,42 @@
 use super::diameter::ComponentEnds;
 use super::graph::Graph;
 
-/// Appends to `out` the nodes of `start`'s component in Cuthill–McKee order (forward).
-/// `placed` marks numbered nodes (updated); `buf` is scratch.
-pub fn cuthill_mckee_from(
+/// Numbers `start`'s component in Cuthill–McKee order (forward) into `out[len..]` and returns
+/// the new `len`. `placed` marks numbered nodes (updated); `out` must have a slot more than the
+/// nodes numbered in all: every neighbour is written one slot past the numbered nodes and kept
+/// only if it was not yet placed (no branch on that), then each node's new neighbours are put in
+/// increasing degree (ties: smallest key).
+fn cuthill_mckee_from(
     graph: &Graph,
     key: &[u32],
     start: u32,
     placed: &mut [bool],
-    out: &mut Vec<u32>,
-    buf: &mut Vec<u32>,
-) {
-    let Some(p) = placed.get_mut(start as usize) else { return };
+    out: &mut [u32],
+    len: usize,
+) -> usize {
+    let Some(p) = placed.get_mut(start as usize) else { return len };
     if *p {
-        return;
+        return len;
     }
     *p = true;
-    let mut head = out.len();
-    out.push(start);
-    while head < out.len() {
+    let mut head = len;
+    out[len] = start;
+    let mut len = len + 1;
+    while head < len {
         let u = out[head];
         head += 1;
-        buf.clear();
+        let first = len;
         for &w in graph.neighbors(u) {
-            if !placed[w as usize] {
-                placed[w as usize] = true;
-                buf.push(w);
-            }
+            let seen = &mut placed[w as usize];
+            out[len] = w;
+            len += !*seen as usize;
+            *seen = true;
         }
-        buf.sort_unstable_by_key(|&w| (graph.degree(w), key[w as usize]));
-        out.extend_from_slice(buf);
+        if len - first > 1 {
+            out[first..len].sort_unstable_by_key(|&w| (graph.degree(w), key[w as usize]));
+        }
     }
+    len
 }
 
 /// The Cuthill–McKee order of every component (forward when `reverse` is false), as
@@ -54,16 +60,17 @@ pub fn cuthill_mckee(graph: &Graph, key: &[u32], reverse: bool) -> Vec<u32> {
 pub fn cuthill_mckee_with(graph: &Graph, key: &[u32], ends: &ComponentEnds, reverse: bool) -> Vec<u32> {
     let n = graph.node_count();
     let mut placed = vec![false; n];
-    let mut out = Vec::with_capacity(n);
-    let mut buf = Vec::new();
+    let mut out = vec![0u32; n + 1];
+    let mut len = 0;
     for (_, pair) in ends.iter() {
         let Some((_start, end)) = pair else { continue };
-        let first = out.len();
-        cuthill_mckee_from(graph, key, end, &mut placed, &mut out, &mut buf);
+        let first = len;
+        len = cuthill_mckee_from(graph, key, end, &mut placed, &mut out, len);
         if reverse {
-            out[first..].reverse();
+            out[first..len].reverse();
         }
     }
+    out.truncate(len);
     out
 }
 
