@@ -440,12 +440,13 @@ fn sort_row_checked(row: &mut [u32], own: u32) -> bool {
         row.sort_unstable();
         return row.windows(2).all(|p| p[0] < p[1]) && row.binary_search(&own).is_err();
     }
-    let mut copy = [0u32; 16];
+    // Padded with the largest id, which no entry (an id below u32::MAX) is above: each rank is
+    // then a fixed-length count that the compiler can vectorise.
+    let mut copy = [u32::MAX; 16];
     copy[..len].copy_from_slice(row);
-    let copy = &copy[..len];
     let (mut rank_sum, mut has_own) = (0usize, false);
-    for &x in copy {
-        let rank = copy.iter().filter(|&&y| y < x).count();
+    for &x in &copy[..len] {
+        let rank = copy.iter().map(|&y| (y < x) as usize).sum::<usize>();
         rank_sum += rank;
         has_own |= x == own;
         row[rank] = x;
