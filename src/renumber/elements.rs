@@ -47,15 +47,20 @@ pub(crate) fn order_by_first_node(
     pos: &[u32],
     positions: usize,
 ) -> (Vec<u32>, Vec<u32>) {
-    let first_position = |ids: &[u32]| {
-        ids.iter().map(|&v| pos.get(v as usize).copied().unwrap_or(UNLISTED)).min().unwrap_or(UNLISTED)
+    // Bucket `positions` holds the elements with no listed node (UNLISTED is above it).
+    let last_bucket = positions.min(u32::MAX as usize - 1) as u32;
+    let first: Vec<u32> = match nodes_per_element {
+        3 => first_positions::<3>(elements, pos, last_bucket),
+        6 => first_positions::<6>(elements, pos, last_bucket),
+        k => elements
+            .chunks_exact(k)
+            .map(|ids| ids.iter().map(|&v| pos.get(v as usize).copied().unwrap_or(UNLISTED)).min())
+            .map(|p| p.unwrap_or(UNLISTED).min(last_bucket))
+            .collect(),
     };
-    // Bucket `positions` holds the elements with no listed node.
-    let bucket = |p: u32| if p == UNLISTED { positions } else { p as usize };
-    let first: Vec<u32> = elements.chunks_exact(nodes_per_element).map(first_position).collect();
     let mut start = vec![0u32; positions + 2];
     for &p in &first {
-        start[bucket(p) + 1] += 1;
+        start[p as usize + 1] += 1;
     }
     for i in 0..=positions {
         start[i + 1] += start[i];
@@ -63,12 +68,19 @@ pub(crate) fn order_by_first_node(
     let mut new_to_old = vec![0u32; first.len()];
     let mut old_to_new = vec![0u32; first.len()];
     for (old, (&p, new)) in first.iter().zip(old_to_new.iter_mut()).enumerate() {
-        let slot = &mut start[bucket(p)];
+        let slot = &mut start[p as usize];
         *new = *slot;
         new_to_old[*slot as usize] = old as u32;
         *slot += 1;
     }
     (new_to_old, old_to_new)
+}
+
+/// The smallest position `pos` gives the nodes of each `K`-node element (ids past `pos`: none),
+/// at most `last_bucket`.
+fn first_positions<const K: usize>(elements: &[u32], pos: &[u32], last_bucket: u32) -> Vec<u32> {
+    let at = |v: u32| pos.get(v as usize).copied().unwrap_or(UNLISTED);
+    elements.chunks_exact(K).map(|ids| ids.iter().fold(last_bucket, |p, &v| p.min(at(v)))).collect()
 }
 
 /// Size of the frontal-solver front.
@@ -122,11 +134,10 @@ fn front_of<'a>(n_nodes: usize, elements: impl Iterator<Item = &'a [u32]>) -> Fr
     let mut k = 0u32;
     for ids in elements {
         for &v in ids {
-            if let Some(f) = first.get_mut(v as usize) {
-                if *f == UNSEEN {
-                    *f = k;
-                }
-                last[v as usize] = k;
+            if let (Some(f), Some(l)) = (first.get_mut(v as usize), last.get_mut(v as usize)) {
+                // Positions only grow: the first is the smallest (no branch on "seen yet").
+                *f = (*f).min(k);
+                *l = k;
             }
         }
         k += 1;

@@ -169,6 +169,19 @@ fn inverse_permutation(order: &[u32], n: usize) -> Option<Vec<u32>> {
     Some(pos)
 }
 
+/// Row `old` of `src` (`K` entries per row), mapped by `map`, for each `old` of `new_to_old`
+/// in turn (every entry of `new_to_old` below the row count).
+fn gather<const K: usize, T: Copy + Default>(src: &[T], new_to_old: &[u32], map: impl Fn(T) -> T) -> Vec<T> {
+    let mut out = vec![T::default(); K * new_to_old.len()];
+    for (dst, &old) in out.chunks_exact_mut(K).zip(new_to_old) {
+        let row = &src[K * old as usize..][..K];
+        for (d, &x) in dst.iter_mut().zip(row) {
+            *d = map(x);
+        }
+    }
+    out
+}
+
 fn invalid(message: String) -> Error {
     Error::InvalidMesh { line: 0, message }
 }
@@ -242,34 +255,27 @@ pub(crate) fn renumber_with_orders(
     };
     let map_node = |v: u32| node_old_to_new[v as usize];
 
-    let mut coords = Vec::with_capacity(mesh.coords.len());
-    for &old in &node_new_to_old {
-        let o = old as usize;
-        coords.extend_from_slice(&mesh.coords[2 * o..2 * o + 2]);
-    }
+    let coords = gather::<2, f64>(&mesh.coords, &node_new_to_old, |x| x);
     let node_markers = if mesh.node_markers.is_empty() {
         Vec::new()
     } else {
         node_new_to_old.iter().map(|&old| mesh.node_markers[old as usize]).collect()
     };
-    let mut elements = Vec::with_capacity(mesh.elements.len());
-    for &old in &elem_new_to_old {
-        let o = old as usize;
-        elements.extend(mesh.elements[k * o..k * o + k].iter().map(|&v| map_node(v)));
-    }
-    let mut neighbors = Vec::with_capacity(mesh.neighbors.len());
-    if !mesh.neighbors.is_empty() {
-        for &old in &elem_new_to_old {
-            let o = old as usize;
-            neighbors.extend(mesh.neighbors[3 * o..3 * o + 3].iter().map(|&e| {
-                if e == NONE {
-                    NONE
-                } else {
-                    elem_old_to_new[e as usize]
-                }
-            }));
-        }
-    }
+    let elements = match k {
+        3 => gather::<3, u32>(&mesh.elements, &elem_new_to_old, map_node),
+        6 => gather::<6, u32>(&mesh.elements, &elem_new_to_old, map_node),
+        _ => elem_new_to_old
+            .iter()
+            .flat_map(|&old| &mesh.elements[k * old as usize..k * old as usize + k])
+            .map(|&v| map_node(v))
+            .collect(),
+    };
+    let neighbors = if mesh.neighbors.is_empty() {
+        Vec::new()
+    } else {
+        let map_element = |e: u32| if e == NONE { NONE } else { elem_old_to_new[e as usize] };
+        gather::<3, u32>(&mesh.neighbors, &elem_new_to_old, map_element)
+    };
     let out = Mesh {
         coords,
         order: mesh.order,
