@@ -83,9 +83,15 @@ fn same_side<const K: usize>(
         return false;
     };
     let (a, b) = (ids[i], ids[(i + 1) % 3]);
-    (0..3).any(|j| {
-        back[j] == e && other[j] == b && other[(j + 1) % 3] == a && (K != 6 || other[3 + j] == ids[3 + i])
-    })
+    // Non-short-circuit `&` and `|`: which side matches is a coin flip, not worth a branch.
+    let mut found = false;
+    for j in 0..3 {
+        found |= (back[j] == e)
+            & (other[j] == b)
+            & (other[(j + 1) % 3] == a)
+            & (K != 6 || other[3 + j] == ids[3 + i]);
+    }
+    found
 }
 
 impl Graph {
@@ -144,17 +150,18 @@ impl Graph {
         let mut total = 0u64;
         let mut sides = Vec::with_capacity(neighbors.len() / 3);
         for (e, (ids, nbrs)) in elements.chunks_exact(K).zip(neighbors.chunks_exact(3)).enumerate() {
+            // Whether a side is written is a coin flip on interior sides: counted without a
+            // branch (adding 0 or 1), as it is filled below.
             let mut written = 0u8;
             for i in 0..3 {
                 let f = nbrs[i] as usize;
-                if f >= e || !same_side::<K>(elements, neighbors, ids, i, e as u32, f) {
-                    written |= 1 << i;
-                    let per_node = if K == 6 { 2 } else { 1 };
-                    end[ids[i] as usize] += per_node;
-                    end[ids[(i + 1) % 3] as usize] += per_node;
-                    if K == 6 {
-                        end[ids[3 + i] as usize] += 2;
-                    }
+                let write = (f >= e) | !same_side::<K>(elements, neighbors, ids, i, e as u32, f);
+                written |= (write as u8) << i;
+                let per_node = if K == 6 { 2 } else { 1 } * write as u32;
+                end[ids[i] as usize] += per_node;
+                end[ids[(i + 1) % 3] as usize] += per_node;
+                if K == 6 {
+                    end[ids[3 + i] as usize] += 2 * write as u32;
                 }
             }
             if K == 6 {
@@ -171,34 +178,36 @@ impl Graph {
             *e = total.min(u32::MAX as u64) as u32;
         }
         check_entries(total).ok()?;
-        let mut adjacency = vec![0u32; total as usize];
-        let mut put = |a: u32, b: u32| {
+        // One slot past the rows takes the entries of sides not written (`keep` 0).
+        let spare = total as usize;
+        let mut adjacency = vec![0u32; spare + 1];
+        let mut put = |a: u32, b: u32, keep: u32| {
             let slot = &mut end[a as usize];
-            *slot -= 1;
-            adjacency[*slot as usize] = b;
+            *slot -= keep;
+            adjacency[if keep != 0 { *slot as usize } else { spare }] = b;
             let slot = &mut end[b as usize];
-            *slot -= 1;
-            adjacency[*slot as usize] = a;
+            *slot -= keep;
+            adjacency[if keep != 0 { *slot as usize } else { spare }] = a;
         };
         for (ids, &written) in elements.chunks_exact(K).zip(&sides) {
             for i in 0..3 {
-                if written & (1 << i) != 0 {
-                    let (a, b) = (ids[i], ids[(i + 1) % 3]);
-                    put(a, b);
-                    if K == 6 {
-                        put(a, ids[3 + i]);
-                        put(b, ids[3 + i]);
-                    }
+                let keep = (written >> i) as u32 & 1;
+                let (a, b) = (ids[i], ids[(i + 1) % 3]);
+                put(a, b, keep);
+                if K == 6 {
+                    put(a, ids[3 + i], keep);
+                    put(b, ids[3 + i], keep);
                 }
             }
             if K == 6 {
                 for i in 0..3 {
-                    put(ids[i], ids[3 + (i + 1) % 3]);
-                    put(ids[3 + i], ids[3 + (i + 1) % 3]);
+                    put(ids[i], ids[3 + (i + 1) % 3], 1);
+                    put(ids[3 + i], ids[3 + (i + 1) % 3], 1);
                 }
             }
         }
         drop(sides);
+        adjacency.truncate(spare);
         let mut offsets = end;
         offsets.push(total as u32);
         for (v, w) in offsets.windows(2).enumerate() {
