@@ -442,25 +442,36 @@ fn sort_short(row: &mut [u32]) {
 /// Sorts the row of node `own` in a graph built from sides, returning false when it holds an id
 /// twice or `own` itself. Rows of up to 16 entries are placed by rank (each entry goes to the
 /// count of smaller entries), which has no data-dependent branch to mispredict; distinct
-/// entries have the ranks `0..len`, so a smaller sum of ranks means a repeat.
+/// entries have the ranks `0..len`, so a smaller sum of ranks means a repeat. Rows of up to 8
+/// (nearly all of a 3-node mesh) count over 8 slots padded with the largest id, which no entry
+/// (an id below u32::MAX) is above: a fixed-length count the compiler unrolls.
 fn sort_row_checked(row: &mut [u32], own: u32) -> bool {
     let len = row.len();
-    if len > 16 {
+    let (mut rank_sum, mut has_own) = (0u32, false);
+    if len <= 8 {
+        let mut copy = [u32::MAX; 8];
+        copy[..len].copy_from_slice(row);
+        for &x in &copy[..len] {
+            let rank = copy.iter().map(|&y| (y < x) as u32).sum::<u32>();
+            rank_sum += rank;
+            has_own |= x == own;
+            row[rank as usize] = x;
+        }
+    } else if len <= 16 {
+        let mut copy = [0u32; 16];
+        copy[..len].copy_from_slice(row);
+        let copy = &copy[..len];
+        for &x in copy {
+            let rank = copy.iter().filter(|&&y| y < x).count() as u32;
+            rank_sum += rank;
+            has_own |= x == own;
+            row[rank as usize] = x;
+        }
+    } else {
         row.sort_unstable();
         return row.windows(2).all(|p| p[0] < p[1]) && row.binary_search(&own).is_err();
     }
-    // Padded with the largest id, which no entry (an id below u32::MAX) is above: each rank is
-    // then a fixed-length count that the compiler can vectorise.
-    let mut copy = [u32::MAX; 16];
-    copy[..len].copy_from_slice(row);
-    let (mut rank_sum, mut has_own) = (0usize, false);
-    for &x in &copy[..len] {
-        let rank = copy.iter().map(|&y| (y < x) as usize).sum::<usize>();
-        rank_sum += rank;
-        has_own |= x == own;
-        row[rank] = x;
-    }
-    !has_own && 2 * rank_sum == len * len.saturating_sub(1)
+    !has_own && 2 * rank_sum as usize == len * len.saturating_sub(1)
 }
 
 /// Node → element incidence in compressed rows: the elements using node `v`, in increasing id,
@@ -820,6 +831,31 @@ mod tests {
             for (els, nb) in cases {
                 let expected = Graph::from_elements(&els, k, n).unwrap();
                 assert_eq!(Graph::of_mesh(&els, k, &nb, n).unwrap(), expected);
+            }
+        }
+    }
+
+    #[test]
+    fn rows_are_sorted_and_repeats_or_loops_are_caught() {
+        let mut state = 5u64;
+        for len in 0..24usize {
+            let row: Vec<u32> = (0..len)
+                .map(|i| {
+                    state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                    (state >> 40) as u32 * 32 + i as u32 // distinct, in shuffled order
+                })
+                .collect();
+            let mut sorted = row.clone();
+            sorted.sort_unstable();
+            let mut r = row.clone();
+            assert!(sort_row_checked(&mut r, u32::MAX - 1), "length {len}");
+            assert_eq!(r, sorted);
+            if len >= 2 {
+                let mut repeated = row.clone();
+                repeated[len - 1] = repeated[0];
+                assert!(!sort_row_checked(&mut repeated, u32::MAX - 1), "length {len}");
+                let mut own = row.clone();
+                assert!(!sort_row_checked(&mut own, row[len / 2]), "length {len}");
             }
         }
     }

@@ -40,8 +40,16 @@ fn cuthill_mckee_from(
             len += !*seen as usize;
             *seen = true;
         }
-        if len - first > 1 {
-            out[first..len].sort_unstable_by_key(|&w| (graph.degree(w), key[w as usize]));
+        // Mostly 0, 1 or 2 new neighbours: the pair is one comparison of packed keys.
+        let rank = |w: u32| (graph.degree(w) as u64) << 32 | key[w as usize] as u64;
+        match len - first {
+            0 | 1 => {}
+            2 => {
+                if rank(out[first + 1]) < rank(out[first]) {
+                    out.swap(first, first + 1);
+                }
+            }
+            _ => out[first..len].sort_unstable_by_key(|&w| rank(w)),
         }
     }
     len
