@@ -61,36 +61,83 @@ struct RowSums {
     sum_g: f64,
 }
 
-/// One pass over the graph, one over the rows. `pos` is old-to-new, a permutation of the nodes;
-/// `None` is the identity (then the first column is the first entry of the sorted row, no
-/// lookups). The fronts come from one difference array: a row `j` with `f_j < j` joins the front
-/// of rows `f_j..j` (`+1` at `f_j`, `−1` at `j`), so `c_i` is its prefix sum up to `i` (the
-/// partial sums are exact counts, so `u32` wrapping arithmetic is exact).
-fn row_sums(graph: &Graph, pos: Option<&[u32]>, g: impl Fn(u32) -> f64) -> RowSums {
-    let n = graph.node_count();
-    let mut delta = vec![0u32; n];
-    let (mut b1, mut e1) = (0u64, 0u64);
-    for v in 0..n {
-        let row = graph.neighbors(v as u32);
-        let (i, f) = match pos {
-            Some(pos) => (pos[v], row.iter().map(|&u| pos[u as usize]).min().unwrap_or(pos[v]).min(pos[v])),
-            None => (v as u32, row.first().map_or(v as u32, |&u| u.min(v as u32))),
-        };
+/// The reach `i − f_i` of the rows and the difference array of their fronts, row by row: a row
+/// `j` with `f_j < j` joins the front of rows `f_j..j` (`+1` at `f_j`, `−1` at `j`), so `c_i` is
+/// the prefix sum up to `i` (the partial sums are exact counts, so `u32` wrapping arithmetic is
+/// exact).
+struct Reach {
+    delta: Vec<u32>,
+    b1: u64,
+    e1: u64,
+}
+
+impl Reach {
+    fn new(n: usize) -> Reach {
+        Reach { delta: vec![0u32; n], b1: 0, e1: 0 }
+    }
+
+    /// Row `i` (below n) with first column `f ≤ i`.
+    #[inline]
+    fn add(&mut self, i: u32, f: u32) {
         let reach = (i - f) as u64;
-        b1 = b1.max(reach);
-        e1 += reach;
+        self.b1 = self.b1.max(reach);
+        self.e1 += reach;
         if f < i {
-            delta[f as usize] = delta[f as usize].wrapping_add(1);
-            delta[i as usize] = delta[i as usize].wrapping_sub(1);
+            self.delta[f as usize] = self.delta[f as usize].wrapping_add(1);
+            self.delta[i as usize] = self.delta[i as usize].wrapping_sub(1);
         }
     }
-    let (mut open, mut c_max, mut sum_g) = (0u32, 0u32, 0.0f64);
-    for &d in &delta {
-        open = open.wrapping_add(d);
-        c_max = c_max.max(open);
-        sum_g += g(open);
+
+    /// One pass over the rows in order.
+    fn sums(self, g: impl Fn(u32) -> f64) -> RowSums {
+        let (mut open, mut c_max, mut sum_g) = (0u32, 0u32, 0.0f64);
+        for &d in &self.delta {
+            open = open.wrapping_add(d);
+            c_max = c_max.max(open);
+            sum_g += g(open);
+        }
+        RowSums { b1: self.b1, e1: self.e1, c_max, sum_g }
     }
-    RowSums { b1, e1, c_max, sum_g }
+}
+
+/// Row `pos[v]`'s first column: the smallest position of `v` and its neighbours.
+#[inline]
+fn first_column(graph: &Graph, pos: &[u32], v: usize) -> u32 {
+    graph.neighbors(v as u32).iter().fold(pos[v], |f, &u| f.min(pos[u as usize]))
+}
+
+/// Row `v`'s first column in the identity numbering: the first entry of the sorted row, if
+/// smaller.
+#[inline]
+fn first_column_in_place(graph: &Graph, v: usize) -> u32 {
+    graph.neighbors(v as u32).first().map_or(v as u32, |&u| u.min(v as u32))
+}
+
+/// One pass over the graph, one over the rows. `pos` is old-to-new, a permutation of the nodes.
+fn row_sums(graph: &Graph, pos: &[u32], g: impl Fn(u32) -> f64) -> RowSums {
+    let n = graph.node_count();
+    let mut reach = Reach::new(n);
+    for v in 0..n {
+        reach.add(pos[v], first_column(graph, pos, v));
+    }
+    reach.sums(g)
+}
+
+/// [`metrics`] of the current numbering and of the one with old-to-new positions `pos` (a
+/// permutation of the nodes), from one pass over the graph (in the current numbering the first
+/// column is the first entry of the sorted row, no lookups).
+pub(crate) fn metrics_before_and_after(graph: &Graph, pos: &[u32]) -> (Metrics, Metrics) {
+    let n = graph.node_count();
+    if n == 0 {
+        return (Metrics::default(), Metrics::default());
+    }
+    let (mut before, mut after) = (Reach::new(n), Reach::new(n));
+    for v in 0..n {
+        before.add(v as u32, first_column_in_place(graph, v));
+        after.add(pos[v], first_column(graph, pos, v));
+    }
+    let g = dof_weight(1);
+    (from_row_sums(n, 1, before.sums(&g)), from_row_sums(n, 1, after.sums(&g)))
 }
 
 /// The profile measures of `graph` numbered by `new_to_old` (`order[new] = old`; an invalid
@@ -111,28 +158,34 @@ pub fn dof_metrics(graph: &Graph, new_to_old: &[u32], unknowns_per_node: u32) ->
     if n == 0 || k == 0 {
         return Metrics::default();
     }
-    dof_metrics_of_positions(graph, Some(&positions(n, new_to_old)), unknowns_per_node)
+    dof_metrics_of_positions(graph, &positions(n, new_to_old), unknowns_per_node)
 }
 
-/// [`metrics`] of the numbering whose old-to-new positions are `pos` (a permutation of the
-/// nodes, e.g. from [`positions`]; `None`: the identity).
-pub(crate) fn metrics_of_positions(graph: &Graph, pos: Option<&[u32]>) -> Metrics {
-    dof_metrics_of_positions(graph, pos, 1)
-}
-
-fn dof_metrics_of_positions(graph: &Graph, pos: Option<&[u32]>, unknowns_per_node: u32) -> Metrics {
+/// [`dof_metrics`] of the numbering with old-to-new positions `pos` (a permutation of the nodes).
+fn dof_metrics_of_positions(graph: &Graph, pos: &[u32], unknowns_per_node: u32) -> Metrics {
     let n = graph.node_count();
     let k = unknowns_per_node as u128;
     if n == 0 || k == 0 {
         return Metrics::default();
     }
-    // Σ_{m=1..k} (k c + m)² = k³c² + k²(k+1)c + k(k+1)(2k+1)/6, in f64 (it can pass u128).
-    let kf = k as f64;
+    from_row_sums(n, unknowns_per_node, row_sums(graph, pos, dof_weight(unknowns_per_node)))
+}
+
+/// The weight of a node row's front `c` in the sum of squared fronts of its `k` unknowns:
+/// Σ_{m=1..k} (k c + m)² = k³c² + k²(k+1)c + k(k+1)(2k+1)/6, in f64 (it can pass u128).
+fn dof_weight(unknowns_per_node: u32) -> impl Fn(u32) -> f64 {
+    let kf = unknowns_per_node as f64;
     let tail = kf * (kf + 1.0) * (2.0 * kf + 1.0) / 6.0;
-    let r = row_sums(graph, pos, |c| {
+    move |c| {
         let c = c as f64;
         kf * kf * kf * c * c + kf * kf * (kf + 1.0) * c + tail
-    });
+    }
+}
+
+/// The measures of `n` nodes with `unknowns_per_node` (> 0) unknowns each from the node rows'
+/// sums.
+fn from_row_sums(n: usize, unknowns_per_node: u32, r: RowSums) -> Metrics {
+    let k = unknowns_per_node as u128;
     let (b1, e1, c_max, sum_sq) = (r.b1 as u128, r.e1 as u128, r.c_max as u128, r.sum_g);
     let nn = n as u128;
     let sat = |x: u128| x.min(u64::MAX as u128) as u64;

@@ -245,8 +245,7 @@ pub(crate) fn renumber_with_orders(
         |what: &str| Error::Internal { message: format!("{what} order is not a permutation") };
     let node_old_to_new =
         inverse_permutation(&node_new_to_old, n).ok_or_else(|| not_permutation(used.as_str()))?;
-    let before = metrics::metrics_of_positions(&graph, None);
-    let after = metrics::metrics_of_positions(&graph, Some(&node_old_to_new));
+    let (before, after) = metrics::metrics_before_and_after(&graph, &node_old_to_new);
     drop(graph);
     let (elem_new_to_old, elem_old_to_new) = if used == Method::None {
         ((0..ne as u32).collect(), (0..ne as u32).collect())
