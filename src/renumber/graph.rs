@@ -68,8 +68,9 @@ fn check_elements(elements: &[u32], nodes_per_element: usize, n_nodes: usize) ->
     check_entries(elements.len() as u64)
 }
 
-/// Whether side `i` of element `e` (nodes `ids`) is also a side of element `f` that names `e`
-/// as its neighbour, with the corners reversed and, for 6 nodes, the same mid-node.
+/// Whether element `f` names `e` as its neighbour on a side with the nodes of side `i` of `e`
+/// (nodes `ids`): corners reversed and, for 6 nodes, the same mid-node. Only the first side of
+/// `f` that names `e` is tried (a valid mesh has one); no branch on which it is, a coin flip.
 #[inline]
 fn same_side<const K: usize>(
     elements: &[u32],
@@ -83,15 +84,9 @@ fn same_side<const K: usize>(
         return false;
     };
     let (a, b) = (ids[i], ids[(i + 1) % 3]);
-    // Non-short-circuit `&` and `|`: which side matches is a coin flip, not worth a branch.
-    let mut found = false;
-    for j in 0..3 {
-        found |= (back[j] == e)
-            & (other[j] == b)
-            & (other[(j + 1) % 3] == a)
-            & (K != 6 || other[3 + j] == ids[3 + i]);
-    }
-    found
+    let j = (back[0] != e) as usize * (1 + (back[1] != e) as usize);
+    const NEXT: [usize; 3] = [1, 2, 0];
+    (back[j] == e) & (other[j] == b) & (other[NEXT[j]] == a) & (K != 6 || other[3 + j] == ids[3 + i])
 }
 
 impl Graph {
@@ -134,15 +129,15 @@ impl Graph {
         Graph::from_incidence(elements, nodes_per_element, &incidence)
     }
 
-    /// Rows from the sides of `K`-node triangles (3 or 6), each shared side once: side `i` of
-    /// element `e` (corners `i`, `i + 1`, mid-node `3 + i`) is skipped when its neighbour
-    /// `f < e` has a side back to `e` with the same nodes (then `f` writes it), and written
-    /// otherwise; a 6-node element also writes its six pairs that lie on no side. One pass
-    /// counts the row sizes, one fills the rows (counting sort), then each short row is sorted.
-    /// `None` when the neighbours do not match the elements (a row then holds a duplicate or its
-    /// own node): the caller falls back to the incidence. Ids must be below `n_nodes` and
-    /// `neighbors` hold 3 entries per element, each [`crate::mesh::NONE`] or below the element
-    /// count.
+    /// Rows from the sides of `K`-node triangles (3 or 6), each shared side once. An element
+    /// writes every side whose neighbour has a larger id (or none); a side whose neighbour
+    /// `f` has a smaller id is skipped when `f` names it back with the same nodes (then `f` has
+    /// written it), and written otherwise. A 6-node element also writes its six pairs that lie on
+    /// no side. One pass counts the row sizes, one fills the rows (counting sort), then each
+    /// short row is sorted. `None` when the neighbours do not match the elements (a row then
+    /// holds a duplicate or its own node): the caller falls back to the incidence. Ids must be
+    /// below `n_nodes` and `neighbors` hold 3 entries per element, each [`crate::mesh::NONE`] or
+    /// below the element count.
     fn from_sides<const K: usize>(elements: &[u32], neighbors: &[u32], n_nodes: usize) -> Option<Graph> {
         // end[v]: first the size of row v, then one past its last slot, then (moved down while
         // filling) its first slot.
