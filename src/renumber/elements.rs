@@ -128,13 +128,13 @@ pub(crate) fn front_in_stored_order(elements: &[u32], nodes_per_element: usize, 
 /// The front of assembling `elements` (node id slices) in the order given.
 fn front_of<'a>(n_nodes: usize, elements: impl Iterator<Item = &'a [u32]>) -> Front {
     // Positions fit in u32 (element ids do); half the memory of usize tables.
+    // The first and last position of each node side by side: one lookup and one cache line.
     const UNSEEN: u32 = u32::MAX;
-    let mut first = vec![UNSEEN; n_nodes];
-    let mut last = vec![0u32; n_nodes];
+    let mut span = vec![[UNSEEN, 0u32]; n_nodes];
     let mut k = 0u32;
     for ids in elements {
         for &v in ids {
-            if let (Some(f), Some(l)) = (first.get_mut(v as usize), last.get_mut(v as usize)) {
+            if let Some([f, l]) = span.get_mut(v as usize) {
                 // Positions only grow: the first is the smallest (no branch on "seen yet").
                 *f = (*f).min(k);
                 *l = k;
@@ -149,10 +149,10 @@ fn front_of<'a>(n_nodes: usize, elements: impl Iterator<Item = &'a [u32]>) -> Fr
     // A node is in the front after positions first..last-1: +1 at first, −1 at last. The
     // partial sums are exact counts, so `u32` wrapping arithmetic is exact.
     let mut delta = vec![0u32; positions + 1];
-    for (f, l) in first.iter().zip(&last) {
-        if *f != UNSEEN && f < l {
-            delta[*f as usize] = delta[*f as usize].wrapping_add(1);
-            delta[*l as usize] = delta[*l as usize].wrapping_sub(1);
+    for &[f, l] in &span {
+        if f != UNSEEN && f < l {
+            delta[f as usize] = delta[f as usize].wrapping_add(1);
+            delta[l as usize] = delta[l as usize].wrapping_sub(1);
         }
     }
     let (mut cur, mut max, mut sum_sq) = (0u32, 0u32, 0f64);
