@@ -80,9 +80,11 @@ fn same_side<const K: usize>(
     e: u32,
     f: usize,
 ) -> bool {
-    let (Some(other), Some(back)) = (elements.get(K * f..K * f + K), neighbors.get(3 * f..3 * f + 3)) else {
+    // `NONE` (or any id past the elements) first: `K * f` must not overflow a 32-bit usize.
+    if f >= neighbors.len() / 3 {
         return false;
-    };
+    }
+    let (other, back) = (&elements[K * f..K * f + K], &neighbors[3 * f..3 * f + 3]);
     let (a, b) = (ids[i], ids[(i + 1) % 3]);
     let j = (back[0] != e) as usize * (1 + (back[1] != e) as usize);
     const NEXT: [usize; 3] = [1, 2, 0];
