@@ -66,13 +66,17 @@ pub(crate) fn order_by_first_node(
         start[i + 1] += start[i];
     }
     let mut new_to_old = vec![0u32; first.len()];
-    let mut old_to_new = vec![0u32; first.len()];
-    for (old, (&p, new)) in first.iter().zip(old_to_new.iter_mut()).enumerate() {
-        let slot = &mut start[p as usize];
-        *new = *slot;
-        new_to_old[*slot as usize] = old as u32;
-        *slot += 1;
-    }
+    let old_to_new = first
+        .iter()
+        .enumerate()
+        .map(|(old, &p)| {
+            let slot = &mut start[p as usize];
+            let new = *slot;
+            new_to_old[new as usize] = old as u32;
+            *slot += 1;
+            new
+        })
+        .collect();
     (new_to_old, old_to_new)
 }
 

@@ -171,15 +171,16 @@ fn inverse_permutation(order: &[u32], n: usize) -> Option<Vec<u32>> {
 
 /// Row `old` of `src` (`K` entries per row), mapped by `map`, for each `old` of `new_to_old`
 /// in turn (every entry of `new_to_old` below the row count).
-fn gather<const K: usize, T: Copy + Default>(src: &[T], new_to_old: &[u32], map: impl Fn(T) -> T) -> Vec<T> {
-    let mut out = vec![T::default(); K * new_to_old.len()];
-    for (dst, &old) in out.chunks_exact_mut(K).zip(new_to_old) {
-        let row = &src[K * old as usize..][..K];
-        for (d, &x) in dst.iter_mut().zip(row) {
-            *d = map(x);
-        }
-    }
-    out
+/// The rows are collected as arrays, so the output is allocated once at its exact size and
+/// written once (no zeroing first).
+fn gather<const K: usize, T: Copy>(src: &[T], new_to_old: &[u32], map: impl Fn(T) -> T) -> Vec<T> {
+    new_to_old
+        .iter()
+        .flat_map(|&old| {
+            let row = &src[K * old as usize..][..K];
+            std::array::from_fn::<T, K, _>(|j| map(row[j]))
+        })
+        .collect()
 }
 
 fn invalid(message: String) -> Error {
