@@ -58,7 +58,12 @@ fn check_elements(elements: &[u32], nodes_per_element: usize, n_nodes: usize) ->
             elements.len()
         )));
     }
-    if let Some(pos) = elements.iter().position(|&v| v as usize >= n_nodes) {
+    // Whether any id is out of range first (a pass without an early exit, which vectorises),
+    // the culprit only when there is one. `n_nodes` is below u32::MAX (checked above).
+    let limit = n_nodes as u32;
+    let any_out = elements.iter().fold(false, |out, &v| out | (v >= limit));
+    let culprit = || elements.iter().position(|&v| v as usize >= n_nodes);
+    if let Some(pos) = any_out.then(culprit).flatten() {
         return Err(bad(format!(
             "element {} uses node {}, but there are only {n_nodes} nodes",
             pos / nodes_per_element,

@@ -219,7 +219,11 @@ pub(crate) fn renumber_with_orders(
     if !mesh.neighbors.is_empty() && mesh.neighbors.len() != 3 * ne {
         return Err(invalid(format!("neighbors has {} entries, expected {}", mesh.neighbors.len(), 3 * ne)));
     }
-    if let Some(&bad) = mesh.neighbors.iter().find(|&&e| e != NONE && e as usize >= ne) {
+    // NONE + 1 wraps to 0, so an entry is out of range when `e + 1 > ne`: tested over all
+    // entries without an early exit (which vectorises), the culprit looked for only then.
+    let any_out = mesh.neighbors.iter().fold(false, |out, &e| out | (e.wrapping_add(1) as usize > ne));
+    let culprit = || mesh.neighbors.iter().find(|&&e| e != NONE && e as usize >= ne);
+    if let Some(&bad) = any_out.then(culprit).flatten() {
         return Err(invalid(format!("neighbour element {bad} out of range ({ne} elements)")));
     }
     if !mesh.node_markers.is_empty() && mesh.node_markers.len() != n {
