@@ -49,19 +49,18 @@ pub(crate) fn order_by_first_node(
 ) -> (Vec<u32>, Vec<u32>) {
     // Bucket `positions` holds the elements with no listed node (UNLISTED is above it).
     let last_bucket = positions.min(u32::MAX as usize - 1) as u32;
+    // Bucket sizes counted as the first positions are found: start[p + 1] for bucket p.
+    let mut start = vec![0u32; positions + 2];
     let first: Vec<u32> = match nodes_per_element {
-        3 => first_positions::<3>(elements, pos, last_bucket),
-        6 => first_positions::<6>(elements, pos, last_bucket),
+        3 => first_positions::<3>(elements, pos, last_bucket, &mut start),
+        6 => first_positions::<6>(elements, pos, last_bucket, &mut start),
         k => elements
             .chunks_exact(k)
             .map(|ids| ids.iter().map(|&v| pos.get(v as usize).copied().unwrap_or(UNLISTED)).min())
             .map(|p| p.unwrap_or(UNLISTED).min(last_bucket))
+            .inspect(|&p| start[p as usize + 1] += 1)
             .collect(),
     };
-    let mut start = vec![0u32; positions + 2];
-    for &p in &first {
-        start[p as usize + 1] += 1;
-    }
     for i in 0..=positions {
         start[i + 1] += start[i];
     }
@@ -81,10 +80,19 @@ pub(crate) fn order_by_first_node(
 }
 
 /// The smallest position `pos` gives the nodes of each `K`-node element (ids past `pos`: none),
-/// at most `last_bucket`.
-fn first_positions<const K: usize>(elements: &[u32], pos: &[u32], last_bucket: u32) -> Vec<u32> {
+/// at most `last_bucket`, each counted in `start[p + 1]`.
+fn first_positions<const K: usize>(
+    elements: &[u32],
+    pos: &[u32],
+    last_bucket: u32,
+    start: &mut [u32],
+) -> Vec<u32> {
     let at = |v: u32| pos.get(v as usize).copied().unwrap_or(UNLISTED);
-    elements.chunks_exact(K).map(|ids| ids.iter().fold(last_bucket, |p, &v| p.min(at(v)))).collect()
+    elements
+        .chunks_exact(K)
+        .map(|ids| ids.iter().fold(last_bucket, |p, &v| p.min(at(v))))
+        .inspect(|&p| start[p as usize + 1] += 1)
+        .collect()
 }
 
 /// Size of the frontal-solver front.
@@ -121,51 +129,66 @@ pub fn element_front(
     front_of(n_nodes, in_order)
 }
 
-/// [`element_front`] of the elements in their stored order (no order array to check).
-pub(crate) fn front_in_stored_order(elements: &[u32], nodes_per_element: usize, n_nodes: usize) -> Front {
-    if nodes_per_element == 0 {
-        return Front::default();
-    }
-    front_of(n_nodes, elements.chunks_exact(nodes_per_element))
-}
-
 /// The front of assembling `elements` (node id slices) in the order given.
 fn front_of<'a>(n_nodes: usize, elements: impl Iterator<Item = &'a [u32]>) -> Front {
-    // Positions fit in u32 (element ids do); half the memory of usize tables.
-    // The first and last position of each node side by side: one lookup and one cache line.
+    let mut spans = Spans::new(n_nodes);
+    elements.for_each(|ids| spans.add(ids));
+    spans.front()
+}
+
+/// The first and last assembly position of each node, element by element (so the front can be
+/// taken while the elements are written, without a pass of its own).
+pub(crate) struct Spans {
+    /// `[first, last]` side by side: one lookup and one cache line per node.
+    span: Vec<[u32; 2]>,
+    /// Elements added so far (positions fit in u32, as element ids do).
+    positions: u32,
+}
+
+impl Spans {
     const UNSEEN: u32 = u32::MAX;
-    let mut span = vec![[UNSEEN, 0u32]; n_nodes];
-    let mut k = 0u32;
-    for ids in elements {
+
+    pub(crate) fn new(n_nodes: usize) -> Spans {
+        Spans { span: vec![[Spans::UNSEEN, 0]; n_nodes], positions: 0 }
+    }
+
+    /// The element at the next position, with nodes `ids` (ids `≥ n_nodes` are ignored).
+    #[inline]
+    pub(crate) fn add(&mut self, ids: &[u32]) {
+        let k = self.positions;
         for &v in ids {
-            if let Some([f, l]) = span.get_mut(v as usize) {
+            if let Some([f, l]) = self.span.get_mut(v as usize) {
                 // Positions only grow: the first is the smallest (no branch on "seen yet").
                 *f = (*f).min(k);
                 *l = k;
             }
         }
-        k += 1;
+        self.positions += 1;
     }
-    let positions = k as usize;
-    if positions == 0 {
-        return Front::default();
-    }
-    // A node is in the front after positions first..last-1: +1 at first, −1 at last. The
-    // partial sums are exact counts, so `u32` wrapping arithmetic is exact.
-    let mut delta = vec![0u32; positions + 1];
-    for &[f, l] in &span {
-        if f != UNSEEN && f < l {
-            delta[f as usize] = delta[f as usize].wrapping_add(1);
-            delta[l as usize] = delta[l as usize].wrapping_sub(1);
+
+    /// The front over the positions added.
+    pub(crate) fn front(self) -> Front {
+        let positions = self.positions as usize;
+        if positions == 0 {
+            return Front::default();
         }
+        // A node is in the front after positions first..last-1: +1 at first, −1 at last. The
+        // partial sums are exact counts, so `u32` wrapping arithmetic is exact.
+        let mut delta = vec![0u32; positions + 1];
+        for &[f, l] in &self.span {
+            if f != Spans::UNSEEN && f < l {
+                delta[f as usize] = delta[f as usize].wrapping_add(1);
+                delta[l as usize] = delta[l as usize].wrapping_sub(1);
+            }
+        }
+        let (mut cur, mut max, mut sum_sq) = (0u32, 0u32, 0f64);
+        for &d in &delta[..positions] {
+            cur = cur.wrapping_add(d);
+            max = max.max(cur);
+            sum_sq += (cur as f64) * (cur as f64);
+        }
+        Front { max: max as u64, rms: (sum_sq / positions as f64).sqrt() }
     }
-    let (mut cur, mut max, mut sum_sq) = (0u32, 0u32, 0f64);
-    for &d in &delta[..positions] {
-        cur = cur.wrapping_add(d);
-        max = max.max(cur);
-        sum_sq += (cur as f64) * (cur as f64);
-    }
-    Front { max: max as u64, rms: (sum_sq / positions as f64).sqrt() }
 }
 
 #[cfg(test)]

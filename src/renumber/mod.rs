@@ -170,15 +170,18 @@ fn inverse_permutation(order: &[u32], n: usize) -> Option<Vec<u32>> {
 }
 
 /// Row `old` of `src` (`K` entries per row), mapped by `map`, for each `old` of `new_to_old`
-/// in turn (every entry of `new_to_old` below the row count).
-/// The rows are collected as arrays, so the output is allocated once at its exact size and
-/// written once (no zeroing first).
-fn gather<const K: usize, T: Copy>(src: &[T], new_to_old: &[u32], map: impl Fn(T) -> T) -> Vec<T> {
+/// in turn (every entry of `new_to_old` below the row count). The rows are collected as arrays,
+/// so the output is allocated once at its exact size and written once (no zeroing first).
+fn gather<const K: usize, T: Copy>(
+    src: &[T],
+    new_to_old: &[u32],
+    mut map: impl FnMut([T; K]) -> [T; K],
+) -> Vec<T> {
     new_to_old
         .iter()
         .flat_map(|&old| {
             let row = &src[K * old as usize..][..K];
-            std::array::from_fn::<T, K, _>(|j| map(row[j]))
+            map(std::array::from_fn(|j| row[j]))
         })
         .collect()
 }
@@ -259,26 +262,40 @@ pub(crate) fn renumber_with_orders(
     };
     let map_node = |v: u32| node_old_to_new[v as usize];
 
-    let coords = gather::<2, f64>(&mesh.coords, &node_new_to_old, |x| x);
+    let coords = gather::<2, f64>(&mesh.coords, &node_new_to_old, |xy| xy);
     let node_markers = if mesh.node_markers.is_empty() {
         Vec::new()
     } else {
         node_new_to_old.iter().map(|&old| mesh.node_markers[old as usize]).collect()
     };
+    // The front of the new element order is taken as the elements are written.
+    let mut spans = elements::Spans::new(n);
     let elements = match k {
-        3 => gather::<3, u32>(&mesh.elements, &elem_new_to_old, map_node),
-        6 => gather::<6, u32>(&mesh.elements, &elem_new_to_old, map_node),
-        _ => elem_new_to_old
-            .iter()
-            .flat_map(|&old| &mesh.elements[k * old as usize..k * old as usize + k])
-            .map(|&v| map_node(v))
-            .collect(),
+        3 => gather::<3, u32>(&mesh.elements, &elem_new_to_old, |ids| {
+            let ids = ids.map(map_node);
+            spans.add(&ids);
+            ids
+        }),
+        6 => gather::<6, u32>(&mesh.elements, &elem_new_to_old, |ids| {
+            let ids = ids.map(map_node);
+            spans.add(&ids);
+            ids
+        }),
+        _ => {
+            let elements: Vec<u32> = elem_new_to_old
+                .iter()
+                .flat_map(|&old| &mesh.elements[k * old as usize..k * old as usize + k])
+                .map(|&v| map_node(v))
+                .collect();
+            elements.chunks_exact(k.max(1)).for_each(|ids| spans.add(ids));
+            elements
+        }
     };
     let neighbors = if mesh.neighbors.is_empty() {
         Vec::new()
     } else {
         let map_element = |e: u32| if e == NONE { NONE } else { elem_old_to_new[e as usize] };
-        gather::<3, u32>(&mesh.neighbors, &elem_new_to_old, map_element)
+        gather::<3, u32>(&mesh.neighbors, &elem_new_to_old, |sides| sides.map(map_element))
     };
     let out = Mesh {
         coords,
@@ -293,7 +310,7 @@ pub(crate) fn renumber_with_orders(
         report: mesh.report.clone(),
     };
 
-    let front = elements::front_in_stored_order(&out.elements, k, n);
+    let front = spans.front();
     let report = Renumbering { method: used, before, after, max_front: front.max, rms_front: front.rms };
     Ok((out, report, node_old_to_new, elem_new_to_old))
 }
