@@ -9,8 +9,6 @@
 //! variables a frontal solver must keep). We report its maximum and its RMS over the `NEL`
 //! positions.
 
-use super::graph::Incidence;
-
 /// The element order, new-to-old (`order[new] = old element`), following `node_new_to_old`.
 /// Never fails: ids of nodes the node order does not list (or out of its range) are numbered
 /// last, in old order, so the result is always a permutation of the elements. A trailing
@@ -19,38 +17,82 @@ pub fn element_order(elements: &[u32], nodes_per_element: usize, node_new_to_old
     if nodes_per_element == 0 {
         return Vec::new();
     }
-    let ne = elements.len() / nodes_per_element;
-    let elements = &elements[..ne * nodes_per_element];
-    let incidence = Incidence::new(elements, nodes_per_element, node_new_to_old.len());
-    order_from_incidence(&incidence, ne, node_new_to_old)
+    // A node's position is its first one in the order; nodes not listed (or past the order's
+    // length, like the incidence the order was defined on) have none.
+    let listed = node_new_to_old.len();
+    let mut pos = vec![UNLISTED; listed];
+    for (new, &old) in node_new_to_old.iter().enumerate() {
+        if let Some(p) = pos.get_mut(old as usize) {
+            if *p == UNLISTED {
+                *p = new as u32;
+            }
+        }
+    }
+    order_by_first_node(elements, nodes_per_element, &pos, listed).0
 }
 
-/// [`element_order`] from a node → element incidence of the `ne` elements (its node count is the
-/// length of `node_new_to_old`).
-pub(crate) fn order_from_incidence(incidence: &Incidence, ne: usize, node_new_to_old: &[u32]) -> Vec<u32> {
-    let n = incidence.node_count();
-    let mut numbered = vec![false; ne];
-    let mut out = Vec::with_capacity(ne);
-    for &node in node_new_to_old {
-        let node = node as usize;
-        if node >= n {
-            continue;
-        }
-        for &e in incidence.of(node) {
-            if !numbered[e as usize] {
-                numbered[e as usize] = true;
-                out.push(e);
-            }
-        }
+/// A node without a position in [`order_by_first_node`].
+const UNLISTED: u32 = u32::MAX;
+
+/// The §5.2 element order from the nodes' new positions `pos` (old id → position below
+/// `positions`, or [`UNLISTED`]; ids past `pos` count as unlisted), as new-to-old and
+/// old-to-new. Numbering node by node in new order, an element gets its number at the first of
+/// its nodes, and the elements of one node go in increasing old id: so the order is the
+/// elements sorted by the smallest position of their nodes, stably, which one counting sort
+/// does (elements with no listed node last). `nodes_per_element` must be > 0; a trailing
+/// partial element is ignored.
+pub(crate) fn order_by_first_node(
+    elements: &[u32],
+    nodes_per_element: usize,
+    pos: &[u32],
+    positions: usize,
+) -> (Vec<u32>, Vec<u32>) {
+    // Bucket `positions` holds the elements with no listed node (UNLISTED is above it).
+    let last_bucket = positions.min(u32::MAX as usize - 1) as u32;
+    // Bucket sizes counted as the first positions are found: start[p + 1] for bucket p.
+    let mut start = vec![0u32; positions + 2];
+    let first: Vec<u32> = match nodes_per_element {
+        3 => first_positions::<3>(elements, pos, last_bucket, &mut start),
+        6 => first_positions::<6>(elements, pos, last_bucket, &mut start),
+        k => elements
+            .chunks_exact(k)
+            .map(|ids| ids.iter().map(|&v| pos.get(v as usize).copied().unwrap_or(UNLISTED)).min())
+            .map(|p| p.unwrap_or(UNLISTED).min(last_bucket))
+            .inspect(|&p| start[p as usize + 1] += 1)
+            .collect(),
+    };
+    for i in 0..=positions {
+        start[i + 1] += start[i];
     }
-    if out.len() < ne {
-        for (e, done) in numbered.iter().enumerate() {
-            if !done {
-                out.push(e as u32);
-            }
-        }
-    }
-    out
+    let mut new_to_old = vec![0u32; first.len()];
+    let old_to_new = first
+        .iter()
+        .enumerate()
+        .map(|(old, &p)| {
+            let slot = &mut start[p as usize];
+            let new = *slot;
+            new_to_old[new as usize] = old as u32;
+            *slot += 1;
+            new
+        })
+        .collect();
+    (new_to_old, old_to_new)
+}
+
+/// The smallest position `pos` gives the nodes of each `K`-node element (ids past `pos`: none),
+/// at most `last_bucket`, each counted in `start[p + 1]`.
+fn first_positions<const K: usize>(
+    elements: &[u32],
+    pos: &[u32],
+    last_bucket: u32,
+    start: &mut [u32],
+) -> Vec<u32> {
+    let at = |v: u32| pos.get(v as usize).copied().unwrap_or(UNLISTED);
+    elements
+        .chunks_exact(K)
+        .map(|ids| ids.iter().fold(last_bucket, |p, &v| p.min(at(v))))
+        .inspect(|&p| start[p as usize + 1] += 1)
+        .collect()
 }
 
 /// Size of the frontal-solver front.
@@ -87,52 +129,66 @@ pub fn element_front(
     front_of(n_nodes, in_order)
 }
 
-/// [`element_front`] of the elements in their stored order (no order array to check).
-pub(crate) fn front_in_stored_order(elements: &[u32], nodes_per_element: usize, n_nodes: usize) -> Front {
-    if nodes_per_element == 0 {
-        return Front::default();
-    }
-    front_of(n_nodes, elements.chunks_exact(nodes_per_element))
-}
-
 /// The front of assembling `elements` (node id slices) in the order given.
 fn front_of<'a>(n_nodes: usize, elements: impl Iterator<Item = &'a [u32]>) -> Front {
-    // Positions fit in u32 (element ids do); half the memory of usize tables.
+    let mut spans = Spans::new(n_nodes);
+    elements.for_each(|ids| spans.add(ids));
+    spans.front()
+}
+
+/// The first and last assembly position of each node, element by element (so the front can be
+/// taken while the elements are written, without a pass of its own).
+pub(crate) struct Spans {
+    /// `[first, last]` side by side: one lookup and one cache line per node.
+    span: Vec<[u32; 2]>,
+    /// Elements added so far (positions fit in u32, as element ids do).
+    positions: u32,
+}
+
+impl Spans {
     const UNSEEN: u32 = u32::MAX;
-    let mut first = vec![UNSEEN; n_nodes];
-    let mut last = vec![0u32; n_nodes];
-    let mut k = 0u32;
-    for ids in elements {
+
+    pub(crate) fn new(n_nodes: usize) -> Spans {
+        Spans { span: vec![[Spans::UNSEEN, 0]; n_nodes], positions: 0 }
+    }
+
+    /// The element at the next position, with nodes `ids` (ids `≥ n_nodes` are ignored).
+    #[inline]
+    pub(crate) fn add(&mut self, ids: &[u32]) {
+        let k = self.positions;
         for &v in ids {
-            if let Some(f) = first.get_mut(v as usize) {
-                if *f == UNSEEN {
-                    *f = k;
-                }
-                last[v as usize] = k;
+            if let Some([f, l]) = self.span.get_mut(v as usize) {
+                // Positions only grow: the first is the smallest (no branch on "seen yet").
+                *f = (*f).min(k);
+                *l = k;
             }
         }
-        k += 1;
+        self.positions += 1;
     }
-    let positions = k as usize;
-    if positions == 0 {
-        return Front::default();
-    }
-    // A node is in the front after positions first..last-1: +1 at first, −1 at last. The
-    // partial sums are exact counts, so `u32` wrapping arithmetic is exact.
-    let mut delta = vec![0u32; positions + 1];
-    for (f, l) in first.iter().zip(&last) {
-        if *f != UNSEEN && f < l {
-            delta[*f as usize] = delta[*f as usize].wrapping_add(1);
-            delta[*l as usize] = delta[*l as usize].wrapping_sub(1);
+
+    /// The front over the positions added.
+    pub(crate) fn front(self) -> Front {
+        let positions = self.positions as usize;
+        if positions == 0 {
+            return Front::default();
         }
+        // A node is in the front after positions first..last-1: +1 at first, −1 at last. The
+        // partial sums are exact counts, so `u32` wrapping arithmetic is exact.
+        let mut delta = vec![0u32; positions + 1];
+        for &[f, l] in &self.span {
+            if f != Spans::UNSEEN && f < l {
+                delta[f as usize] = delta[f as usize].wrapping_add(1);
+                delta[l as usize] = delta[l as usize].wrapping_sub(1);
+            }
+        }
+        let (mut cur, mut max, mut sum_sq) = (0u32, 0u32, 0f64);
+        for &d in &delta[..positions] {
+            cur = cur.wrapping_add(d);
+            max = max.max(cur);
+            sum_sq += (cur as f64) * (cur as f64);
+        }
+        Front { max: max as u64, rms: (sum_sq / positions as f64).sqrt() }
     }
-    let (mut cur, mut max, mut sum_sq) = (0u32, 0u32, 0f64);
-    for &d in &delta[..positions] {
-        cur = cur.wrapping_add(d);
-        max = max.max(cur);
-        sum_sq += (cur as f64) * (cur as f64);
-    }
-    Front { max: max as u64, rms: (sum_sq / positions as f64).sqrt() }
 }
 
 #[cfg(test)]

@@ -43,6 +43,59 @@ fn check_entries(entries: u64) -> Result<()> {
     Ok(())
 }
 
+/// The checks of [`Graph::from_elements`]: node count, whole elements, ids in range, entries.
+fn check_elements(elements: &[u32], nodes_per_element: usize, n_nodes: usize) -> Result<()> {
+    check_node_count(n_nodes)?;
+    if nodes_per_element == 0 {
+        if elements.is_empty() {
+            return Ok(());
+        }
+        return Err(bad("zero nodes per element".into()));
+    }
+    if elements.len() % nodes_per_element != 0 {
+        return Err(bad(format!(
+            "{} element node ids are not a multiple of {nodes_per_element} per element",
+            elements.len()
+        )));
+    }
+    // Whether any id is out of range first (a pass without an early exit, which vectorises),
+    // the culprit only when there is one. `n_nodes` is below u32::MAX (checked above).
+    let limit = n_nodes as u32;
+    let any_out = elements.iter().fold(false, |out, &v| out | (v >= limit));
+    let culprit = || elements.iter().position(|&v| v as usize >= n_nodes);
+    if let Some(pos) = any_out.then(culprit).flatten() {
+        return Err(bad(format!(
+            "element {} uses node {}, but there are only {n_nodes} nodes",
+            pos / nodes_per_element,
+            elements[pos]
+        )));
+    }
+    check_entries(elements.len() as u64)
+}
+
+/// Whether element `f` names `e` as its neighbour on a side with the nodes of side `i` of `e`
+/// (nodes `ids`): corners reversed and, for 6 nodes, the same mid-node. Only the first side of
+/// `f` that names `e` is tried (a valid mesh has one); no branch on which it is, a coin flip.
+#[inline]
+fn same_side<const K: usize>(
+    elements: &[u32],
+    neighbors: &[u32],
+    ids: &[u32],
+    i: usize,
+    e: u32,
+    f: usize,
+) -> bool {
+    // `NONE` (or any id past the elements) first: `K * f` must not overflow a 32-bit usize.
+    if f >= neighbors.len() / 3 {
+        return false;
+    }
+    let (other, back) = (&elements[K * f..K * f + K], &neighbors[3 * f..3 * f + 3]);
+    let (a, b) = (ids[i], ids[(i + 1) % 3]);
+    let j = (back[0] != e) as usize * (1 + (back[1] != e) as usize);
+    const NEXT: [usize; 3] = [1, 2, 0];
+    (back[j] == e) & (other[j] == b) & (other[NEXT[j]] == a) & (K != 6 || other[3 + j] == ids[3 + i])
+}
+
 impl Graph {
     /// The graph of a mesh: `elements` holds `nodes_per_element` node ids per element, every id
     /// below `n_nodes`. Nodes that no element uses are isolated.
@@ -51,40 +104,120 @@ impl Graph {
     /// ([`Error::InvalidMesh`]), or more nodes or adjacency entries than `u32` ids can address
     /// ([`Error::TooLarge`]).
     pub fn from_elements(elements: &[u32], nodes_per_element: usize, n_nodes: usize) -> Result<Graph> {
-        Graph::with_incidence(elements, nodes_per_element, n_nodes).map(|(g, _)| g)
+        Graph::of_mesh(elements, nodes_per_element, &[], n_nodes)
     }
 
-    /// [`Graph::from_elements`] and the node → element incidence it was built from (renumbering
-    /// reuses it for the element order).
-    pub(crate) fn with_incidence(
+    /// The graph of a mesh whose `neighbors` (3 per element, [`crate::mesh::NONE`] or an element
+    /// id; empty if unknown) say which elements share a side: for 3- and 6-node triangles the
+    /// rows come straight from the sides ([`Graph::from_sides`]), otherwise, or when the
+    /// neighbours do not describe the elements, through the node → element incidence. The graph
+    /// is the same either way. Errors as for [`Graph::from_elements`].
+    pub(crate) fn of_mesh(
         elements: &[u32],
         nodes_per_element: usize,
+        neighbors: &[u32],
         n_nodes: usize,
-    ) -> Result<(Graph, Incidence)> {
-        check_node_count(n_nodes)?;
+    ) -> Result<Graph> {
+        check_elements(elements, nodes_per_element, n_nodes)?;
         if nodes_per_element == 0 {
-            if elements.is_empty() {
-                return Ok((Graph::isolated(n_nodes), Incidence::new(&[], 1, n_nodes)));
+            return Ok(Graph::isolated(n_nodes));
+        }
+        if neighbors.len() == 3 * (elements.len() / nodes_per_element) {
+            let from_sides = match nodes_per_element {
+                3 => Graph::from_sides::<3>(elements, neighbors, n_nodes),
+                6 => Graph::from_sides::<6>(elements, neighbors, n_nodes),
+                _ => None,
+            };
+            if let Some(graph) = from_sides {
+                return Ok(graph);
             }
-            return Err(bad("zero nodes per element".into()));
         }
-        if elements.len() % nodes_per_element != 0 {
-            return Err(bad(format!(
-                "{} element node ids are not a multiple of {nodes_per_element} per element",
-                elements.len()
-            )));
-        }
-        if let Some(pos) = elements.iter().position(|&v| v as usize >= n_nodes) {
-            return Err(bad(format!(
-                "element {} uses node {}, but there are only {n_nodes} nodes",
-                pos / nodes_per_element,
-                elements[pos]
-            )));
-        }
-        check_entries(elements.len() as u64)?;
         let incidence = Incidence::new(elements, nodes_per_element, n_nodes);
-        let graph = Graph::from_incidence(elements, nodes_per_element, &incidence)?;
-        Ok((graph, incidence))
+        Graph::from_incidence(elements, nodes_per_element, &incidence)
+    }
+
+    /// Rows from the sides of `K`-node triangles (3 or 6), each shared side once. An element
+    /// writes every side whose neighbour has a larger id (or none); a side whose neighbour
+    /// `f` has a smaller id is skipped when `f` names it back with the same nodes (then `f` has
+    /// written it), and written otherwise. A 6-node element also writes its six pairs that lie on
+    /// no side. One pass counts the row sizes, one fills the rows (counting sort), then each
+    /// short row is sorted. `None` when the neighbours do not match the elements (a row then
+    /// holds a duplicate or its own node): the caller falls back to the incidence. Ids must be
+    /// below `n_nodes` and `neighbors` hold 3 entries per element, each [`crate::mesh::NONE`] or
+    /// below the element count.
+    fn from_sides<const K: usize>(elements: &[u32], neighbors: &[u32], n_nodes: usize) -> Option<Graph> {
+        // end[v]: first the size of row v, then one past its last slot, then (moved down while
+        // filling) its first slot.
+        let mut end = vec![0u32; n_nodes];
+        let mut total = 0u64;
+        let mut sides = Vec::with_capacity(neighbors.len() / 3);
+        for (e, (ids, nbrs)) in elements.chunks_exact(K).zip(neighbors.chunks_exact(3)).enumerate() {
+            // Whether a side is written is a coin flip on interior sides: counted without a
+            // branch (adding 0 or 1), as it is filled below.
+            let mut written = 0u8;
+            for i in 0..3 {
+                let f = nbrs[i] as usize;
+                let write = (f >= e) | !same_side::<K>(elements, neighbors, ids, i, e as u32, f);
+                written |= (write as u8) << i;
+                let per_node = if K == 6 { 2 } else { 1 } * write as u32;
+                end[ids[i] as usize] += per_node;
+                end[ids[(i + 1) % 3] as usize] += per_node;
+                if K == 6 {
+                    end[ids[3 + i] as usize] += 2 * write as u32;
+                }
+            }
+            if K == 6 {
+                // Corner i and the opposite mid-node 3 + (i + 1) % 3; the three mid-node pairs.
+                for i in 0..3 {
+                    end[ids[i] as usize] += 1;
+                    end[ids[3 + i] as usize] += 3;
+                }
+            }
+            sides.push(written);
+        }
+        for e in end.iter_mut() {
+            total += *e as u64;
+            *e = total.min(u32::MAX as u64) as u32;
+        }
+        check_entries(total).ok()?;
+        // One slot past the rows takes the entries of sides not written (`keep` 0).
+        let spare = total as usize;
+        let mut adjacency = vec![0u32; spare + 1];
+        let mut put = |a: u32, b: u32, keep: u32| {
+            let slot = &mut end[a as usize];
+            *slot -= keep;
+            adjacency[if keep != 0 { *slot as usize } else { spare }] = b;
+            let slot = &mut end[b as usize];
+            *slot -= keep;
+            adjacency[if keep != 0 { *slot as usize } else { spare }] = a;
+        };
+        for (ids, &written) in elements.chunks_exact(K).zip(&sides) {
+            for i in 0..3 {
+                let keep = (written >> i) as u32 & 1;
+                let (a, b) = (ids[i], ids[(i + 1) % 3]);
+                put(a, b, keep);
+                if K == 6 {
+                    put(a, ids[3 + i], keep);
+                    put(b, ids[3 + i], keep);
+                }
+            }
+            if K == 6 {
+                for i in 0..3 {
+                    put(ids[i], ids[3 + (i + 1) % 3], 1);
+                    put(ids[3 + i], ids[3 + (i + 1) % 3], 1);
+                }
+            }
+        }
+        drop(sides);
+        adjacency.truncate(spare);
+        let mut offsets = end;
+        offsets.push(total as u32);
+        for (v, w) in offsets.windows(2).enumerate() {
+            if !sort_row_checked(&mut adjacency[w[0] as usize..w[1] as usize], v as u32) {
+                return None;
+            }
+        }
+        Some(Graph { offsets, adjacency })
     }
 
     /// Rows from the node → element incidence: the other nodes of the incident elements,
@@ -308,6 +441,41 @@ fn sort_short(row: &mut [u32]) {
     }
 }
 
+/// Sorts the row of node `own` in a graph built from sides, returning false when it holds an id
+/// twice or `own` itself. Rows of up to 16 entries are placed by rank (each entry goes to the
+/// count of smaller entries), which has no data-dependent branch to mispredict; distinct
+/// entries have the ranks `0..len`, so a smaller sum of ranks means a repeat. Rows of up to 8
+/// (nearly all of a 3-node mesh) count over 8 slots padded with the largest id, which no entry
+/// (an id below u32::MAX) is above: a fixed-length count the compiler unrolls.
+fn sort_row_checked(row: &mut [u32], own: u32) -> bool {
+    let len = row.len();
+    let (mut rank_sum, mut has_own) = (0u32, false);
+    if len <= 8 {
+        let mut copy = [u32::MAX; 8];
+        copy[..len].copy_from_slice(row);
+        for &x in &copy[..len] {
+            let rank = copy.iter().map(|&y| (y < x) as u32).sum::<u32>();
+            rank_sum += rank;
+            has_own |= x == own;
+            row[rank as usize] = x;
+        }
+    } else if len <= 16 {
+        let mut copy = [0u32; 16];
+        copy[..len].copy_from_slice(row);
+        let copy = &copy[..len];
+        for &x in copy {
+            let rank = copy.iter().filter(|&&y| y < x).count() as u32;
+            rank_sum += rank;
+            has_own |= x == own;
+            row[rank as usize] = x;
+        }
+    } else {
+        row.sort_unstable();
+        return row.windows(2).all(|p| p[0] < p[1]) && row.binary_search(&own).is_err();
+    }
+    !has_own && 2 * rank_sum as usize == len * len.saturating_sub(1)
+}
+
 /// Node → element incidence in compressed rows: the elements using node `v`, in increasing id,
 /// are `elements[start[v]..start[v + 1]]`. Built by one counting sort.
 #[derive(Clone, Debug, Default)]
@@ -391,8 +559,10 @@ pub struct Levels {
     base: u32,
     /// The largest mark written so far.
     top: u32,
-    /// The reached nodes, level by level.
+    /// The reached nodes, level by level: `order[..reached]` (then scratch).
     order: Vec<u32>,
+    /// How many nodes the last build reached.
+    reached: usize,
     /// Level `k` is `order[starts[k]..starts[k + 1]]`.
     starts: Vec<u32>,
     /// Sum of the degrees of the reached nodes (work done).
@@ -406,7 +576,8 @@ impl Levels {
             mark: vec![0; n],
             base: 0,
             top: 0,
-            order: Vec::with_capacity(n),
+            order: vec![0; n + 1],
+            reached: 0,
             starts: Vec::new(),
             work: 0,
         }
@@ -421,6 +592,11 @@ impl Levels {
         if self.mark.len() < n {
             self.mark.resize(n, 0);
         }
+        // The inner loop writes every neighbour one slot past the reached nodes and keeps it only
+        // if it is new (no branch on a coin flip), so `order` needs one slot more than nodes.
+        if self.order.len() <= n {
+            self.order.resize(n + 1, 0);
+        }
         // Levels stay below n, so marks up to top + n must fit; otherwise start over.
         if self.top as u64 + n as u64 + 1 >= u32::MAX as u64 {
             self.mark.iter_mut().for_each(|m| *m = 0);
@@ -428,7 +604,7 @@ impl Levels {
         }
         self.base = self.top + 1;
         self.top = self.base;
-        self.order.clear();
+        self.reached = 0;
         self.starts.clear();
         self.work = 0;
         if root as usize >= n {
@@ -436,39 +612,55 @@ impl Levels {
             return true;
         }
         let base = self.base;
-        self.mark[root as usize] = base;
-        self.order.push(root);
+        let (mark, order) = (&mut self.mark[..], &mut self.order[..]);
+        mark[root as usize] = base;
+        order[0] = root;
+        let mut len = 1usize;
         self.starts.push(0);
         let mut head = 0usize;
         let mut k = 0u32;
         loop {
-            let end = self.order.len();
+            let end = len;
             self.starts.push(end as u32);
             if end - head >= width_limit as usize && width_limit != u32::MAX {
+                self.reached = len;
                 self.top = base + k;
                 return false;
             }
             if head == end {
                 // The last pushed start duplicates the previous one: drop the empty level.
                 self.starts.pop();
+                self.reached = len;
                 self.top = base + k;
                 return true;
             }
             k += 1;
+            let mut work = 0u64;
             while head < end {
-                let u = self.order[head];
+                let u = order[head];
                 head += 1;
                 let row = graph.neighbors(u);
-                self.work += row.len() as u64 + 1;
+                work += row.len() as u64 + 1;
                 for &w in row {
-                    let wi = w as usize;
-                    if self.mark[wi] < base {
-                        self.mark[wi] = base + k;
-                        self.order.push(w);
-                    }
+                    let m = &mut mark[w as usize];
+                    let new = *m < base;
+                    *m = if new { base + k } else { *m };
+                    order[len] = w;
+                    len += new as usize;
                 }
             }
+            self.work += work;
         }
+    }
+
+    /// The number of nodes the last build reached (all levels, also when it stopped early).
+    pub fn reached(&self) -> usize {
+        self.reached
+    }
+
+    /// The nodes the last build reached, level by level.
+    pub fn reached_nodes(&self) -> &[u32] {
+        &self.order[..self.reached]
     }
 
     /// The depth `p`: index of the last level (0 for a lone root).
@@ -548,6 +740,126 @@ mod tests {
         assert_eq!(g.neighbors(0), &(1..41).collect::<Vec<u32>>()[..]);
         assert_eq!(g.neighbors(7), &[0, 8]);
         assert_eq!(g.edge_count(), 60);
+    }
+
+    /// An `nx × ny` grid of cells split along alternating diagonals, as 3-node triangles (CCW)
+    /// with their neighbours, or as 6-node triangles with one mid-node per side.
+    fn grid_mesh(nx: u32, ny: u32, six: bool) -> (Vec<u32>, Vec<u32>, usize) {
+        let id = |i: u32, j: u32| j * (nx + 1) + i;
+        let mut tris = Vec::new();
+        for j in 0..ny {
+            for i in 0..nx {
+                let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+                if (i + j) % 2 == 0 {
+                    tris.extend([[a, b, c], [a, c, d]]);
+                } else {
+                    tris.extend([[a, b, d], [b, c, d]]);
+                }
+            }
+        }
+        let side = |t: &[u32; 3], s: usize| (t[s], t[(s + 1) % 3]);
+        let mut neighbors = vec![crate::mesh::NONE; 3 * tris.len()];
+        for (e, t) in tris.iter().enumerate() {
+            for s in 0..3 {
+                let (a, b) = side(t, s);
+                if let Some(f) = tris.iter().position(|u| (0..3).any(|r| side(u, r) == (b, a))) {
+                    neighbors[3 * e + s] = f as u32;
+                }
+            }
+        }
+        let mut n = ((nx + 1) * (ny + 1)) as usize;
+        let mut elements = Vec::new();
+        let mut mids = std::collections::BTreeMap::new();
+        for t in &tris {
+            elements.extend_from_slice(t);
+            for s in (0..3).filter(|_| six) {
+                let (a, b) = side(t, s);
+                let m = *mids.entry((a.min(b), a.max(b))).or_insert_with(|| {
+                    n += 1;
+                    n as u32 - 1
+                });
+                elements.push(m);
+            }
+        }
+        (elements, neighbors, n)
+    }
+
+    #[test]
+    fn sides_give_the_graph_of_the_elements() {
+        for six in [false, true] {
+            let k = if six { 6 } else { 3 };
+            let (elements, neighbors, n) = grid_mesh(5, 4, six);
+            let by_incidence = Graph::from_incidence(&elements, k, &Incidence::new(&elements, k, n)).unwrap();
+            let by_sides = match six {
+                false => Graph::from_sides::<3>(&elements, &neighbors, n),
+                true => Graph::from_sides::<6>(&elements, &neighbors, n),
+            };
+            assert_eq!(by_sides.as_ref(), Some(&by_incidence), "{k} nodes");
+            assert_eq!(Graph::of_mesh(&elements, k, &neighbors, n).unwrap(), by_incidence);
+            // Interior corners of the alternating grid have 4 or 8 corner neighbours.
+            assert!(by_incidence.degree(7) >= 4);
+        }
+    }
+
+    #[test]
+    fn neighbours_that_lie_fall_back_to_the_incidence() {
+        for six in [false, true] {
+            let k = if six { 6 } else { 3 };
+            let (elements, neighbors, n) = grid_mesh(4, 3, six);
+            let truth = Graph::from_elements(&elements, k, n).unwrap();
+            let from_sides = |nb: &[u32]| match six {
+                false => Graph::from_sides::<3>(&elements, nb, n),
+                true => Graph::from_sides::<6>(&elements, nb, n),
+            };
+            // No neighbours at all: every shared side is written twice.
+            let none = vec![crate::mesh::NONE; neighbors.len()];
+            assert_eq!(from_sides(&none), None);
+            assert_eq!(Graph::of_mesh(&elements, k, &none, n).unwrap(), truth);
+            // Wrong, one-sided and rotated neighbours, and a degenerate element: the graph is
+            // the elements' whichever way it is built.
+            let ne = neighbors.len() / 3;
+            let mut cases = Vec::new();
+            for e in 0..neighbors.len() {
+                let mut nb = neighbors.clone();
+                nb[e] = ((e * 7 + 3) % ne) as u32;
+                cases.push((elements.clone(), nb));
+            }
+            let mut rotated = neighbors.clone();
+            rotated.rotate_left(1);
+            cases.push((elements.clone(), rotated));
+            let mut degenerate = elements.clone();
+            degenerate[k + 1] = degenerate[k];
+            cases.push((degenerate, neighbors.clone()));
+            for (els, nb) in cases {
+                let expected = Graph::from_elements(&els, k, n).unwrap();
+                assert_eq!(Graph::of_mesh(&els, k, &nb, n).unwrap(), expected);
+            }
+        }
+    }
+
+    #[test]
+    fn rows_are_sorted_and_repeats_or_loops_are_caught() {
+        let mut state = 5u64;
+        for len in 0..24usize {
+            let row: Vec<u32> = (0..len)
+                .map(|i| {
+                    state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                    (state >> 40) as u32 * 32 + i as u32 // distinct, in shuffled order
+                })
+                .collect();
+            let mut sorted = row.clone();
+            sorted.sort_unstable();
+            let mut r = row.clone();
+            assert!(sort_row_checked(&mut r, u32::MAX - 1), "length {len}");
+            assert_eq!(r, sorted);
+            if len >= 2 {
+                let mut repeated = row.clone();
+                repeated[len - 1] = repeated[0];
+                assert!(!sort_row_checked(&mut repeated, u32::MAX - 1), "length {len}");
+                let mut own = row.clone();
+                assert!(!sort_row_checked(&mut own, row[len / 2]), "length {len}");
+            }
+        }
     }
 
     #[test]

@@ -169,6 +169,23 @@ fn inverse_permutation(order: &[u32], n: usize) -> Option<Vec<u32>> {
     Some(pos)
 }
 
+/// Row `old` of `src` (`K` entries per row), mapped by `map`, for each `old` of `new_to_old`
+/// in turn (every entry of `new_to_old` below the row count). The rows are collected as arrays,
+/// so the output is allocated once at its exact size and written once (no zeroing first).
+fn gather<const K: usize, T: Copy>(
+    src: &[T],
+    new_to_old: &[u32],
+    mut map: impl FnMut([T; K]) -> [T; K],
+) -> Vec<T> {
+    new_to_old
+        .iter()
+        .flat_map(|&old| {
+            let row = &src[K * old as usize..][..K];
+            map(std::array::from_fn(|j| row[j]))
+        })
+        .collect()
+}
+
 fn invalid(message: String) -> Error {
     Error::InvalidMesh { line: 0, message }
 }
@@ -205,7 +222,11 @@ pub(crate) fn renumber_with_orders(
     if !mesh.neighbors.is_empty() && mesh.neighbors.len() != 3 * ne {
         return Err(invalid(format!("neighbors has {} entries, expected {}", mesh.neighbors.len(), 3 * ne)));
     }
-    if let Some(&bad) = mesh.neighbors.iter().find(|&&e| e != NONE && e as usize >= ne) {
+    // NONE + 1 wraps to 0, so an entry is out of range when `e + 1 > ne`: tested over all
+    // entries without an early exit (which vectorises), the culprit looked for only then.
+    let any_out = mesh.neighbors.iter().fold(false, |out, &e| out | (e.wrapping_add(1) as usize > ne));
+    let culprit = || mesh.neighbors.iter().find(|&&e| e != NONE && e as usize >= ne);
+    if let Some(&bad) = any_out.then(culprit).flatten() {
         return Err(invalid(format!("neighbour element {bad} out of range ({ne} elements)")));
     }
     if !mesh.node_markers.is_empty() && mesh.node_markers.len() != n {
@@ -214,7 +235,7 @@ pub(crate) fn renumber_with_orders(
     if let Some(&bad) = mesh.boundary_edges.iter().find(|&&v| v as usize >= n) {
         return Err(invalid(format!("boundary edge node {bad} out of range ({n} nodes)")));
     }
-    let (graph, incidence) = Graph::with_incidence(&mesh.elements, k, n)?;
+    let graph = Graph::of_mesh(&mesh.elements, k, &mesh.neighbors, n)?;
 
     let mut boundary = vec![false; n];
     for &v in &mesh.boundary_edges {
@@ -232,47 +253,50 @@ pub(crate) fn renumber_with_orders(
         |what: &str| Error::Internal { message: format!("{what} order is not a permutation") };
     let node_old_to_new =
         inverse_permutation(&node_new_to_old, n).ok_or_else(|| not_permutation(used.as_str()))?;
-    let before = metrics::metrics_of_positions(&graph, None);
-    let after = metrics::metrics_of_positions(&graph, Some(&node_old_to_new));
+    let (before, after) = metrics::metrics_before_and_after(&graph, &node_old_to_new);
     drop(graph);
-    let elem_new_to_old: Vec<u32> = if used == Method::None {
-        (0..ne as u32).collect()
+    let (elem_new_to_old, elem_old_to_new) = if used == Method::None {
+        ((0..ne as u32).collect(), (0..ne as u32).collect())
     } else {
-        elements::order_from_incidence(&incidence, ne, &node_new_to_old)
+        elements::order_by_first_node(&mesh.elements, k, &node_old_to_new, n)
     };
-    drop(incidence);
     let map_node = |v: u32| node_old_to_new[v as usize];
 
-    let mut coords = Vec::with_capacity(mesh.coords.len());
-    for &old in &node_new_to_old {
-        let o = old as usize;
-        coords.extend_from_slice(&mesh.coords[2 * o..2 * o + 2]);
-    }
+    let coords = gather::<2, f64>(&mesh.coords, &node_new_to_old, |xy| xy);
     let node_markers = if mesh.node_markers.is_empty() {
         Vec::new()
     } else {
         node_new_to_old.iter().map(|&old| mesh.node_markers[old as usize]).collect()
     };
-    let mut elements = Vec::with_capacity(mesh.elements.len());
-    for &old in &elem_new_to_old {
-        let o = old as usize;
-        elements.extend(mesh.elements[k * o..k * o + k].iter().map(|&v| map_node(v)));
-    }
-    let mut neighbors = Vec::with_capacity(mesh.neighbors.len());
-    if !mesh.neighbors.is_empty() {
-        let elem_old_to_new =
-            inverse_permutation(&elem_new_to_old, ne).ok_or_else(|| not_permutation("element"))?;
-        for &old in &elem_new_to_old {
-            let o = old as usize;
-            neighbors.extend(mesh.neighbors[3 * o..3 * o + 3].iter().map(|&e| {
-                if e == NONE {
-                    NONE
-                } else {
-                    elem_old_to_new[e as usize]
-                }
-            }));
+    // The front of the new element order is taken as the elements are written.
+    let mut spans = elements::Spans::new(n);
+    let elements = match k {
+        3 => gather::<3, u32>(&mesh.elements, &elem_new_to_old, |ids| {
+            let ids = ids.map(map_node);
+            spans.add(&ids);
+            ids
+        }),
+        6 => gather::<6, u32>(&mesh.elements, &elem_new_to_old, |ids| {
+            let ids = ids.map(map_node);
+            spans.add(&ids);
+            ids
+        }),
+        _ => {
+            let elements: Vec<u32> = elem_new_to_old
+                .iter()
+                .flat_map(|&old| &mesh.elements[k * old as usize..k * old as usize + k])
+                .map(|&v| map_node(v))
+                .collect();
+            elements.chunks_exact(k.max(1)).for_each(|ids| spans.add(ids));
+            elements
         }
-    }
+    };
+    let neighbors = if mesh.neighbors.is_empty() {
+        Vec::new()
+    } else {
+        let map_element = |e: u32| if e == NONE { NONE } else { elem_old_to_new[e as usize] };
+        gather::<3, u32>(&mesh.neighbors, &elem_new_to_old, |sides| sides.map(map_element))
+    };
     let out = Mesh {
         coords,
         order: mesh.order,
@@ -286,7 +310,7 @@ pub(crate) fn renumber_with_orders(
         report: mesh.report.clone(),
     };
 
-    let front = elements::front_in_stored_order(&out.elements, k, n);
+    let front = spans.front();
     let report = Renumbering { method: used, before, after, max_front: front.max, rms_front: front.rms };
     Ok((out, report, node_old_to_new, elem_new_to_old))
 }
