@@ -125,7 +125,7 @@ impl ComponentEnds {
 fn shrink(graph: &Graph, key: &[u32], last: &[u32], out: &mut Vec<u32>) {
     out.clear();
     out.extend_from_slice(last);
-    out.sort_unstable_by_key(|&v| (graph.degree(v), key[v as usize]));
+    graph.sort_by_degree(out, key);
     out.dedup_by_key(|v| graph.degree(*v));
     out.truncate(CANDIDATES);
 }

@@ -344,6 +344,19 @@ impl Graph {
         }
     }
 
+    /// `(degree(v) << 32) | key[v]`: the order of [`Graph::sort_by_degree`] as one number.
+    #[inline]
+    pub fn degree_rank(&self, v: u32, key: &[u32]) -> u64 {
+        (self.degree(v) as u64) << 32 | key[v as usize] as u64
+    }
+
+    /// Puts `nodes` in increasing degree, ties to the smallest `key` (the order every method's
+    /// level sets are visited in). One function for all of them, so the sort is in the wasm once.
+    #[inline(never)]
+    pub fn sort_by_degree(&self, nodes: &mut [u32], key: &[u32]) {
+        nodes.sort_unstable_by_key(|&v| self.degree_rank(v, key));
+    }
+
     /// The degree of `v`: its number of neighbours (0 for an id out of range).
     #[inline]
     pub fn degree(&self, v: u32) -> u32 {

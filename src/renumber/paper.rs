@@ -88,7 +88,7 @@ fn find_ends(
         // and v) removes it.
         check.clear();
         check.extend_from_slice(ls.last());
-        check.sort_unstable_by_key(|&v| (graph.degree(v), key[v as usize]));
+        graph.sort_by_degree(check, key);
         for &t in check.iter() {
             if spent >= budget {
                 break 'iii;
@@ -143,7 +143,7 @@ fn number_levels(
                     .filter(|&w| !numbered[w as usize] && levels.level_of(w) == Some(next)),
             );
             // iii-3) in increasing degree.
-            b.sort_unstable_by_key(|&w| (graph.degree(w), key[w as usize]));
+            graph.sort_by_degree(b, key);
             for &w in b.iter() {
                 numbered[w as usize] = true;
                 out.push(w);
@@ -155,7 +155,7 @@ fn number_levels(
         if out.len() - level_end < expected {
             b.clear();
             b.extend(levels.level(k + 1).iter().copied().filter(|&w| !numbered[w as usize]));
-            b.sort_unstable_by_key(|&w| (graph.degree(w), key[w as usize]));
+            graph.sort_by_degree(b, key);
             for &w in b.iter() {
                 numbered[w as usize] = true;
                 out.push(w);

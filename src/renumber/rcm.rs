@@ -41,15 +41,14 @@ fn cuthill_mckee_from(
             *seen = true;
         }
         // Mostly 0, 1 or 2 new neighbours: the pair is one comparison of packed keys.
-        let rank = |w: u32| (graph.degree(w) as u64) << 32 | key[w as usize] as u64;
         match len - first {
             0 | 1 => {}
             2 => {
-                if rank(out[first + 1]) < rank(out[first]) {
+                if graph.degree_rank(out[first + 1], key) < graph.degree_rank(out[first], key) {
                     out.swap(first, first + 1);
                 }
             }
-            _ => out[first..len].sort_unstable_by_key(|&w| rank(w)),
+            _ => graph.sort_by_degree(&mut out[first..len], key),
         }
     }
     len
