@@ -10,6 +10,7 @@ use super::Generator;
 use crate::delaunay::{hilbert_index, radix_sort_high32};
 use crate::error::Result;
 use crate::geometry::Point;
+use crate::mesh::NONE;
 use crate::triangulation::by_vertex;
 
 /// Meshes with fewer triangles fit the caches as they are: renumbering them buys nothing.
@@ -53,21 +54,23 @@ impl Generator<'_> {
         drop(keys);
 
         // Triangles by the new id of their lowest corner (ties by slot), a counting sort: the
-        // fans follow the nodes' order.
-        let low = |t: u32| tri.corners(t).iter().map(|&v| new_vertex[v as usize]).min().unwrap_or(0) as usize;
+        // fans follow the nodes' order. Each live slot's key is found once (NONE: a free slot).
+        let low = |t: u32| tri.corners(t).iter().map(|&v| new_vertex[v as usize]).min().unwrap_or(0);
+        let lows: Vec<u32> = (0..tri.slots() as u32).map(|t| if tri.alive(t) { low(t) } else { NONE }).collect();
         let mut start = vec![0u32; n + 1];
-        for t in (0..tri.slots() as u32).filter(|&t| tri.alive(t)) {
-            start[low(t) + 1] += 1;
+        for &l in lows.iter().filter(|&&l| l != NONE) {
+            start[l as usize + 1] += 1;
         }
         for v in 0..n {
             start[v + 1] += start[v];
         }
         let mut old_slot = vec![0u32; start[n] as usize];
-        for t in (0..tri.slots() as u32).filter(|&t| tri.alive(t)) {
-            let at = &mut start[low(t)];
-            old_slot[*at as usize] = t;
+        for (t, &l) in lows.iter().enumerate().filter(|&(_, &l)| l != NONE) {
+            let at = &mut start[l as usize];
+            old_slot[*at as usize] = t as u32;
             *at += 1;
         }
+        drop(lows);
         drop(start);
 
         self.tri.permute(&new_vertex, &old_slot);
