@@ -56,7 +56,8 @@ impl Generator<'_> {
         // Triangles by the new id of their lowest corner (ties by slot), a counting sort: the
         // fans follow the nodes' order. Each live slot's key is found once (NONE: a free slot).
         let low = |t: u32| tri.corners(t).iter().map(|&v| new_vertex[v as usize]).min().unwrap_or(0);
-        let lows: Vec<u32> = (0..tri.slots() as u32).map(|t| if tri.alive(t) { low(t) } else { NONE }).collect();
+        let lows: Vec<u32> =
+            (0..tri.slots() as u32).map(|t| if tri.alive(t) { low(t) } else { NONE }).collect();
         let mut start = vec![0u32; n + 1];
         for &l in lows.iter().filter(|&&l| l != NONE) {
             start[l as usize + 1] += 1;
