@@ -108,7 +108,7 @@ impl Spacing<'_> {
         if (h1 - h0).abs() <= 1e-12 * h0.max(h1) {
             phi * 0.5 * (h0 + h1)
         } else {
-            h0 * (phi * (h1 - h0) / self.len).exp_m1() * self.len / (h1 - h0)
+            h0 * math::exp_m1(phi * (h1 - h0) / self.len) * self.len / (h1 - h0)
         }
     }
 

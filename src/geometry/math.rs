@@ -1,6 +1,6 @@
 //! Elementary functions with the same bits on every platform.
 //!
-//! `f64::sin`, `atan2`, `hypot`, `ln`, … call the platform's C library: glibc natively, a
+//! `f64::sin`, `atan2`, `hypot`, `ln`, `exp_m1`, … call the platform's C library: glibc natively, a
 //! different port in WebAssembly. Their last bits differ now and then, and a node of an arc one
 //! ulp apart can change the mesh, so the same domain gave different meshes natively and in wasm.
 //! Everything that reaches a mesh goes through here instead: the pure-Rust `libm`
@@ -31,6 +31,12 @@ pub fn hypot(x: f64, y: f64) -> f64 {
     libm::hypot(x, y)
 }
 
+/// `eˣ − 1`, accurate near 0.
+#[inline]
+pub fn exp_m1(x: f64) -> f64 {
+    libm::expm1(x)
+}
+
 /// The natural logarithm.
 #[inline]
 pub fn ln(x: f64) -> f64 {
@@ -58,6 +64,7 @@ mod tests {
             assert!(close(s, x.sin()) && close(c, x.cos()) && c == cos(x), "{x}");
             assert!(close(atan2(x, 1.5), x.atan2(1.5)) && close(atan2(-1.5, x), (-1.5f64).atan2(x)));
             assert!(close(hypot(x, 2.5), x.hypot(2.5)));
+            assert!(close(exp_m1(x / 7.0), (x / 7.0).exp_m1()));
             if x > 0.0 {
                 assert!(close(ln(x), x.ln()) && close(log2(x), x.log2()));
             }
