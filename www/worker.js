@@ -234,8 +234,8 @@ async function handle(msg) {
   if (type === "mesh") {
     // The previous mesh stays current (renderable) until the new one exists. The mesh is made in
     // the generator's order and then renumbered: the same mesh as `mesh()` with the method gives
-    // (tests/js/api.test.mjs checks it), in less time than the pipeline's renumbering, and the generator's
-    // order is the "before" of the Sparsity tab, kept while that tab shows.
+    // (tests/js/api.test.mjs checks it), and the generator's order is the "before" of the
+    // Sparsity tab without a second meshing run; the renumbering can also wait (deferRenumber).
     const method = msg.options.renumber || "none";
     const t0 = performance.now();
     const generated = callMesh(msg.domain, method === "none" ? msg.options : { ...msg.options, renumber: "none" }, progress);
