@@ -31,6 +31,10 @@ use tiny_skia::{
 /// of edges can pass 2 GiB in wasm32) at no cost in speed.
 const BATCH: usize = 20_000;
 
+/// Elements per fill path (half of it for curved elements, whose sides can split in two): at most
+/// 20 edges, which tiny-skia sorts by insertion.
+const FILL_BATCH: usize = 6;
+
 /// Largest image side accepted by [`render_rgba`] and [`render_sparsity`] (so at most 8192² pixels).
 pub const MAX_SIDE: u32 = 8192;
 
@@ -429,23 +433,41 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
         }
         seen(&pts)
     };
+    // The element as a closed contour, started at the corner before the top one (smallest image
+    // y): its first two sides leave the top corner and the third starts lower, the order in which
+    // tiny-skia sorts edges (top scanline, then x), so a batch in top order is nearly sorted.
     let element_path = |pb: &mut PathBuilder, v: &[u32]| {
-        let a = to_px(v[0]);
+        let top = (0..3).fold(0, |t, i| if to_px(v[i]).1 < to_px(v[t]).1 { i } else { t });
+        let start = (top + 2) % 3;
+        let a = to_px(v[start]);
         pb.move_to(a.0, a.1);
         for i in 0..3 {
-            push_side(pb, v, i);
+            push_side(pb, v, (start + i) % 3);
         }
         pb.close();
     };
     let ne = mesh.element_count();
     let elements = || mesh.elements.chunks_exact(k);
 
-    // Fills: one path per colour, in colour order (fills without anti-aliasing, so that
-    // neighbours tile exactly and no background shows along shared sides).
-    let mut fills: BTreeMap<[u8; 4], Vec<usize>> = BTreeMap::new();
+    // Fills: the elements of one colour together, in colour order (fills without anti-aliasing,
+    // so that neighbours tile exactly and no background shows along shared sides), each keyed by
+    // its top corner in the image (row, column, element).
+    let top_of =
+        |e: usize| {
+            let v = mesh.element(e);
+            let (x, y) = (0..3).map(|i| to_px(v[i])).fold((f32::INFINITY, f32::INFINITY), |t, p| {
+                if p.1 < t.1 {
+                    p
+                } else {
+                    t
+                }
+            });
+            (y.floor() as i32, x.floor() as i32, e as u32)
+        };
+    let mut fills: BTreeMap<[u8; 4], Vec<(i32, i32, u32)>> = BTreeMap::new();
     let mut add_fill = |c: Rgba, e: usize| {
         if element_seen(mesh.element(e)) {
-            fills.entry(c.0).or_default().push(e);
+            fills.entry(c.0).or_default().push(top_of(e));
         }
     };
     match style.fill {
@@ -480,11 +502,16 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
             }
         }
     }
-    for (c, list) in &fills {
-        for chunk in list.chunks(BATCH) {
+    // Each colour's elements from the top of the image down, FILL_BATCH per path: tiny-skia sorts
+    // a path's edges by insertion below 21 edges (linear on this nearly sorted order) and by a
+    // merge sort above, which cost half of the fill at one path per colour.
+    let batch = if curved { FILL_BATCH / 2 } else { FILL_BATCH };
+    for (c, list) in &mut fills {
+        list.sort_unstable();
+        for chunk in list.chunks(batch) {
             let mut pb = PathBuilder::new();
-            for &e in chunk {
-                element_path(&mut pb, mesh.element(e));
+            for &(_, _, e) in chunk {
+                element_path(&mut pb, mesh.element(e as usize));
             }
             fill(&mut pixmap, pb, Rgba(*c), false);
         }
@@ -537,17 +564,30 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
         by_marker.sort_unstable();
         for group in by_marker.chunk_by(|a, b| a.0 == b.0).flat_map(|g| g.chunks(BATCH)) {
             let mut pb = PathBuilder::new();
+            // The first and the last node of the open contour: an edge that starts at its end
+            // continues it (a round join, where separate edges put two round caps on every node),
+            // and one that ends at its start closes it.
+            let (mut start, mut end) = (NONE, NONE);
             for &(_, j) in group {
                 let edge = &mesh.boundary_edges[be * j..be * j + be];
                 let (a, b) = (to_px(edge[0]), to_px(edge[1]));
                 let c = if curved && be == 3 { Some(control(a, to_px(edge[2]), b)) } else { None };
                 if !seen(&[a, c.unwrap_or(a), b]) {
+                    end = NONE;
                     continue;
                 }
-                pb.move_to(a.0, a.1);
+                if edge[0] != end {
+                    pb.move_to(a.0, a.1);
+                    start = edge[0];
+                }
                 match c {
                     Some(c) => pb.quad_to(c.0, c.1, b.0, b.1),
                     None => pb.line_to(b.0, b.1),
+                }
+                end = edge[1];
+                if end == start {
+                    pb.close();
+                    end = NONE;
                 }
             }
             let color = style.marker_color(group[0].0);
@@ -824,6 +864,63 @@ mod tests {
             .flat_map(|y| (11..109).map(move |x| (x, y)))
             .filter(|&(x, y)| px(&img, 120, x, y)[0] < 128);
         assert!(dark.count() > 98 * 98 * 9 / 10);
+    }
+
+    #[test]
+    fn quality_fill_tiles_without_gaps() {
+        // A 40 × 40 grid with every interior node moved by a fixed pseudo-random offset: 3 200
+        // elements of many qualities, filled in small batches each in its own top-down order.
+        // No pixel inside the square may show the background.
+        let n = 40;
+        let mut m = grid(n);
+        let mut seed = 12345u32;
+        let mut jitter = || {
+            seed = seed.wrapping_mul(1_103_515_245).wrapping_add(12_345);
+            ((seed >> 8) as f64 / (1u32 << 24) as f64 - 0.5) * 0.6 / n as f64
+        };
+        for j in 1..n {
+            for i in 1..n {
+                let id = (j * (n + 1) + i) as usize;
+                m.coords[2 * id] += jitter();
+                m.coords[2 * id + 1] += jitter();
+            }
+        }
+        let style = RenderStyle {
+            fill: FillMode::Quality,
+            edge_width: 0.0,
+            background: Rgba([1, 2, 3, 255]),
+            ..plain()
+        };
+        let img = render_rgba(&m, 220, 220, &style).unwrap();
+        let colours: std::collections::BTreeSet<[u8; 4]> =
+            img.chunks_exact(4).map(|p| [p[0], p[1], p[2], p[3]]).collect();
+        assert!(colours.len() > 10, "{} colours", colours.len());
+        for y in 12..208 {
+            for x in 12..208 {
+                assert_ne!(px(&img, 220, x, y), [1, 2, 3, 255], "background at ({x}, {y})");
+            }
+        }
+    }
+
+    #[test]
+    fn boundary_loop_is_one_closed_stroke() {
+        // The square's four edges with one marker: chained into one closed contour with round
+        // joins, so the corner nodes themselves are covered, as is the middle of every side.
+        let mut m = square();
+        m.boundary_markers = vec![1; 4];
+        let blue = Rgba([0, 0, 255, 255]);
+        let style = RenderStyle {
+            boundary: true,
+            boundary_width: 4.0,
+            edge_width: 0.0,
+            marker_colors: vec![blue, blue],
+            ..plain()
+        };
+        let img = render_rgba(&m, 100, 100, &style).unwrap();
+        for (x, y) in [(10, 10), (90, 10), (90, 90), (10, 90), (50, 10), (90, 50), (50, 90), (10, 50)] {
+            assert!(close(px(&img, 100, x, y), blue.0, 2), "({x}, {y}): {:?}", px(&img, 100, x, y));
+        }
+        assert_eq!(px(&img, 100, 50, 50), [255, 255, 255, 255]);
     }
 
     #[test]
