@@ -450,24 +450,17 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
     let elements = || mesh.elements.chunks_exact(k);
 
     // Fills: the elements of one colour together, in colour order (fills without anti-aliasing,
-    // so that neighbours tile exactly and no background shows along shared sides), each keyed by
-    // its top corner in the image (row, column, element).
-    let top_of =
-        |e: usize| {
-            let v = mesh.element(e);
-            let (x, y) = (0..3).map(|i| to_px(v[i])).fold((f32::INFINITY, f32::INFINITY), |t, p| {
-                if p.1 < t.1 {
-                    p
-                } else {
-                    t
-                }
-            });
-            (y.floor() as i32, x.floor() as i32, e as u32)
-        };
-    let mut fills: BTreeMap<[u8; 4], Vec<(i32, i32, u32)>> = BTreeMap::new();
+    // so that neighbours tile exactly and no background shows along shared sides).
+    let mut fills: BTreeMap<[u8; 4], Vec<u32>> = BTreeMap::new();
+    // First every visible element with its colour and the image row of its top corner.
+    let mut visible: Vec<([u8; 4], u32, u32)> = Vec::new();
     let mut add_fill = |c: Rgba, e: usize| {
-        if element_seen(mesh.element(e)) {
-            fills.entry(c.0).or_default().push(top_of(e));
+        let v = mesh.element(e);
+        if element_seen(v) {
+            let top = (0..3).map(|i| to_px(v[i]).1).fold(f32::INFINITY, f32::min);
+            // Rows above the image count as row 0 (a saturating cast), below as the last.
+            let row = (top.max(0.0) as u32).min(height);
+            visible.push((c.0, e as u32, row));
         }
     };
     match style.fill {
@@ -505,15 +498,34 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
     // Each colour's elements from the top of the image down, FILL_BATCH per path: tiny-skia sorts
     // a path's edges by insertion below 21 edges (linear on this nearly sorted order) and by a
     // merge sort above, which cost half of the fill at one path per colour.
+    // Then each colour's elements from the top of the image down (a counting sort by row), and
+    // FILL_BATCH per path: tiny-skia sorts a path's edges by insertion up to 20 edges (linear on
+    // this nearly sorted order) and by a stable quicksort above, which was half of the fill cost
+    // at one path per colour.
+    let mut first = vec![0u32; height as usize + 2];
+    for &(_, _, row) in &visible {
+        first[row as usize + 1] += 1;
+    }
+    for r in 1..first.len() {
+        first[r] += first[r - 1];
+    }
+    let mut by_row = vec![0u32; visible.len()];
+    for (i, &(_, _, row)) in visible.iter().enumerate() {
+        by_row[first[row as usize] as usize] = i as u32;
+        first[row as usize] += 1;
+    }
+    for &i in &by_row {
+        let (c, e, _) = visible[i as usize];
+        fills.entry(c).or_default().push(e);
+    }
     let batch = if curved { FILL_BATCH / 2 } else { FILL_BATCH };
-    for (c, list) in &mut fills {
-        list.sort_unstable();
+    let mut pb = PathBuilder::new();
+    for (c, list) in &fills {
         for chunk in list.chunks(batch) {
-            let mut pb = PathBuilder::new();
-            for &(_, _, e) in chunk {
+            for &e in chunk {
                 element_path(&mut pb, mesh.element(e as usize));
             }
-            fill(&mut pixmap, pb, Rgba(*c), false);
+            pb = fill(&mut pixmap, pb, Rgba(*c), false);
         }
     }
 
@@ -615,10 +627,15 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
 /// Fills `pb` (non-zero winding). Every fill of the renderers goes through here, and every
 /// stroke through [`stroke_path`], so that tiny-skia's drawing code is in the wasm file once
 /// rather than inlined into each caller.
+/// Returns the emptied builder, whose buffers the next path can reuse.
 #[inline(never)]
-pub(crate) fn fill(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgba, anti_alias: bool) {
-    if let Some(path) = pb.finish() {
-        pixmap.fill_path(&path, &color.paint(anti_alias), FillRule::Winding, Transform::identity(), None);
+pub(crate) fn fill(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgba, anti_alias: bool) -> PathBuilder {
+    match pb.finish() {
+        Some(path) => {
+            pixmap.fill_path(&path, &color.paint(anti_alias), FillRule::Winding, Transform::identity(), None);
+            path.clear()
+        }
+        None => PathBuilder::new(),
     }
 }
 
