@@ -74,6 +74,7 @@ function startWorker() {
     const p = pending.get(id);
     if (!p) return;
     if (type === "progress") p.onProgress?.(ev.data.stage);
+    else if (type === "picture") p.onPicture?.(ev.data);
     else {
       pending.delete(id);
       if (type === "result") p.resolve(ev.data);
@@ -83,10 +84,10 @@ function startWorker() {
   return workerReady;
 }
 
-function request(msg, onProgress, transfer) {
+function request(msg, onProgress, transfer, onPicture) {
   const id = nextId++;
   return new Promise((resolve, reject) => {
-    pending.set(id, { resolve, reject, onProgress });
+    pending.set(id, { resolve, reject, onProgress, onPicture });
     worker.postMessage({ ...msg, id }, transfer || []);
   });
 }
@@ -160,9 +161,18 @@ async function runMesh() {
     // Otherwise the renumbering waits until the mesh is drawn (its pixels do not depend on the
     // numbering); the figures that do follow right after.
     const withBefore = !$("panel-sparsity").hidden;
-    const r = await request({ type: "mesh", domain, options, sparsitySize: withBefore ? 320 : 0, withBefore, deferRenumber: true }, (stage) => {
+    // The mesh view's pixels come with the mesh, before its analysis (one request, no round trip).
+    const view = viewRequest();
+    let drawn = null;
+    const onPicture = (p) => {
+      if (seq !== meshSeq || p.error) return; // a failed picture is asked for again below
+      showPicture(p);
+      $("overlay-canvas").getContext("2d").clearRect(0, 0, $("overlay-canvas").width, $("overlay-canvas").height);
+      drawn = p;
+    };
+    const r = await request({ type: "mesh", domain, options, sparsitySize: withBefore ? 320 : 0, withBefore, deferRenumber: true, view }, (stage) => {
       if (seq === meshSeq) setBusy(true, `${stage}… ${((performance.now() - t0) / 1000).toFixed(1)} s`);
-    });
+    }, undefined, onPicture);
     if (seq !== meshSeq) return;
     state.mesh = r.mesh;
     state.before = r.before;
@@ -176,7 +186,8 @@ async function runMesh() {
     drawSparsity();
     updateLegend();
     setBusy(false);
-    if (!(await renderView())) return;
+    if (drawn) pictureShown(drawn);
+    else if (!(await renderView())) return;
     if (r.renumberPending) {
       const n = await request({ type: "renumber" });
       if (seq !== meshSeq) return;
@@ -378,6 +389,48 @@ function currentTransform() {
   return { ...fitTransform(bbox, w, h, dpr, state.view), dpr, w, h };
 }
 
+// What the mesh view asks the renderer for: the canvas size in device pixels and the style; null
+// while the view is hidden or the build has no renderer.
+function viewRequest() {
+  if ($("panel-mesh").hidden || !state.features || !state.features.render) return null;
+  const canvas = $("mesh-canvas");
+  const dpr = window.devicePixelRatio || 1;
+  const rect = canvas.getBoundingClientRect();
+  const width = Math.max(1, Math.min(8192, Math.round(rect.width * dpr)));
+  const height = Math.max(1, Math.min(8192, Math.round(rect.height * dpr)));
+  const style = {
+    fill: state.fill,
+    nodes: state.overlays.nodes,
+    boundary: state.overlays.markers || state.fill === "marker",
+    markerColors: MARKER_COLORS,
+    pixelRatio: dpr,
+    zoom: state.view.zoom,
+    center: state.view.center,
+    padding: PADDING,
+    // Where elements are only a few pixels wide their sides would just grey the colours out.
+    minSidePixels: 3 * dpr,
+  };
+  return { width, height, style };
+}
+
+// Puts the worker's pixels on the mesh canvas (a JS-owned Uint8ClampedArray, transferred).
+function showPicture(r) {
+  const canvas = $("mesh-canvas");
+  if (canvas.width !== r.width || canvas.height !== r.height) {
+    canvas.width = r.width;
+    canvas.height = r.height;
+  }
+  canvas.getContext("2d").putImageData(new ImageData(r.pixels, r.width, r.height), 0, 0);
+}
+
+// After the pixels of the current mesh are shown: the overlays, the draw time, the counter.
+function pictureShown(r) {
+  drawOverlay();
+  const drawStat = document.querySelector('#stats dd[data-stat="draw"]');
+  if (drawStat) drawStat.textContent = `${Math.round(r.ms)} ms`;
+  document.body.dataset.rendered = String((Number(document.body.dataset.rendered) || 0) + 1);
+}
+
 let renderInFlight = false;
 let renderAgain = false;
 async function renderView() {
@@ -389,35 +442,10 @@ async function renderView() {
   }
   renderInFlight = true;
   try {
-    const canvas = $("mesh-canvas");
-    const dpr = window.devicePixelRatio || 1;
-    const rect = canvas.getBoundingClientRect();
-    const w = Math.max(1, Math.min(8192, Math.round(rect.width * dpr)));
-    const h = Math.max(1, Math.min(8192, Math.round(rect.height * dpr)));
     if (!state.features.render) throw { code: "UNSUPPORTED", message: "this build of p2mesh has no Mesh.render(); the mesh view cannot be drawn" };
-    const style = {
-      fill: state.fill,
-      nodes: state.overlays.nodes,
-      boundary: state.overlays.markers || state.fill === "marker",
-      markerColors: MARKER_COLORS,
-      pixelRatio: dpr,
-      zoom: state.view.zoom,
-      center: state.view.center,
-      padding: PADDING,
-      // Where elements are only a few pixels wide their sides would just grey the colours out.
-      minSidePixels: 3 * dpr,
-    };
-    const r = await request({ type: "render", width: w, height: h, style });
-    if (canvas.width !== r.width || canvas.height !== r.height) {
-      canvas.width = r.width;
-      canvas.height = r.height;
-    }
-    // r.pixels is a JS-owned Uint8ClampedArray (the binding's copy, transferred by the worker).
-    canvas.getContext("2d").putImageData(new ImageData(r.pixels, r.width, r.height), 0, 0);
-    drawOverlay();
-    const drawStat = document.querySelector('#stats dd[data-stat="draw"]');
-    if (drawStat) drawStat.textContent = `${Math.round(r.ms)} ms`;
-    document.body.dataset.rendered = String((Number(document.body.dataset.rendered) || 0) + 1);
+    const r = await request({ type: "render", ...viewRequest() });
+    showPicture(r);
+    pictureShown(r);
     return true;
   } catch (e) {
     // A render racing a failed or cancelled mesh has nothing to say that the mesh error did not.

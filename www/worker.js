@@ -1,9 +1,12 @@
 // The meshing worker: owns the wasm instance and the current mesh, so that the page never
 // freezes. The page cancels a long run by terminating this worker and starting a new one.
 //
-// Messages in:  { id, type: "mesh", domain, options, sparsitySize, withBefore, deferRenumber }
+// Messages in:  { id, type: "mesh", domain, options, sparsitySize, withBefore, deferRenumber, view }
 //                 → mesh + analysis (with `deferRenumber`, of the mesh in the generator's order:
-//                 its renumbering waits for the next request, so the page can draw first)
+//                 its renumbering waits for the next request, so the page can draw first); with
+//                 `view` ({ width, height, style } as for "render") the mesh is drawn first and
+//                 its pixels posted as { id, type: "picture", pixels, width, height, ms } before
+//                 the analysis (one message, no round trip between mesh and picture)
 //               { id, type: "renumber" }                          → the analysis once renumbered
 //               { id, type: "before", sparsitySize, withAfter, withBefore } → Sparsity tab data
 //               { id, type: "render", width, height, style }   → RGBA pixels of the mesh view
@@ -25,11 +28,34 @@ const ready = import(pkgUrl)
   .then(async (mod) => {
     await mod.default();
     lib = mod;
-    postMessage({ type: "ready", features: features(), version: typeof mod.version === "function" ? mod.version() : "" });
+    const warmupMs = params.get("warmup") === "0" ? 0 : warmUp();
+    postMessage({ type: "ready", features: features(), version: typeof mod.version === "function" ? mod.version() : "", warmupMs });
   })
   .catch((e) => {
     postMessage({ type: "fatal", error: { code: "LOAD", message: `the p2mesh WebAssembly module did not load: ${e && e.message ? e.message : e}` } });
   });
+
+// One small run of what a slider step does (mesh with the demo's defaults, picture, renumbering,
+// analysis) before the worker reports ready, while the page loads: V8 compiles wasm functions on
+// first call with its baseline compiler and optimises the hot ones only after they have run a
+// while, so the user's first step would otherwise run on slow code (2–4× the later steps). About
+// 3 000 elements; `?warmup=0` on the worker's URL skips it. Returns its duration in ms.
+function warmUp() {
+  const t0 = performance.now();
+  const domain = { boundary: ["M0 0 H4 V4 H0 Z", "M3 2 A1 1 0 1 0 1 2 A1 1 0 1 0 3 2 Z"], h: 0.1 };
+  let m = null;
+  try {
+    m = lib.mesh(domain, { order: 1, minAngle: 25, smooth: 3, alpha: Math.SQRT2, renumber: "none" });
+    if (typeof m.render === "function") m.render(400, 300, { minSidePixels: 3 });
+    analyse(m, 0);
+    lib.renumber(m, "paper").free?.();
+  } catch (e) {
+    // A build without some of these still works; the first request then runs cold.
+  } finally {
+    m?.free?.();
+  }
+  return performance.now() - t0;
+}
 
 // What this build of the binding offers; the page hides or labels what is missing.
 function features() {
@@ -226,6 +252,17 @@ function settle() {
   return true;
 }
 
+// Draws the current mesh ({ width, height, style } as the page asks) and posts the pixels.
+function postPicture(id, type, { width, height, style }) {
+  const t0 = performance.now();
+  const bytes = current.m.render(width, height, style);
+  // The binding returns a JS-owned copy (never a view of wasm memory): viewed, not copied again,
+  // and transferred.
+  const pixels = bytes instanceof Uint8ClampedArray ? bytes : new Uint8ClampedArray(bytes.buffer, bytes.byteOffset, bytes.length);
+  const ms = performance.now() - t0;
+  postMessage({ id, type, pixels, width, height, ms }, [pixels.buffer]);
+}
+
 async function handle(msg) {
   const { id, type } = msg;
   const progress = (p) => postMessage({ id, type: "progress", stage: p && p.stage ? p.stage : String(p) });
@@ -258,6 +295,14 @@ async function handle(msg) {
     const seconds = (performance.now() - t0) / 1000;
     freeCurrent();
     current = { m, before, pending, domain: msg.domain, options: msg.options };
+    if (msg.view) {
+      // The picture first: its pixels do not depend on the analysis or the numbering.
+      try {
+        postPicture(id, "picture", msg.view);
+      } catch (e) {
+        postMessage({ id, type: "picture", error: errorObject(e) });
+      }
+    }
     progress({ stage: "analysis" });
     const after = analyse(m, msg.sparsitySize || 0);
     const beforeData = before ? analyse(before, msg.sparsitySize || 0) : null;
@@ -323,12 +368,7 @@ async function handle(msg) {
   }
   if (type === "render") {
     if (!current) throw { code: "NO_MESH", message: "there is no mesh to draw yet" };
-    const t0 = performance.now();
-    const bytes = current.m.render(msg.width, msg.height, msg.style);
-    // The binding returns a JS-owned copy (never a view of wasm memory), so it is transferred as is.
-    const pixels = bytes instanceof Uint8ClampedArray ? bytes : new Uint8ClampedArray(bytes);
-    const ms = performance.now() - t0;
-    postMessage({ id, type: "result", pixels, width: msg.width, height: msg.height, ms }, [pixels.buffer]);
+    postPicture(id, "result", msg);
     return;
   }
   if (type === "export") {

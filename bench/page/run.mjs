@@ -1,6 +1,7 @@
 // The interactive-demo benchmark: mesh + render of a ~20 000-element domain in headless
-// Chromium, through the demo's worker, cold (the first step in a fresh page: module compile,
-// instantiation, memory growth) and warm (the median of later steps). Writes JSON records.
+// Chromium, through the demo's worker, cold (the first step in a fresh page once its worker is
+// ready: first calls, memory growth; the worker's warm-up run at load, timed apart, unless the
+// config turns it off) and warm (the median of later steps). Writes JSON records.
 //
 //   node bench/page/run.mjs OUT.json        (after scripts/build.sh; run by scripts/bench.sh)
 import { chromium } from "playwright-core";
@@ -12,10 +13,13 @@ const out = process.argv[2] || "page.json";
 const root = fileURLToPath(new URL("../../", import.meta.url));
 // The README's quick-start plate with a hole; h = 0.042 gives about 20 000 elements.
 const DOMAIN = { boundary: ["M0 0 H4 V4 H0 Z", "M3 2 A1 1 0 1 0 1 2 A1 1 0 1 0 3 2 Z"], h: 0.042 };
+const DEMO = { order: 1, minAngle: 25, smooth: 3, alpha: Math.SQRT2, renumber: "paper" };
 const CONFIGS = [
   // The demo's defaults (www/app.js): three smoothing sweeps, the paper's renumbering (deferred by
   // the page until the picture is drawn).
-  { name: "demo defaults", options: { order: 1, minAngle: 25, smooth: 3, alpha: Math.SQRT2, renumber: "paper" } },
+  { name: "demo defaults", options: DEMO },
+  // The same without the worker's warm-up run at load: cold is then the engine's first call.
+  { name: "demo defaults, no warm-up", options: DEMO, query: "?warmup=0" },
   // What a live slider could ask for while it moves: one sweep, no renumbering.
   { name: "one sweep, no renumbering", options: { order: 1, minAngle: 25, smooth: 1, alpha: Math.SQRT2, renumber: "none" } },
 ];
@@ -27,13 +31,14 @@ const browser = await chromium.launch({ executablePath: process.env.CHROMIUM || 
 const records = [];
 try {
   for (const cfg of CONFIGS) {
-    const cold = [], warm = [];
+    const cold = [], warm = [], warmups = [];
     for (let p = 0; p < PAGES; p++) {
       const page = await browser.newPage();
       const errors = [];
       page.on("pageerror", (e) => errors.push(String(e)));
-      await page.goto(server.url + "bench/page/index.html");
+      await page.goto(server.url + "bench/page/index.html" + (cfg.query || ""));
       const features = await page.evaluate(() => window.features());
+      warmups.push(await page.evaluate(() => window.warmup()));
       if (!features.render) throw new Error("this build has no Mesh.render(): build the package with the renderer");
       const run = () => page.evaluate(([d, o, w, h]) => window.step(d, o, w, h), [DOMAIN, cfg.options, WIDTH, HEIGHT]);
       cold.push(await run());
@@ -42,7 +47,7 @@ try {
       await page.close();
     }
     const pick = (list) => Object.fromEntries(Object.keys(list[0]).map((k) => [k, median(list.map((x) => x[k]))]));
-    const rec = { platform: "page", case: `page/${cfg.name}`, size: 20000, cold: pick(cold), warm: pick(warm), runs: warm.length, width: WIDTH, height: HEIGHT };
+    const rec = { platform: "page", case: `page/${cfg.name}`, size: 20000, cold: pick(cold), warm: pick(warm), warmupMs: median(warmups), runs: warm.length, width: WIDTH, height: HEIGHT };
     console.error(JSON.stringify(rec));
     records.push(rec);
   }
