@@ -44,9 +44,12 @@ pub const MAX_SIDE: u32 = 8192;
 pub const QUALITY_LEVELS: u32 = 64;
 
 /// Up to this many visible interior sides are stroked anti-aliased; beyond it they are drawn
-/// without anti-aliasing, as solid spans that tiny-skia writes directly instead of running its
-/// blending pipeline for every pixel of every side (6× faster at 20 000 elements). Sides that
-/// many are short, so the lost smoothing is barely visible; the boundary and node dots keep it.
+/// without anti-aliasing (sides that many are short, so the lost smoothing is barely visible; the
+/// boundary and node dots keep it). Straight sides over an opaque fill are then the gaps between
+/// the fills (the domain filled in the side colour, each element inset by half the side width:
+/// about the pixels of a non-anti-aliased stroke of that width, written as the fills' spans); the
+/// others are solid-span hairlines or stroke outlines. Either is several times faster than
+/// running tiny-skia's blending pipeline for every pixel of every side.
 pub const ANTI_ALIASED_SIDES: usize = 6_000;
 
 /// An sRGB colour with alpha. In JSON / JS it is a CSS hex string: `"#rgb"`, `"#rrggbb"` or
@@ -448,6 +451,55 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
     };
     let ne = mesh.element_count();
     let elements = || mesh.elements.chunks_exact(k);
+    // A straight triangle of image points, started as `element_path` starts an element.
+    let triangle_path = |pb: &mut PathBuilder, p: [(f32, f32); 3]| {
+        let top = (0..3).fold(0, |t, i| if p[i].1 < p[t].1 { i } else { t });
+        let start = (top + 2) % 3;
+        pb.move_to(p[start].0, p[start].1);
+        for i in 1..3 {
+            let q = p[(start + i) % 3];
+            pb.line_to(q.0, q.1);
+        }
+        pb.close();
+    };
+
+    // Element sides, each shared side once (the element with the smaller id draws it), as
+    // `3 e + i` for side i of element e; anti-aliased only when there are few (ANTI_ALIASED_SIDES).
+    let min_side2 = style.min_side_pixels * style.min_side_pixels;
+    let long_enough = |a: (f32, f32), b: (f32, f32)| (a.0 - b.0).powi(2) + (a.1 - b.1).powi(2) >= min_side2;
+    let mut sides: Vec<u32> = Vec::new();
+    if style.edge_width > 0.0 {
+        let consistent = mesh.neighbors.len() == 3 * ne;
+        for (e, v) in elements().enumerate() {
+            for i in 0..3 {
+                let nb = if consistent { mesh.neighbors[3 * e + i] } else { NONE };
+                if nb != NONE && (nb as usize) < e {
+                    continue;
+                }
+                let pts = side_points(v, i);
+                if !long_enough(pts[0], pts[2]) || !seen(&pts) {
+                    continue;
+                }
+                sides.push((3 * e + i) as u32);
+            }
+        }
+    }
+    let width = style.edge_width * style.pixel_ratio;
+    // Many straight sides over an opaque fill are drawn as the gaps between the fills: the domain
+    // is first filled in the side colour, then every element inset by half the side width along
+    // each side long enough to draw, so that tiny-skia writes the sides as parts of the fills'
+    // spans (the non-anti-aliased stroke of that width, butt caps) instead of a hairline pixel by
+    // pixel. It needs the boundary loops to enclose exactly the elements (`underlay`).
+    let opaque_fill = match style.fill {
+        FillMode::None => false,
+        FillMode::Quality => true,
+        FillMode::Solid | FillMode::Marker => style.fill_color.0[3] == 255,
+    };
+    let gaps = sides.len() > ANTI_ALIASED_SIDES
+        && !curved
+        && opaque_fill
+        && style.edge_color.0[3] == 255
+        && underlay(mesh, &mut pixmap, &to_px, style.edge_color);
 
     // Fills: the elements of one colour together, in colour order (fills without anti-aliasing,
     // so that neighbours tile exactly and no background shows along shared sides).
@@ -495,9 +547,6 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
             }
         }
     }
-    // Each colour's elements from the top of the image down, FILL_BATCH per path: tiny-skia sorts
-    // a path's edges by insertion below 21 edges (linear on this nearly sorted order) and by a
-    // merge sort above, which cost half of the fill at one path per colour.
     // Then each colour's elements from the top of the image down (a counting sort by row), and
     // FILL_BATCH per path: tiny-skia sorts a path's edges by insertion up to 20 edges (linear on
     // this nearly sorted order) and by a stable quicksort above, which was half of the fill cost
@@ -523,34 +572,23 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
     for (c, list) in &fills {
         for chunk in list.chunks(batch) {
             for &e in chunk {
-                element_path(&mut pb, mesh.element(e as usize));
+                let v = mesh.element(e as usize);
+                if gaps {
+                    let p = [to_px(v[0]), to_px(v[1]), to_px(v[2])];
+                    let d = |i: usize| if long_enough(p[i], p[(i + 1) % 3]) { 0.5 * width } else { 0.0 };
+                    if let Some(q) = inset(p, [d(0), d(1), d(2)]) {
+                        triangle_path(&mut pb, q);
+                    }
+                } else {
+                    element_path(&mut pb, v);
+                }
             }
             pb = fill(&mut pixmap, pb, Rgba(*c), false);
         }
     }
 
-    // Element sides, each shared side once (the element with the smaller id draws it), as
-    // `3 e + i` for side i of element e; anti-aliased only when there are few (ANTI_ALIASED_SIDES).
-    if style.edge_width > 0.0 {
-        let min_side2 = style.min_side_pixels * style.min_side_pixels;
-        let consistent = mesh.neighbors.len() == 3 * ne;
-        let mut sides: Vec<u32> = Vec::new();
-        for (e, v) in elements().enumerate() {
-            for i in 0..3 {
-                let nb = if consistent { mesh.neighbors[3 * e + i] } else { NONE };
-                if nb != NONE && (nb as usize) < e {
-                    continue;
-                }
-                let pts = side_points(v, i);
-                let (a, b) = (pts[0], pts[2]);
-                if (min_side2 > 0.0 && (a.0 - b.0).powi(2) + (a.1 - b.1).powi(2) < min_side2) || !seen(&pts) {
-                    continue;
-                }
-                sides.push((3 * e + i) as u32);
-            }
-        }
+    if !gaps {
         let anti_alias = sides.len() <= ANTI_ALIASED_SIDES;
-        let width = style.edge_width * style.pixel_ratio;
         for chunk in sides.chunks(BATCH) {
             let mut pb = PathBuilder::new();
             for &side in chunk {
@@ -622,6 +660,110 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
     }
 
     Ok(unpremultiply(pixmap))
+}
+
+/// The triangle `p` with side i (from corner i to i+1) moved inwards by `d[i]` image pixels, or
+/// None when nothing is left of it (or it is degenerate).
+fn inset(p: [(f32, f32); 3], d: [f32; 3]) -> Option<[(f32, f32); 3]> {
+    let cross =
+        |a: (f32, f32), b: (f32, f32), c: (f32, f32)| (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0);
+    let area2 = cross(p[0], p[1], p[2]);
+    if d == [0.0; 3] {
+        return Some(p);
+    }
+    if !(area2.abs() > 1e-6) {
+        return None;
+    }
+    // Inward unit normal of side i.
+    let normal = |i: usize| {
+        let (a, b) = (p[i], p[(i + 1) % 3]);
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let len = (dx * dx + dy * dy).sqrt();
+        let n = (-dy / len, dx / len);
+        if area2 > 0.0 {
+            n
+        } else {
+            (-n.0, -n.1)
+        }
+    };
+    let n = [normal(0), normal(1), normal(2)];
+    let mut q = p;
+    for (i, qi) in q.iter_mut().enumerate() {
+        // Corner i lies on side i and on side i − 1: move it by x with x·n = d on both.
+        let (s, t) = ((i + 2) % 3, i);
+        let det = n[t].0 * n[s].1 - n[t].1 * n[s].0;
+        if !(det.abs() > 1e-6) {
+            return None;
+        }
+        let x = (d[t] * n[s].1 - d[s] * n[t].1) / det;
+        let y = (n[t].0 * d[s] - n[s].0 * d[t]) / det;
+        *qi = (qi.0 + x, qi.1 + y);
+    }
+    // Each corner must stay on the inner side of the moved opposite side; moved past each other,
+    // the three lines enclose the triangle turned over (a homothety of negative ratio).
+    let inside = (0..3).all(|i| {
+        let o = (i + 1) % 3;
+        (q[i].0 - p[o].0) * n[o].0 + (q[i].1 - p[o].1) * n[o].1 >= d[o]
+    });
+    inside.then_some(q)
+}
+
+/// Fills the domain, as the mesh's boundary loops enclose it (corner to corner), in `color`; for
+/// the sides drawn as gaps. Only when those loops enclose exactly the elements' area (to 1e-9 of
+/// it): otherwise returns false and draws nothing.
+fn underlay(mesh: &Mesh, pixmap: &mut Pixmap, to_px: &dyn Fn(u32) -> (f32, f32), color: Rgba) -> bool {
+    let be = mesh.order as usize + 1;
+    if mesh.boundary_edges.is_empty() || mesh.boundary_edges.len() % be != 0 {
+        return false;
+    }
+    let cross = |a: [f64; 2], b: [f64; 2]| a[0] * b[1] - a[1] * b[0];
+    let loops: f64 =
+        mesh.boundary_edges.chunks_exact(be).map(|e| cross(mesh.point(e[0]), mesh.point(e[1]))).sum();
+    let (mut elements, mut total) = (0.0, 0.0);
+    for v in mesh.elements.chunks_exact(mesh.nodes_per_element()) {
+        let (a, b, c) = (mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]));
+        let twice = cross(a, b) + cross(b, c) + cross(c, a);
+        elements += twice;
+        total += twice.abs();
+    }
+    if !((loops - elements).abs() <= 1e-9 * total && total > 0.0) {
+        return false;
+    }
+    // The loops in the order of their nodes: the edge leaving each node (one per node, or the
+    // loops are not simple and nothing is drawn).
+    let edge = |j: usize| &mesh.boundary_edges[be * j..be * j + 2];
+    let count = mesh.boundary_edges.len() / be;
+    let mut leaving = vec![NONE; mesh.node_count()];
+    for j in 0..count {
+        let a = edge(j)[0] as usize;
+        if leaving[a] != NONE {
+            return false;
+        }
+        leaving[a] = j as u32;
+    }
+    let mut done = vec![false; count];
+    let mut pb = PathBuilder::new();
+    for first in 0..count {
+        if done[first] {
+            continue;
+        }
+        let a = to_px(edge(first)[0]);
+        pb.move_to(a.0, a.1);
+        let mut j = first;
+        while !done[j] {
+            done[j] = true;
+            let b = edge(j)[1];
+            let p = to_px(b);
+            pb.line_to(p.0, p.1);
+            match leaving[b as usize] {
+                NONE => break,
+                next => j = next as usize,
+            }
+        }
+        pb.close();
+    }
+    fill(pixmap, pb, color, false);
+    true
 }
 
 /// Fills `pb` (non-zero winding). Every fill of the renderers goes through here, and every
@@ -917,6 +1059,76 @@ mod tests {
                 assert_ne!(px(&img, 220, x, y), [1, 2, 3, 255], "background at ({x}, {y})");
             }
         }
+    }
+
+    /// `grid(n)` with its boundary: the outer square's edges, counterclockwise, markers 1 to 4.
+    fn grid_with_boundary(n: u32) -> Mesh {
+        let mut m = grid(n);
+        let id = |i: u32, j: u32| j * (n + 1) + i;
+        let ring: Vec<u32> = (0..n)
+            .map(|i| id(i, 0))
+            .chain((0..n).map(|j| id(n, j)))
+            .chain((0..n).map(|i| id(n - i, n)))
+            .chain((0..n).map(|j| id(0, n - j)))
+            .collect();
+        for (k, &a) in ring.iter().enumerate() {
+            m.boundary_edges.extend_from_slice(&[a, ring[(k + 1) % ring.len()]]);
+            m.boundary_markers.push(1 + (k as u32 / n) as i32);
+        }
+        m
+    }
+
+    #[test]
+    fn many_sides_over_a_fill_are_the_gaps_between_inset_fills() {
+        // 7 200 right isosceles elements (one quality colour), 10 920 sides of 9.5 px in a
+        // 600 × 600 image: drawn as gaps over the domain filled in the side colour.
+        let m = grid_with_boundary(60);
+        let black = Rgba([0, 0, 0, 255]);
+        let style = RenderStyle { fill: FillMode::Quality, edge_color: black, ..plain() };
+        let img = render_rgba(&m, 600, 600, &style).unwrap();
+        let q = quality_color(37.0 / QUALITY_LEVELS as f64).0;
+        // Scale 580 / 60 per cell from (10, 590): the middle of cell (i, j)'s lower right element,
+        // and the middle of a horizontal and of a vertical grid line.
+        let cell = 580.0 / 60.0;
+        let at = |x: f64, y: f64| px(&img, 600, (10.0 + cell * x) as u32, (590.0 - cell * y) as u32);
+        assert_eq!(at(20.7, 30.3), q);
+        assert_eq!(at(20.5, 30.0), black.0);
+        assert_eq!(at(20.0, 30.5), black.0);
+        // Only the fill, the sides and the background outside: no anti-aliased mixtures.
+        assert!(img.chunks_exact(4).all(|p| p == q || p == black.0 || p == [255; 4]));
+        // About as dark as the same sides as hairlines (the loops missing: no underlay).
+        let hairlines = render_rgba(&grid(60), 600, 600, &style).unwrap();
+        let dark = |img: &[u8]| img.chunks_exact(4).filter(|p| p[0] == 0).count() as f64;
+        let ratio = dark(&img) / dark(&hairlines);
+        assert!((0.8..1.6).contains(&ratio), "{ratio}");
+        // Sides shorter than minSidePixels are not drawn: on a 100 × 100 grid (cells of 5.8 px,
+        // diagonals of 8.2 px, 10 000 of them) at a threshold of 7 px, only the diagonals are
+        // gaps and the legs' pixels are the fill's.
+        let lod = RenderStyle { min_side_pixels: 7.0, ..style };
+        let img = render_rgba(&grid_with_boundary(100), 600, 600, &lod).unwrap();
+        let cell = 5.8;
+        let at = |x: f64, y: f64| px(&img, 600, (10.0 + cell * x) as u32, (590.0 - cell * y) as u32);
+        assert_eq!(at(40.5, 50.0), q);
+        assert_eq!(at(40.0, 50.5), q);
+        assert_eq!(at(40.5, 50.5), black.0);
+        assert!(img.chunks_exact(4).all(|p| p == q || p == black.0 || p == [255; 4]));
+    }
+
+    #[test]
+    fn inset_moves_each_side_by_its_own_distance() {
+        // The right triangle (0,0), (10,0), (0,10) in image pixels with sides 0 and 2 moved in by
+        // 1 and the hypotenuse kept: corner 0 goes to (1, 1).
+        let q = inset([(0.0, 0.0), (10.0, 0.0), (0.0, 10.0)], [1.0, 0.0, 1.0]).unwrap();
+        let near = |a: (f32, f32), b: (f32, f32)| (a.0 - b.0).abs() < 1e-5 && (a.1 - b.1).abs() < 1e-5;
+        assert!(near(q[0], (1.0, 1.0)) && near(q[1], (9.0, 1.0)) && near(q[2], (1.0, 9.0)), "{q:?}");
+        // Either orientation; too large an inset leaves nothing; no inset leaves it as it is.
+        assert!(inset([(0.0, 0.0), (0.0, 10.0), (10.0, 0.0)], [1.0; 3]).is_some());
+        // (Its inradius is 10 − 5√2 ≈ 2.93.)
+        assert!(inset([(0.0, 0.0), (10.0, 0.0), (0.0, 10.0)], [2.9; 3]).is_some());
+        assert!(inset([(0.0, 0.0), (10.0, 0.0), (0.0, 10.0)], [3.0; 3]).is_none());
+        assert!(inset([(0.0, 0.0), (1.0, 0.0), (2.0, 0.0)], [0.5; 3]).is_none());
+        let p = [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0)];
+        assert_eq!(inset(p, [0.0; 3]), Some(p));
     }
 
     #[test]
