@@ -12,6 +12,7 @@ for (const [key, id] of [["shape", "shape"], ["h", "h"], ["order", "order"]]) if
 
 const url = new URL("./worker.js", import.meta.url);
 if (params.get("pkg")) url.searchParams.set("pkg", params.get("pkg"));
+url.searchParams.set("warmup", "0"); // the warm-up step is the mesh view's; the widget never draws
 const worker = new Worker(url, { type: "module" });
 let features = null;
 let nextId = 1;
