@@ -716,7 +716,10 @@ fn underlay(mesh: &Mesh, pixmap: &mut Pixmap, to_px: &dyn Fn(u32) -> (f32, f32),
     if mesh.boundary_edges.is_empty() || mesh.boundary_edges.len() % be != 0 {
         return false;
     }
-    let cross = |a: [f64; 2], b: [f64; 2]| a[0] * b[1] - a[1] * b[0];
+    // Twice the signed areas, about the first boundary node (so that a domain far from the
+    // origin does not lose them to cancellation).
+    let o = mesh.point(mesh.boundary_edges[0]);
+    let cross = |a: [f64; 2], b: [f64; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
     let loops: f64 =
         mesh.boundary_edges.chunks_exact(be).map(|e| cross(mesh.point(e[0]), mesh.point(e[1]))).sum();
     let (mut elements, mut total) = (0.0, 0.0);
@@ -741,6 +744,9 @@ fn underlay(mesh: &Mesh, pixmap: &mut Pixmap, to_px: &dyn Fn(u32) -> (f32, f32),
         }
         leaving[a] = j as u32;
     }
+    if (0..count).any(|j| leaving[edge(j)[1] as usize] == NONE) {
+        return false; // an open chain
+    }
     let mut done = vec![false; count];
     let mut pb = PathBuilder::new();
     for first in 0..count {
@@ -755,10 +761,7 @@ fn underlay(mesh: &Mesh, pixmap: &mut Pixmap, to_px: &dyn Fn(u32) -> (f32, f32),
             let b = edge(j)[1];
             let p = to_px(b);
             pb.line_to(p.0, p.1);
-            match leaving[b as usize] {
-                NONE => break,
-                next => j = next as usize,
-            }
+            j = leaving[b as usize] as usize;
         }
         pb.close();
     }
@@ -1112,6 +1115,31 @@ mod tests {
         assert_eq!(at(40.0, 50.5), q);
         assert_eq!(at(40.5, 50.5), black.0);
         assert!(img.chunks_exact(4).all(|p| p == q || p == black.0 || p == [255; 4]));
+    }
+
+    #[test]
+    fn gaps_only_over_a_domain_the_loops_enclose() {
+        let black = Rgba([0, 0, 0, 255]);
+        let style = RenderStyle { fill: FillMode::Quality, edge_color: black, ..plain() };
+        let q = quality_color(37.0 / QUALITY_LEVELS as f64).0;
+        let solid = |img: &[u8]| img.chunks_exact(4).all(|p| p == q || p == black.0 || p == [255; 4]);
+        // Far from the origin the areas still agree: the same gaps as at the origin (the test
+        // above), not the hairlines.
+        let mut far = grid_with_boundary(60);
+        far.coords.iter_mut().for_each(|c| *c += 1e6);
+        let img = render_rgba(&far, 600, 600, &style).unwrap();
+        let near = render_rgba(&grid_with_boundary(60), 600, 600, &style).unwrap();
+        let differ = img.chunks_exact(4).zip(near.chunks_exact(4)).filter(|(a, b)| a != b).count();
+        assert!(differ < 600, "{differ} pixels differ");
+        assert_ne!(near, render_rgba(&grid(60), 600, 600, &style).unwrap());
+        // An open boundary chain: no underlay, the sides are hairlines, the picture still has them.
+        let mut open = grid_with_boundary(60);
+        open.boundary_edges.truncate(open.boundary_edges.len() - 2);
+        open.boundary_markers.pop();
+        let img = render_rgba(&open, 600, 600, &style).unwrap();
+        assert!(solid(&img));
+        let dark = img.chunks_exact(4).filter(|p| p[0] == 0).count();
+        assert!(dark > 60 * 580 * 2, "{dark}");
     }
 
     #[test]
