@@ -182,6 +182,9 @@ impl Generator<'_> {
         // Cosines of the smallest angles (larger = sharper), before and after the move.
         let (mut sharpest_cos, mut new_sharpest_cos) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
         let mut degenerate = false;
+        // |p b|² and |target b|² of the element's first far corner b, carried from the element
+        // before (each far corner is in two elements).
+        let (mut pb, mut tb) = (dist2(p, ring.far[0]), dist2(target, ring.far[0]));
         for (k, [b, c]) in ring.triangles().enumerate() {
             if orient(target, b, c) != Orientation::Ccw {
                 return false;
@@ -190,16 +193,18 @@ impl Generator<'_> {
             if ring.outer_fixed[k] && self.inside_diametral(next(ring.edges[k]), target) {
                 return false;
             }
+            let (pc, tc) = (dist2(p, c), dist2(target, c));
             if ring.inside[k] {
                 let bc = dist2(b, c);
-                let (q, before) = shape(p, b, c, bc);
-                let (new_q, after) = shape(target, b, c, bc);
+                let (q, before) = shape(area2(p, b, c), bc, pc, pb);
+                let (new_q, after) = shape(area2(target, b, c), bc, tc, tb);
                 worst = min(worst, q);
                 new_worst = min(new_worst, new_q);
                 degenerate |= !(before.is_finite() && after.is_finite());
                 sharpest_cos = max(sharpest_cos, before);
                 new_sharpest_cos = max(new_sharpest_cos, after);
             }
+            (pb, tb) = (pc, tc);
         }
         if new_worst < worst {
             return false;
@@ -263,13 +268,12 @@ impl Ring {
     }
 }
 
-/// The quality index Q of triangle abc ([`crate::triangle_quality`]) and the cosine of its
-/// smallest angle (law of cosines, see [`crate::geometry::sides_shortest_first`]; NaN for a
-/// degenerate triangle), from one computation of the sides (`bc` = |bc|²).
+/// The quality index Q ([`crate::triangle_quality`]) and the cosine of the smallest angle (law
+/// of cosines, see [`crate::geometry::sides_shortest_first`]; NaN for a degenerate triangle) of
+/// a triangle abc from twice its signed area and its squared sides `bc`, `ca`, `ab`.
 #[inline]
-fn shape(a: Point, b: Point, c: Point, bc: f64) -> (f64, f64) {
-    let (ca, ab) = (dist2(c, a), dist2(a, b));
-    let q = quality_of(area2(a, b, c), max(max(ab, bc), ca));
+fn shape(area2: f64, bc: f64, ca: f64, ab: f64) -> (f64, f64) {
+    let q = quality_of(area2, max(max(ab, bc), ca));
     let (s, o1, o2) = shortest_first(bc, ca, ab);
     (q, (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt()))
 }
