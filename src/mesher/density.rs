@@ -34,6 +34,11 @@ use crate::triangulation::Located;
 /// the interpolated field is already smooth.
 pub const GRADING: f64 = 0.3;
 
+/// A slot's entry in the density loop's candidate list: not decided yet (the elements of the
+/// boundary triangulation), and not a candidate (a circumcentre is always finite).
+const UNKNOWN: Point = [f64::INFINITY; 2];
+const NOT_CANDIDATE: Point = [f64::NAN; 2];
+
 /// Generations of the density queue at least this long are processed in Hilbert order (shorter
 /// ones fit the caches as they are, and sorting them costs more than it saves).
 const SORTED_GENERATION: usize = 1 << 17;
@@ -44,11 +49,12 @@ impl Generator<'_> {
         let mut queue: Vec<u32> = (0..self.tri.slots() as u32)
             .filter(|&t| self.tri.alive(t) && self.tri.inside[t as usize])
             .collect();
-        // Per slot: may the element in it be a candidate? Decided when the element is created
-        // (the decision depends on the element alone, and corners and spacings do not change
-        // during density insertion), so the many queue entries whose slot was reused by a
-        // non-candidate element are skipped without a second look. Unknown (true) at the start.
-        let mut maybe = vec![true; self.tri.slots()];
+        // Per slot: the candidate of the element in it ([`NOT_CANDIDATE`] when it has none),
+        // decided when the element is created (the decision depends on the element alone, and
+        // corners and spacings do not change during density insertion), so the many queue
+        // entries whose slot was reused by a non-candidate element are skipped without a second
+        // look and a candidate's circumcentre is not computed twice. [`UNKNOWN`] at the start.
+        let mut centre = vec![UNKNOWN; self.tri.slots()];
         let mut head = 0usize;
         // The queue is processed in generations (the elements pending when the previous one
         // ended), each sorted along a Hilbert curve of the elements' first corners: consecutive
@@ -98,10 +104,18 @@ impl Generator<'_> {
             }
             let t = queue[head];
             head += 1;
-            if !self.tri.alive(t) || !self.tri.inside[t as usize] || !maybe[t as usize] {
+            if !self.tri.alive(t) || !self.tri.inside[t as usize] {
                 continue;
             }
-            let Some(cc) = self.candidate(t, alpha) else { continue };
+            let known = centre[t as usize];
+            let cc = if known[0].is_nan() {
+                continue;
+            } else if known[0] == f64::INFINITY {
+                let Some(cc) = self.candidate(t, alpha) else { continue };
+                cc
+            } else {
+                known
+            };
             let [a, b, c] = self.tri.corners(t);
             let (pa, pb, pc) = (self.tri.p(a), self.tri.p(b), self.tri.p(c));
             // Location test: the circumcentre when it lies in the domain, else the centroid
@@ -141,11 +155,11 @@ impl Generator<'_> {
             self.report.density_nodes += 1;
             // New elements too small for a node are refused now, while they are in the cache
             // (the decision depends on the element alone, so it would be the same later).
-            maybe.resize(self.tri.slots(), false);
+            centre.resize(self.tri.slots(), NOT_CANDIDATE);
             for &t in &self.cav.created {
-                let pending = self.tri.inside[t as usize] && self.candidate(t, alpha).is_some();
-                maybe[t as usize] = pending;
-                if pending {
+                let cc = if self.tri.inside[t as usize] { self.candidate(t, alpha) } else { None };
+                centre[t as usize] = cc.unwrap_or(NOT_CANDIDATE);
+                if cc.is_some() {
                     queue.push(t);
                 }
             }
