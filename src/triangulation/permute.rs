@@ -17,12 +17,13 @@ impl Triangulation {
             new_slot[o as usize] = n as u32;
         }
         let halfedge = |e: u32| if e == NONE { NONE } else { 3 * new_slot[(e / 3) as usize] + e % 3 };
-        let triangle = |t: u32| if t == NONE { NONE } else { new_slot[t as usize] };
 
         by_vertex(&mut self.pts, new_vertex, |p| p);
         by_vertex(&mut self.vert_edge, new_vertex, halfedge);
-        by_vertex(&mut self.fan_of, new_vertex, triangle);
-        by_vertex(&mut self.fan_stamp, new_vertex, |s| s);
+        // The cavity scratch is not carried over: a fan slot is written before it is read in
+        // every commit (and `fan_edge_to` checks what it finds), and every stamp is older than
+        // the next cavity search's generation, whichever vertex or slot it ends up on.
+        self.fan_of.fill(NONE);
         for s in &mut self.subsegs {
             *s = Subsegment { a: new_vertex[s.a as usize], b: new_vertex[s.b as usize], ..*s };
         }
@@ -30,7 +31,7 @@ impl Triangulation {
         per_halfedge(&mut self.twin, old_slot, halfedge);
         per_halfedge(&mut self.seg, old_slot, |s| s);
         per_triangle(&mut self.inside, old_slot);
-        per_triangle(&mut self.stamp, old_slot);
+        self.stamp.truncate(old_slot.len());
         self.free.clear();
     }
 }
