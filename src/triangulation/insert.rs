@@ -236,15 +236,16 @@ impl Triangulation {
             let i = e as usize;
             (self.tri[i], self.tri[next(e) as usize], self.twin[i], self.seg[i], self.inside[i / 3])
         }));
-        for &t in &cav.triangles {
-            let i = 3 * t as usize;
-            self.tri[i..i + 3].fill(NONE);
-        }
         // The fan reuses the cavity's slots, last first (as if they had gone through the free
-        // list), then free or new ones; a fan always has two triangles more than its cavity.
+        // list), then free or new ones; a fan always has two triangles more than its cavity, so
+        // no cavity slot is left over to free (and none needs clearing first).
         // Their cavity stamps stay: every cavity search starts a new generation.
         let (m, n) = (cav.triangles.len(), edges.len());
-        self.free.extend_from_slice(&cav.triangles[..m.saturating_sub(n)]);
+        for &t in &cav.triangles[..m.saturating_sub(n)] {
+            let i = 3 * t as usize;
+            self.tri[i..i + 3].fill(NONE);
+            self.free.push(t);
+        }
         cav.created.clear();
         cav.created.extend(cav.triangles.iter().rev().take(n));
         for _ in m.min(n)..n {
@@ -256,9 +257,9 @@ impl Triangulation {
             self.tri[i..i + 3].copy_from_slice(&[a, b, v]);
             self.twin[i..i + 3].copy_from_slice(&[outer, NONE, NONE]);
             self.seg[i..i + 3].copy_from_slice(&[s, NONE, NONE]);
+            // (The outer side already carries the same fixed id: twins share it.)
             if outer != NONE {
                 self.twin[outer as usize] = i as u32;
-                self.seg[outer as usize] = s;
             }
             self.inside[t as usize] = ins;
             self.fan_of[a as usize] = t;
