@@ -155,8 +155,22 @@ fn permuting_vertices_and_slots_keeps_the_triangulation() {
     assert_eq!((s.a, s.b), (new_vertex[a as usize], new_vertex[b as usize]));
     let e = t.find_edge(s.a, s.b).expect("the fixed edge survives");
     assert_eq!(t.seg[e as usize], 0);
-    // Insertion still works on the renumbered arrays.
+    // Insertion still works on the renumbered arrays, whose cavity scratch (fan slots, stamps)
+    // was reset or kept rather than permuted: every later cavity is still the exact one.
     let Located::In(home) = t.locate(0, [0.25, 0.75]) else { panic!("lost") };
     t.insert_with([0.25, 0.75], &[home], &mut cav).unwrap();
     t.sanity_check().unwrap();
+    let mut rng = Lcg(11);
+    let count = t.pts.len();
+    for _ in 0..400 {
+        let p = [rng.next(), rng.next()];
+        let Located::In(home) = t.locate(0, p) else { panic!("lost") };
+        let v = t.insert_with(p, &[home], &mut cav).expect("a point inside a triangle opens a valid cavity");
+        assert_eq!(t.fan_edge_to(v, t.tri[3 * cav.created[0] as usize]), Some(3 * cav.created[0] + 2));
+    }
+    assert_eq!(t.pts.len(), count + 400);
+    t.sanity_check().unwrap();
+    // No vertex lost: Euler's count for a triangular hull.
+    let live = (0..t.slots() as u32).filter(|&x| t.alive(x)).count();
+    assert_eq!(live, 2 * t.pts.len() - 5);
 }
