@@ -4,9 +4,11 @@
 //! [`orient`] and [`in_circle`] and gets an answer that is exact (Shewchuk's adaptive
 //! arithmetic, via the `robust` crate), never a float sign that rounding could flip.
 
+mod hilbert;
 pub mod math;
 mod predicates;
 
+pub use hilbert::hilbert_index;
 pub use predicates::{in_circle, orient, orient_value, Orientation};
 
 /// A point or vector in the plane, `[x, y]`.

@@ -88,7 +88,7 @@ impl Generator<'_> {
                         let pa = self.tri.p(self.tri.tri[3 * t as usize]);
                         let x = ((pa[0] - lo[0]) * scale).clamp(0.0, cells) as u32;
                         let y = ((pa[1] - lo[1]) * scale).clamp(0.0, cells) as u32;
-                        crate::delaunay::hilbert_index(x, y, bits)
+                        crate::geometry::hilbert_index(x, y, bits)
                     } else {
                         0
                     };

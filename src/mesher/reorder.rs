@@ -7,9 +7,9 @@
 //! order. The boundary nodes (and the user's density points) keep their ids, first.
 
 use super::Generator;
-use crate::delaunay::{hilbert_index, radix_sort_high32};
+use crate::delaunay::radix_sort_high32;
 use crate::error::Result;
-use crate::geometry::Point;
+use crate::geometry::{hilbert_index, Point};
 use crate::mesh::NONE;
 use crate::triangulation::by_vertex;
 
