@@ -83,16 +83,31 @@ impl Generator<'_> {
                 let bits = ((usize::BITS - len.leading_zeros()) / 2 + 1).clamp(1, 16);
                 let cells = f64::from((1u32 << bits) - 1);
                 let scale = scale * cells / 65535.0;
-                for &t in &queue[head..] {
-                    let key = if self.tri.alive(t) {
-                        let pa = self.tri.p(self.tri.tri[3 * t as usize]);
-                        let x = ((pa[0] - lo[0]) * scale).clamp(0.0, cells) as u32;
-                        let y = ((pa[1] - lo[1]) * scale).clamp(0.0, cells) as u32;
-                        crate::geometry::hilbert_index(x, y, bits)
+                // In three passes (first corners, their cells, the cells' curve positions), so
+                // that the scattered reads of each pass are independent of one another and
+                // overlap instead of waiting behind the curve arithmetic. A free slot (first
+                // corner NONE) gets cell (0, 0).
+                let (tri, pts) = (&self.tri.tri, &self.tri.pts);
+                keyed.extend(
+                    queue[head..].iter().map(|&t| (u64::from(tri[3 * t as usize]) << 32) | u64::from(t)),
+                );
+                for k in keyed.iter_mut() {
+                    let v = (*k >> 32) as u32;
+                    let (x, y) = if v == NONE {
+                        (0, 0)
                     } else {
-                        0
+                        let pa = pts[v as usize];
+                        (
+                            ((pa[0] - lo[0]) * scale).clamp(0.0, cells) as u32,
+                            ((pa[1] - lo[1]) * scale).clamp(0.0, cells) as u32,
+                        )
                     };
-                    keyed.push((u64::from(key) << 32) | u64::from(t));
+                    *k = (u64::from((x << 16) | y) << 32) | (*k & 0xffff_ffff);
+                }
+                for k in keyed.iter_mut() {
+                    let cell = (*k >> 32) as u32;
+                    let key = crate::geometry::hilbert_index(cell >> 16, cell & 0xffff, bits);
+                    *k = (u64::from(key) << 32) | (*k & 0xffff_ffff);
                 }
                 crate::delaunay::radix_sort_high32(&mut keyed, 2 * bits)?;
                 for (slot, &k) in queue[head..].iter_mut().zip(&keyed) {
