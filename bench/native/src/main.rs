@@ -289,6 +289,12 @@ fn main() {
             println!("{}", run_case(&args[2], size, reps));
         }
         Some("hash") => hashes(),
+        Some("hash-big") => {
+            for n in [100_000usize, 1_000_000] {
+                let m = p2mesh::mesh(&square(h_for(n)), &bench_options()).unwrap();
+                println!("square {n}: {} elements, hash {:016x}", m.element_count(), mesh_hash(&m));
+            }
+        }
         Some("all") => {
             let out = args.get(2).cloned().unwrap_or_else(|| "native.json".into());
             let only = args.get(3).cloned().unwrap_or_default();
