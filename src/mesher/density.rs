@@ -119,13 +119,17 @@ impl Generator<'_> {
             }
             let t = queue[head];
             head += 1;
-            if !self.tri.alive(t) || !self.tri.inside[t as usize] {
+            // The slot's entry first: most popped slots hold a non-candidate by now, and this
+            // skips them with one scattered read. An element with a known candidate was created
+            // inside the domain (its slot's region and entry are only rewritten together).
+            let known = centre[t as usize];
+            if known[0].is_nan() || !self.tri.alive(t) {
                 continue;
             }
-            let known = centre[t as usize];
-            let cc = if known[0].is_nan() {
-                continue;
-            } else if known[0] == f64::INFINITY {
+            let cc = if known[0] == f64::INFINITY {
+                if !self.tri.inside[t as usize] {
+                    continue;
+                }
                 let Some(cc) = self.candidate(t, alpha) else { continue };
                 cc
             } else {
