@@ -34,6 +34,11 @@ use crate::triangulation::Located;
 /// the interpolated field is already smooth.
 pub const GRADING: f64 = 0.3;
 
+/// A slot's entry in the density loop's candidate list: not decided yet (the elements of the
+/// boundary triangulation), and not a candidate (a circumcentre is always finite).
+const UNKNOWN: Point = [f64::INFINITY; 2];
+const NOT_CANDIDATE: Point = [f64::NAN; 2];
+
 /// Generations of the density queue at least this long are processed in Hilbert order (shorter
 /// ones fit the caches as they are, and sorting them costs more than it saves).
 const SORTED_GENERATION: usize = 1 << 17;
@@ -44,11 +49,12 @@ impl Generator<'_> {
         let mut queue: Vec<u32> = (0..self.tri.slots() as u32)
             .filter(|&t| self.tri.alive(t) && self.tri.inside[t as usize])
             .collect();
-        // Per slot: may the element in it be a candidate? Decided when the element is created
-        // (the decision depends on the element alone, and corners and spacings do not change
-        // during density insertion), so the many queue entries whose slot was reused by a
-        // non-candidate element are skipped without a second look. Unknown (true) at the start.
-        let mut maybe = vec![true; self.tri.slots()];
+        // Per slot: the candidate of the element in it ([`NOT_CANDIDATE`] when it has none),
+        // decided when the element is created (the decision depends on the element alone, and
+        // corners and spacings do not change during density insertion), so the many queue
+        // entries whose slot was reused by a non-candidate element are skipped without a second
+        // look and a candidate's circumcentre is not computed twice. [`UNKNOWN`] at the start.
+        let mut centre = vec![UNKNOWN; self.tri.slots()];
         let mut head = 0usize;
         // The queue is processed in generations (the elements pending when the previous one
         // ended), each sorted along a Hilbert curve of the elements' first corners: consecutive
@@ -77,16 +83,31 @@ impl Generator<'_> {
                 let bits = ((usize::BITS - len.leading_zeros()) / 2 + 1).clamp(1, 16);
                 let cells = f64::from((1u32 << bits) - 1);
                 let scale = scale * cells / 65535.0;
-                for &t in &queue[head..] {
-                    let key = if self.tri.alive(t) {
-                        let pa = self.tri.p(self.tri.tri[3 * t as usize]);
-                        let x = ((pa[0] - lo[0]) * scale).clamp(0.0, cells) as u32;
-                        let y = ((pa[1] - lo[1]) * scale).clamp(0.0, cells) as u32;
-                        crate::delaunay::hilbert_index(x, y, bits)
+                // In three passes (first corners, their cells, the cells' curve positions), so
+                // that the scattered reads of each pass are independent of one another and
+                // overlap instead of waiting behind the curve arithmetic. A free slot (first
+                // corner NONE) gets cell (0, 0).
+                let (tri, pts) = (&self.tri.tri, &self.tri.pts);
+                keyed.extend(
+                    queue[head..].iter().map(|&t| (u64::from(tri[3 * t as usize]) << 32) | u64::from(t)),
+                );
+                for k in keyed.iter_mut() {
+                    let v = (*k >> 32) as u32;
+                    let (x, y) = if v == NONE {
+                        (0, 0)
                     } else {
-                        0
+                        let pa = pts[v as usize];
+                        (
+                            ((pa[0] - lo[0]) * scale).clamp(0.0, cells) as u32,
+                            ((pa[1] - lo[1]) * scale).clamp(0.0, cells) as u32,
+                        )
                     };
-                    keyed.push((u64::from(key) << 32) | u64::from(t));
+                    *k = (u64::from((x << 16) | y) << 32) | (*k & 0xffff_ffff);
+                }
+                for k in keyed.iter_mut() {
+                    let cell = (*k >> 32) as u32;
+                    let key = crate::geometry::hilbert_index(cell >> 16, cell & 0xffff, bits);
+                    *k = (u64::from(key) << 32) | (*k & 0xffff_ffff);
                 }
                 crate::delaunay::radix_sort_high32(&mut keyed, 2 * bits)?;
                 for (slot, &k) in queue[head..].iter_mut().zip(&keyed) {
@@ -98,10 +119,22 @@ impl Generator<'_> {
             }
             let t = queue[head];
             head += 1;
-            if !self.tri.alive(t) || !self.tri.inside[t as usize] || !maybe[t as usize] {
+            // The slot's entry first: most popped slots hold a non-candidate by now, and this
+            // skips them with one scattered read. An element with a known candidate was created
+            // inside the domain (its slot's region and entry are only rewritten together).
+            let known = centre[t as usize];
+            if known[0].is_nan() || !self.tri.alive(t) {
                 continue;
             }
-            let Some(cc) = self.candidate(t, alpha) else { continue };
+            let cc = if known[0] == f64::INFINITY {
+                if !self.tri.inside[t as usize] {
+                    continue;
+                }
+                let Some(cc) = self.candidate(t, alpha) else { continue };
+                cc
+            } else {
+                known
+            };
             let [a, b, c] = self.tri.corners(t);
             let (pa, pb, pc) = (self.tri.p(a), self.tri.p(b), self.tri.p(c));
             // Location test: the circumcentre when it lies in the domain, else the centroid
@@ -141,11 +174,11 @@ impl Generator<'_> {
             self.report.density_nodes += 1;
             // New elements too small for a node are refused now, while they are in the cache
             // (the decision depends on the element alone, so it would be the same later).
-            maybe.resize(self.tri.slots(), false);
+            centre.resize(self.tri.slots(), NOT_CANDIDATE);
             for &t in &self.cav.created {
-                let pending = self.tri.inside[t as usize] && self.candidate(t, alpha).is_some();
-                maybe[t as usize] = pending;
-                if pending {
+                let cc = if self.tri.inside[t as usize] { self.candidate(t, alpha) } else { None };
+                centre[t as usize] = cc.unwrap_or(NOT_CANDIDATE);
+                if cc.is_some() {
                     queue.push(t);
                 }
             }
