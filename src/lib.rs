@@ -58,6 +58,7 @@ mod quality;
 pub mod render;
 pub mod renumber;
 pub mod solver;
+mod sort;
 mod trace;
 mod triangulation;
 

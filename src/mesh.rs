@@ -201,8 +201,8 @@ impl Mesh {
             .chunks_exact(be)
             .map(|c| (c[0], c[1], if be == 3 { c[2] } else { NONE }))
             .collect();
-        open.sort_unstable();
-        listed.sort_unstable();
+        crate::sort::sort_u32_triples(&mut open);
+        crate::sort::sort_u32_triples(&mut listed);
         if open != listed {
             return fail(format!(
                 "boundary edges ({}) differ from the sides without neighbour ({})",

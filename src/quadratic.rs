@@ -123,7 +123,7 @@ fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     // Directed boundary side (a, b) → boundary edge id, for binary search.
     let mut lookup: Vec<(u32, u32, u32)> =
         mesh.boundary_edges.chunks_exact(2).enumerate().map(|(j, c)| (c[0], c[1], j as u32)).collect();
-    lookup.sort_unstable();
+    crate::sort::sort_u32_triples(&mut lookup);
     let find_edge = |a: u32, b: u32| -> Result<usize> {
         lookup
             .binary_search_by(|&(x, y, _)| (x, y).cmp(&(a, b)))

@@ -141,8 +141,7 @@ pub fn quality_stats(mesh: &Mesh) -> QualityStats {
         }
     }
     s.q_mean = sum / ne as f64;
-    let mut order: Vec<u32> = (0..s.elements).collect();
-    order.sort_by(|&a, &b| q[a as usize].total_cmp(&q[b as usize]).then(a.cmp(&b)));
+    let mut order = crate::sort::order_by_key(s.elements, |e| crate::sort::f64_key(q[e as usize]));
     order.truncate(10);
     s.worst = order;
     s

@@ -534,7 +534,7 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
             .enumerate()
             .map(|(j, _)| (mesh.boundary_markers.get(j).copied().unwrap_or(0), j))
             .collect();
-        by_marker.sort_unstable();
+        crate::sort::sort_by_u64_key(&mut by_marker, |&(m, _)| crate::sort::i32_key(m) as u64);
         for group in by_marker.chunk_by(|a, b| a.0 == b.0).flat_map(|g| g.chunks(BATCH)) {
             let mut pb = PathBuilder::new();
             for &(_, j) in group {
@@ -618,7 +618,7 @@ fn boundary_side_lookup(mesh: &Mesh) -> Vec<(u32, u32, usize)> {
         .enumerate()
         .flat_map(|(e, v)| (0..3).map(move |i| (v[i], v[(i + 1) % 3], e)))
         .collect();
-    sides.sort_unstable();
+    crate::sort::sort_by_u64_key(&mut sides, |s| crate::sort::pair_key(s.0, s.1));
     sides
 }
 

@@ -184,7 +184,7 @@ pub(crate) fn overlapping_boxes(boxes: &[[f64; 4]], mut visit: impl FnMut(usize,
             }
         }
     }
-    regs.sort_unstable();
+    crate::sort::sort_keyed(&mut regs);
     let mut s = 0;
     while s < regs.len() {
         let key = regs[s].0;

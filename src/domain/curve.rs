@@ -242,7 +242,7 @@ impl Curve {
             }
         };
         out.retain(|&t| t > 0.0 && t < 1.0);
-        out.sort_by(f64::total_cmp);
+        crate::sort::sort_f64(&mut out);
         out.dedup();
         out
     }

@@ -352,7 +352,7 @@ fn swallowed_loops(b: &Boundary, min_chord: f64) -> Vec<(u32, u32, f64)> {
     }
     let mut reps: Vec<(Point, u32)> =
         b.loops.iter().enumerate().filter_map(|(l, n)| n.first().map(|n| (n.point, l as u32))).collect();
-    reps.sort_by(|a, b| a.0[0].total_cmp(&b.0[0]).then(a.1.cmp(&b.1)));
+    crate::sort::sort_by_u64_key(&mut reps, |r| crate::sort::f64_key(r.0[0]));
     for (l, nodes) in b.loops.iter().enumerate() {
         for i in 0..nodes.len() {
             let Some((c, t0, t1)) = b.edge_span(l, i) else { continue };
@@ -454,7 +454,7 @@ fn repair_contacts(b: &mut Boundary, min_chord: f64, used: &mut u64, limit: u64)
             splits.extend(sa);
             splits.extend(sb);
         }
-        splits.sort_by(|x, y| (x.0, x.1).cmp(&(y.0, y.1)));
+        crate::sort::sort_by_u64_key(&mut splits, |x| crate::sort::pair_key(x.0, x.1));
         splits.dedup_by(|x, y| (x.0, x.1) == (y.0, y.1));
         *used += splits.len() as u64;
         if *used > limit {

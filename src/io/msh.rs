@@ -10,13 +10,20 @@
 
 use super::push_f64;
 use crate::mesh::Mesh;
-use std::collections::BTreeMap;
+use crate::sort::{i32_key, sort_by_u64_key};
 use std::fmt::Write as _;
 
-/// The curve groups: marker → (physical tag, curve entity tag), ascending marker.
-pub(super) fn marker_groups(mesh: &Mesh) -> BTreeMap<i32, (i64, i64)> {
-    let mut groups: BTreeMap<i32, (i64, i64)> = mesh.boundary_markers.iter().map(|&m| (m, (0, 0))).collect();
-    let mut next = groups.keys().copied().filter(|&m| m > 0).max().unwrap_or(0) as i64 + 1;
+/// The curve groups: (marker, (physical tag, curve entity tag)), one per distinct marker, in
+/// ascending marker order (a sorted list rather than a map: one sort fewer in the wasm file).
+type Groups = Vec<(i32, (i64, i64))>;
+
+/// The curve groups of `mesh` (see [`Groups`]).
+pub(super) fn marker_groups(mesh: &Mesh) -> Groups {
+    let mut markers = mesh.boundary_markers.clone();
+    sort_by_u64_key(&mut markers, |&m| i32_key(m) as u64);
+    markers.dedup();
+    let mut groups: Groups = markers.into_iter().map(|m| (m, (0, 0))).collect();
+    let mut next = groups.iter().map(|g| g.0).filter(|&m| m > 0).max().unwrap_or(0) as i64 + 1;
     for (entity, (marker, g)) in groups.iter_mut().enumerate() {
         let phys = if *marker > 0 {
             *marker as i64
@@ -34,9 +41,9 @@ pub(super) fn marker_name(marker: i32) -> String {
     format!("marker {marker}")
 }
 
-fn header(out: &mut String, version: &str, groups: &BTreeMap<i32, (i64, i64)>) {
+fn header(out: &mut String, version: &str, groups: &Groups) {
     let _ = write!(out, "$MeshFormat\n{version} 0 8\n$EndMeshFormat\n$PhysicalNames\n{}\n", groups.len() + 1);
-    for (&m, &(phys, _)) in groups {
+    for &(m, (phys, _)) in groups {
         let _ = writeln!(out, "1 {phys} \"{}\"", marker_name(m));
     }
     out.push_str("2 1 \"domain\"\n$EndPhysicalNames\n");
@@ -102,7 +109,7 @@ pub(super) fn write_msh41(mesh: &Mesh) -> String {
 
     out.push_str("$Entities\n");
     let _ = writeln!(out, "0 {} 1 0", groups.len());
-    for (&m, &(phys, entity)) in &groups {
+    for &(m, (phys, entity)) in &groups {
         let nodes = mesh
             .boundary_edges
             .chunks_exact(be)
@@ -142,7 +149,7 @@ pub(super) fn write_msh41(mesh: &Mesh) -> String {
             push_ids(&mut out, &mesh.elements[k * e..k * e + k]);
         }
     }
-    for (&m, &(_, entity)) in &groups {
+    for &(m, (_, entity)) in &groups {
         let count = mesh.boundary_markers.iter().filter(|&&bm| bm == m).count();
         let _ = writeln!(out, "1 {entity} {lin} {count}");
         for (i, (c, _)) in mesh.boundary_edges.chunks_exact(be).zip(&mesh.boundary_markers).enumerate() {
@@ -178,7 +185,7 @@ pub(super) fn write_msh22(mesh: &Mesh) -> String {
         push_ids(&mut out, &mesh.elements[k * e..k * e + k]);
     }
     for (i, (c, m)) in mesh.boundary_edges.chunks_exact(be).zip(&mesh.boundary_markers).enumerate() {
-        let (phys, entity) = groups.get(m).copied().unwrap_or((0, 0));
+        let (phys, entity) = groups.binary_search_by_key(m, |g| g.0).map_or((0, 0), |g| groups[g].1);
         let _ = write!(out, "{} {lin} 2 {phys} {entity}", ne + 1 + i);
         push_ids(&mut out, c);
     }

@@ -355,11 +355,11 @@ fn build(
     names: &BTreeMap<(i64, i64), String>,
     last_line: usize,
 ) -> Result<Mesh> {
-    nodes.sort_by_key(|n| n.0);
+    crate::sort::sort_by_u64_key(&mut nodes, |n| crate::sort::i64_key(n.0));
     if let Some(w) = nodes.windows(2).find(|w| w[0].0 == w[1].0) {
         return Err(bad(w[1].3, format!("node tag {} appears twice", w[1].0)));
     }
-    elems.sort_by_key(|e| e.tag);
+    crate::sort::sort_by_u64_key(&mut elems, |e| crate::sort::i64_key(e.tag));
     if let Some(w) = elems.windows(2).find(|w| w[0].tag == w[1].tag) {
         return Err(bad(w[1].line, format!("element tag {} appears twice", w[1].tag)));
     }

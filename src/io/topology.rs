@@ -4,6 +4,7 @@
 use crate::error::{Error, Result};
 use crate::geometry::{orient, Orientation};
 use crate::mesh::{Mesh, NONE};
+use crate::sort::{pair_key, sort_keyed};
 
 /// Imported element data. `lines[e]` is the file line of element `e`, for error messages.
 pub(crate) struct Imported {
@@ -54,34 +55,37 @@ pub(crate) fn assemble(im: Imported) -> Result<Mesh> {
             }
         }
     }
-    // Neighbours from sorted undirected sides.
-    let mut sides: Vec<(u32, u32, u32, u8)> = Vec::new();
-    sides.try_reserve_exact(3 * ne).map_err(|_| Error::TooLarge {
-        requested: 3 * ne as u64,
-        limit: u32::MAX as u64,
-        what: "element sides",
-    })?;
+    // Neighbours from sorted undirected sides: (pair_key(min, max), 3 e + i), as the shared sort
+    // takes them (3 ne fits in u32, checked here).
+    let too_many_sides =
+        || Error::TooLarge { requested: 3 * ne as u64, limit: u32::MAX as u64, what: "element sides" };
+    if 3 * ne as u64 > u32::MAX as u64 {
+        return Err(too_many_sides());
+    }
+    let mut sides: Vec<(u64, u32)> = Vec::new();
+    sides.try_reserve_exact(3 * ne).map_err(|_| too_many_sides())?;
     for e in 0..ne {
         let v = &elements[k * e..k * e + 3];
         for i in 0..3 {
             let (a, b) = (v[i], v[(i + 1) % 3]);
-            sides.push((a.min(b), a.max(b), e as u32, i as u8));
+            sides.push((pair_key(a.min(b), a.max(b)), (3 * e + i) as u32));
         }
     }
-    sides.sort_unstable();
+    sort_keyed(&mut sides);
+    let side = |s: usize| (sides[s].1 / 3, (sides[s].1 % 3) as u8);
     let mut neighbors = vec![NONE; 3 * ne];
     let mut open: Vec<(u32, u8)> = Vec::new();
     let mut s = 0;
     while s < sides.len() {
         let mut t = s + 1;
-        while t < sides.len() && (sides[t].0, sides[t].1) == (sides[s].0, sides[s].1) {
+        while t < sides.len() && sides[t].0 == sides[s].0 {
             t += 1;
         }
-        let (_, _, e, i) = sides[s];
+        let (e, i) = side(s);
         match t - s {
             1 => open.push((e, i)),
             2 => {
-                let (_, _, f, j) = sides[s + 1];
+                let (f, j) = side(s + 1);
                 let (ve, vf) = (&elements[k * e as usize..][..k], &elements[k * f as usize..][..k]);
                 if ve[i as usize] == vf[j as usize] {
                     return Err(bad(
@@ -105,7 +109,7 @@ pub(crate) fn assemble(im: Imported) -> Result<Mesh> {
                 neighbors[3 * f as usize + j as usize] = e;
             }
             _ => {
-                let f = sides[s + 2].2;
+                let f = side(s + 2).0;
                 return Err(bad(
                     line_of(f as usize),
                     "this triangle is the third one on a side (the mesh is not conforming)".to_string(),
@@ -115,28 +119,43 @@ pub(crate) fn assemble(im: Imported) -> Result<Mesh> {
         s = t;
     }
     // Boundary edges: marked ones in marked-edge order, then the rest in element / side order.
-    let mut marked: Vec<(u32, u32, usize)> =
-        marked_edges.iter().enumerate().map(|(r, &(a, b, _))| (a.min(b), a.max(b), r)).collect();
-    marked.sort_unstable();
-    let mut keyed: Vec<(usize, u32, u8, i32)> = open
+    // (pair_key(min, max), rank); the rank fits in u32 as the marked edges come from a file
+    // whose elements fit (checked).
+    if marked_edges.len() >= u32::MAX as usize {
+        return Err(Error::TooLarge {
+            requested: marked_edges.len() as u64,
+            limit: u32::MAX as u64,
+            what: "marked edges",
+        });
+    }
+    let mut marked: Vec<(u64, u32)> = marked_edges
+        .iter()
+        .enumerate()
+        .map(|(r, &(a, b, _))| (pair_key(a.min(b), a.max(b)), r as u32))
+        .collect();
+    sort_keyed(&mut marked);
+    // (pair_key(rank or u32::MAX when unmarked, 3 e + i), marker), in rank then side order.
+    let mut keyed: Vec<(u64, u32)> = open
         .iter()
         .map(|&(e, i)| {
             let v = &elements[k * e as usize..][..3];
             let (a, b) = (v[i as usize], v[(i as usize + 1) % 3]);
-            let key = (a.min(b), a.max(b));
-            let first = marked.partition_point(|m| (m.0, m.1) < key);
-            match marked.get(first) {
-                Some(m) if (m.0, m.1) == key => (m.2, e, i, marked_edges[m.2].2),
-                _ => (usize::MAX, e, i, DEFAULT_MARKER),
-            }
+            let key = pair_key(a.min(b), a.max(b));
+            let first = marked.partition_point(|m| m.0 < key);
+            let (rank, marker) = match marked.get(first) {
+                Some(m) if m.0 == key => (m.1, marked_edges[m.1 as usize].2),
+                _ => (u32::MAX, DEFAULT_MARKER),
+            };
+            (pair_key(rank, 3 * e + i as u32), marker as u32)
         })
         .collect();
-    keyed.sort_unstable();
+    sort_keyed(&mut keyed);
     let mut boundary_edges = Vec::with_capacity(keyed.len() * (order as usize + 1));
     let mut boundary_markers = Vec::with_capacity(keyed.len());
     let mut node_markers = vec![0i32; n];
     let mut has_marker = vec![false; n];
-    for &(_, e, i, marker) in &keyed {
+    for &(key, marker) in &keyed {
+        let (e, i, marker) = (key as u32 / 3, key as u32 % 3, marker as i32);
         let v = &elements[k * e as usize..][..k];
         let (a, b) = (v[i as usize], v[(i as usize + 1) % 3]);
         boundary_edges.extend_from_slice(&[a, b]);

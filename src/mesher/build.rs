@@ -22,7 +22,7 @@ impl Generator<'_> {
                 order.push((u32::MAX - k.trailing_zeros(), li as u32, k));
             }
         }
-        order.sort_unstable();
+        crate::sort::sort_u32_triples(&mut order);
         let mut loop_vertices: Vec<Vec<u32>> = boundary.loops.iter().map(|l| vec![NONE; l.len()]).collect();
         let mut hint = 0u32;
         for &(_, li, k) in &order {
