@@ -175,11 +175,27 @@ fn number(x: f64, path: &[String]) -> Result<Value, Error> {
 }
 
 /// Reads the domain argument: a plain object (or typed arrays inside it) or its JSON text.
+///
+/// The text is parsed by the JS engine's `JSON.parse` (correctly rounded numbers, as
+/// `serde_json`'s `float_roundtrip` parser natively, so the domain is the same), which keeps a
+/// second JSON text parser out of the wasm file. Every error of the text is `INVALID_DOMAIN`, as
+/// natively: a syntax error, or a number too large for an `f64` (`Infinity` after parsing).
 fn read_domain(domain: &JsValue) -> Result<Domain, Error> {
-    match domain.as_string() {
-        Some(text) => Domain::from_json(&text),
-        None => Domain::from_value(&js_to_json(domain, &mut Vec::new())?),
-    }
+    let Some(text) = domain.as_string() else {
+        return Domain::from_value(&js_to_json(domain, &mut Vec::new())?);
+    };
+    let not_json = |message: String| Error::InvalidDomain { message: format!("not valid JSON: {message}") };
+    let parsed = js_sys::JSON::parse(&text).map_err(|e| {
+        not_json(
+            e.dyn_ref::<js_sys::Error>()
+                .map_or_else(|| "syntax error".to_string(), |e| String::from(e.message())),
+        )
+    })?;
+    let value = js_to_json(&parsed, &mut Vec::new()).map_err(|e| match e {
+        Error::BadSpacing { message } | Error::InvalidDomain { message } => not_json(message),
+        e => e,
+    })?;
+    Domain::from_value(&value)
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -159,6 +159,21 @@ test("a JSON string is accepted as the domain", () => {
   b.free();
 });
 
+test("errors in a JSON string are INVALID_DOMAIN, as natively, even where the object's are not", () => {
+  // JSON text is parsed by JSON.parse in the wasm build: a number too large for an f64 becomes
+  // Infinity there, which the object path calls BAD_SPACING; the native parser refuses the text.
+  throwsCode(() => p2.mesh('{"boundary": ["M0 0 H1 V1 H0 Z"], "h": 1e400}'), "INVALID_DOMAIN");
+  throwsCode(() => p2.mesh({ boundary: ["M0 0 H1 V1 H0 Z"], h: Infinity }), "BAD_SPACING");
+  const e = throwsCode(() => p2.mesh('{"boundary": ["M0 0 H1 V1 H0 Z"], "h": 0.25,}'), "INVALID_DOMAIN");
+  assert.match(e.message, /not valid JSON: \S/); // the engine's words after it
+  throwsCode(() => p2.mesh('{"boundary": ["M0 0 H1 V1 H0 Z"], "hh": 0.25}'), "UNKNOWN_OPTION");
+  const a = p2.mesh('{"boundary": [{"points": [[0, 0], [1.0000000000000002, -0.0], [1e0, 1], [0, 10e-1]]}], "h": 2.5e-1}');
+  const b = p2.mesh({ boundary: [{ points: [[0, 0], [1.0000000000000002, -0], [1, 1], [0, 1]] }], h: 0.25 });
+  assert.deepEqual(a.coords, b.coords);
+  a.free();
+  b.free();
+});
+
 test("meshing is deterministic", () => {
   const a = p2.mesh(README_DOMAIN, README_OPTIONS);
   const b = p2.mesh(README_DOMAIN, README_OPTIONS);
