@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Size of the package's wasm file, built as scripts/build.sh builds it (cargo release for
 # wasm32, wasm-bindgen --target web, wasm-opt -O3), with and without the renderer (cargo feature
-# `render`), at the release opt-level and, for comparison, at opt-level "s" and "z", with the
+# `render`), at the release opt-level (2) and, for comparison, at opt-level 3, "s" and "z", with the
 # speed of each build under Node (bench/node/opt-speed.mjs: mesher and renderer). Prints a table
 # and writes the sizes (raw and gzip -9) and speeds as JSON records for bench/node/report.mjs.
 #
@@ -13,7 +13,7 @@ export PATH="$root/node_modules/.bin:$PATH"
 out=${1:-$root/target/bench/results/size.json}
 mkdir -p "$(dirname "$out")"
 records=()
-for opt in 3 s z; do
+for opt in 2 3 s z; do
   for variant in render no-render; do
     flags=()
     [ "$variant" = no-render ] && flags=(--no-default-features)

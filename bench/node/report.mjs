@@ -97,15 +97,15 @@ const sz = rows.filter((r) => r.platform === 'size');
 if (sz.length) {
   L.push('## Size of the wasm file');
   L.push('');
-  L.push('`bash scripts/size.sh`: the package\'s `p2mesh_bg.wasm` built as `scripts/build.sh` builds it (cargo release for wasm32, wasm-bindgen, `wasm-opt -O3`), with the renderer (default cargo feature `render`, tiny-skia) and without it (`--no-default-features`), at the release opt-level 3 (what ships) and, for the trade-off, at opt-level "s" and "z". Each build\'s speed under Node (`bench/node/opt-speed.mjs`, CPU time, best of 5): the quality mesh of the unit square with ~10^5 elements (one sweep, no renumbering) and the render of the ~20 000-element plate at 800 × 600 (3-node; in brackets 6-node, curved). Every row is built with WebAssembly SIMD (`-C target-feature=+simd128`, `.cargo/config.toml`: 43 KB less gzipped than scalar code, mostly tiny-skia\'s pixel pipeline, and a faster renderer); cold dependencies (serde_json, the wasm-bindgen glue) at opt-level "z", tiny-skia and robust at 3 (Cargo.toml), p2mesh at the row\'s level. Target: ≤ 300 KB gzipped with the renderer (KiB = 1024 bytes).');
+  L.push('`bash scripts/size.sh`: the package\'s `p2mesh_bg.wasm` built as `scripts/build.sh` builds it (cargo release for wasm32, wasm-bindgen, `wasm-opt -O3`), with the renderer (default cargo feature `render`, tiny-skia) and without it (`--no-default-features`), at the release opt-level 2 (what ships) and, for the trade-off, at opt-level 3, "s" and "z". Each build\'s speed under Node (`bench/node/opt-speed.mjs`, CPU time, best of 5): the quality mesh of the unit square with ~10^5 elements (one sweep, no renumbering) and the render of the ~20 000-element plate at 800 × 600 (3-node; in brackets 6-node, curved). Every row is built with WebAssembly SIMD (`-C target-feature=+simd128`, `.cargo/config.toml`: 43 KB less gzipped than scalar code, mostly tiny-skia\'s pixel pipeline, and a faster renderer); cold dependencies (serde_json, the wasm-bindgen glue) at opt-level "z", tiny-skia and robust at 3 (Cargo.toml), p2mesh at the row\'s level. Target: ≤ 300 KB gzipped with the renderer (KiB = 1024 bytes).');
   L.push('');
-  L.push('| build | opt-level 3 (shipped) | opt-level "s" | opt-level "z" |');
-  L.push('|---|---|---|---|');
+  L.push('| build | opt-level 2 (shipped) | opt-level 3 | opt-level "s" | opt-level "z" |');
+  L.push('|---|---|---|---|---|');
   const speed = (r) => (r && r.speed ? `; mesh ${r.speed.mesh_ms.toFixed(0)} ms${r.speed.render_ms != null ? `, render ${r.speed.render_ms.toFixed(0)} ms` : ''}${r.speed.render6_ms != null ? ` (6-node ${r.speed.render6_ms.toFixed(0)} ms)` : ''}` : '');
   const kb = (r) => (r ? `${(r.bytes / 1024).toFixed(0)} KiB, gzip ${(r.gzip_bytes / 1024).toFixed(0)} KiB${speed(r)}` : '—');
   for (const [variant, label] of [['render', 'with the renderer'], ['no-render', 'without the renderer']]) {
     const at = (opt) => sz.find((r) => r.case === `wasm/${variant}` && r.opt === opt);
-    L.push(`| ${label} | ${kb(at('3'))} | ${kb(at('s'))} | ${kb(at('z'))} |`);
+    L.push(`| ${label} | ${kb(at('2'))} | ${kb(at('3'))} | ${kb(at('s'))} | ${kb(at('z'))} |`);
   }
   L.push('');
 }
