@@ -28,6 +28,8 @@ fn bad(line: usize, message: impl Into<String>) -> Error {
     Error::InvalidMesh { line, message: message.into() }
 }
 
+// The readers are cold code: their helpers stay out of line (`#[inline(never)]`) rather than
+// being copied, with their error formatting, into every call site (2 KB of the wasm file).
 impl<'a> Tokens<'a> {
     fn new(text: &'a str) -> Self {
         Tokens { text, pos: 0, line: 1 }
@@ -74,11 +76,13 @@ impl<'a> Tokens<'a> {
     }
 
     /// The next token, or an error saying what was expected at the end of the file.
+    #[inline(never)]
     fn want(&mut self, what: &str) -> Result<(&'a str, usize)> {
         let line = self.line;
         self.next().ok_or_else(|| bad(line, format!("the file ends where {what} was expected")))
     }
 
+    #[inline(never)]
     fn int(&mut self, what: &str) -> Result<(i64, usize)> {
         let (t, line) = self.want(what)?;
         t.parse::<i64>()
@@ -86,11 +90,13 @@ impl<'a> Tokens<'a> {
             .map_err(|_| bad(line, format!("{what}: \"{t}\" is not an integer")))
     }
 
+    #[inline(never)]
     fn count(&mut self, what: &str) -> Result<(usize, usize)> {
         let (v, line) = self.int(what)?;
         usize::try_from(v).map(|c| (c, line)).map_err(|_| bad(line, format!("{what}: {v} is negative")))
     }
 
+    #[inline(never)]
     fn float(&mut self, what: &str) -> Result<f64> {
         let (t, line) = self.want(what)?;
         match t.parse::<f64>() {
@@ -100,6 +106,7 @@ impl<'a> Tokens<'a> {
     }
 
     /// Consumes `$End<name>`.
+    #[inline(never)]
     fn end(&mut self, name: &str) -> Result<()> {
         let (t, line) = self.want(&format!("$End{name}"))?;
         if t.strip_prefix("$End") == Some(name) {
@@ -110,6 +117,7 @@ impl<'a> Tokens<'a> {
     }
 
     /// Skips to just after the line `$End<name>`.
+    #[inline(never)]
     fn skip_section(&mut self, name: &str, start_line: usize) -> Result<()> {
         let end = format!("$End{name}");
         let rest = &self.text[self.pos..];
