@@ -77,6 +77,29 @@ pub(crate) fn order_by_key(n: u32, key: impl Fn(u32) -> u64) -> Vec<u32> {
     pairs.into_iter().map(|(_, i)| i).collect()
 }
 
+/// Sorts ids by `rank(id)`, which must differ for different ids (then the order is unique, and
+/// the same as any other sort's). Short slices by insertion, as the standard sort does them;
+/// longer ones through [`sort_keyed`].
+pub(crate) fn sort_by_rank(xs: &mut [u32], rank: impl Fn(u32) -> u64) {
+    if xs.len() <= 20 {
+        for i in 1..xs.len() {
+            let (v, r) = (xs[i], rank(xs[i]));
+            let mut j = i;
+            while j > 0 && rank(xs[j - 1]) > r {
+                xs[j] = xs[j - 1];
+                j -= 1;
+            }
+            xs[j] = v;
+        }
+        return;
+    }
+    let mut pairs: Vec<(u64, u32)> = xs.iter().map(|&v| (rank(v), v)).collect();
+    sort_keyed(&mut pairs);
+    for (x, (_, v)) in xs.iter_mut().zip(pairs) {
+        *x = v;
+    }
+}
+
 /// Rearranges `xs` so that the new `xs[p]` is the old `xs[from[p]]` (`from` a permutation of
 /// `0..xs.len()`, used up as the marks of the cycles done), by swaps along each cycle.
 fn permute<T>(xs: &mut [T], from: &mut [u32]) {
@@ -175,6 +198,19 @@ mod tests {
             let mut expected: Vec<u32> = (0..n as u32).collect();
             expected.sort_by(|&a, &b| floats[a as usize].total_cmp(&floats[b as usize]).then(a.cmp(&b)));
             assert_eq!(order, expected);
+        }
+    }
+
+    #[test]
+    fn sort_by_rank_agrees_with_the_standard_sort_short_and_long() {
+        let mut seed = 11;
+        for n in [0usize, 1, 2, 5, 20, 21, 300] {
+            let ranks: Vec<u64> = (0..n as u64).map(|v| (lcg(&mut seed) % 7) << 32 | v).collect();
+            let mut ids: Vec<u32> = (0..n as u32).rev().collect();
+            let mut expected = ids.clone();
+            sort_by_rank(&mut ids, |v| ranks[v as usize]);
+            expected.sort_unstable_by_key(|&v| ranks[v as usize]);
+            assert_eq!(ids, expected);
         }
     }
 

@@ -354,7 +354,7 @@ impl Graph {
     /// level sets are visited in). One function for all of them, so the sort is in the wasm once.
     #[inline(never)]
     pub fn sort_by_degree(&self, nodes: &mut [u32], key: &[u32]) {
-        nodes.sort_unstable_by_key(|&v| self.degree_rank(v, key));
+        crate::sort::sort_by_rank(nodes, |v| self.degree_rank(v, key));
     }
 
     /// The degree of `v`: its number of neighbours (0 for an id out of range).
