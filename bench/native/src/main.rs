@@ -252,6 +252,30 @@ fn hashes() {
     let m = p2mesh::mesh(&square(0.004), &Options { renumber: p2mesh::Method::None, ..bench_options() }).unwrap();
     let q = p2mesh::to_quadratic(&m).unwrap();
     println!("square h=0.004 to_quadratic: {} nodes, hash {:016x}", q.node_count(), mesh_hash(&q));
+    // Curved sides (mid-nodes on the circles, Jacobian repairs) and the arrays `mesh_hash` omits.
+    for (name, d) in [("disk", &cases[0].1), ("annulus", &cases[4].1)] {
+        let (q, repaired) =
+            p2mesh::to_quadratic_with_repairs(&p2mesh::mesh(d, &Options { order: 1, ..Default::default() }).unwrap())
+                .unwrap();
+        let mut h = mesh_hash(&q);
+        let ids = q.boundary_edges.iter().chain(&q.neighbors).chain(&repaired).map(|&v| u64::from(v));
+        for x in ids.chain(q.node_markers.iter().map(|&m| m as u64)) {
+            h = (h ^ x).wrapping_mul(0x100_0000_01b3);
+        }
+        println!("{name} to_quadratic: {} nodes, {} repairs, hash {h:016x}", q.node_count(), q.report.curved_repairs);
+    }
+    // `delaunay` on uniform points, on a coarse lattice (duplicates, cocircular quadruples, collinear
+    // runs) and on its 10^-9 rescale.
+    let lattice: Vec<f64> = points(200_000).iter().map(|&c| (c * 64.0).floor()).collect();
+    let tiny: Vec<f64> = lattice.iter().map(|&c| c * 1e-9).collect();
+    for (name, c) in [("uniform 10^5", points(100_000)), ("lattice", lattice), ("lattice 1e-9", tiny)] {
+        let d = p2mesh::delaunay(&c).unwrap();
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for &x in d.triangles.iter().chain(&d.halfedges).chain(&d.hull) {
+            h = (h ^ u64::from(x)).wrapping_mul(0x100_0000_01b3);
+        }
+        println!("delaunay {name}: {} triangles, hash {h:016x}", d.triangles.len() / 3);
+    }
     for method in [p2mesh::Method::Paper, p2mesh::Method::Rcm, p2mesh::Method::Sloan, p2mesh::Method::Best] {
         for (order, input) in [("3-node", &m), ("6-node", &q)] {
             let (r, report) = p2mesh::renumber(input, method).unwrap();
