@@ -114,11 +114,16 @@ fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     let nodes = usize::try_from(total).map_err(|_| too_large("node count"))?;
     let doubles = nodes.checked_mul(2).ok_or_else(|| too_large("coordinate memory"))?;
     let ids = ne.checked_mul(6).ok_or_else(|| too_large("element memory"))?;
-    coords.try_reserve_exact(doubles).map_err(|_| too_large("coordinate memory"))?;
+    // One spare node: every interior side writes its midpoint, and a side that turns out not to
+    // own it takes the write back (no branch on which case it is).
+    let spare = doubles.checked_add(2).ok_or_else(|| too_large("coordinate memory"))?;
+    coords.try_reserve_exact(spare).map_err(|_| too_large("coordinate memory"))?;
     node_markers.try_reserve_exact(nodes).map_err(|_| too_large("node marker memory"))?;
     elements.try_reserve_exact(ids).map_err(|_| too_large("element memory"))?;
     coords.extend_from_slice(&mesh.coords);
     node_markers.extend_from_slice(&mesh.node_markers);
+    // Interior mid-nodes are unmarked; boundary ones get their edge's marker below.
+    node_markers.resize(nodes, 0);
 
     // Directed boundary side (a, b) → boundary edge id, for binary search.
     let mut lookup: Vec<(u32, u32, u32)> =
@@ -134,45 +139,47 @@ fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     // (element, side, boundary edge) of the sides whose mid-node went onto a curve, in element order.
     let mut curved_sides: Vec<(usize, usize, usize)> = Vec::new();
 
-    // Element e is written whole once its three mid-nodes are known. A side numbered by its
-    // neighbour (the neighbour has the smaller id, so it is already written) takes the
-    // neighbour's mid-node, found through the neighbour's adjacency.
+    // A side whose neighbour f has the larger id (or is NONE, the boundary) gets the next new
+    // node; otherwise f, already written, gave it one, at the position of e in f's adjacency.
+    // Which of the two is data, not a branch: the pattern of larger and smaller neighbours defeats
+    // branch prediction, so both are computed and one selected ([`side_mid`]); the midpoint is
+    // always written and taken back when the side does not own it. Boundary sides get their chord
+    // midpoint here and their curve point and marker in a second, short pass.
     let mut next = n0 as u32;
+    let mut unmatched = false; // a side's neighbour does not name it back
+    let mut boundary_sides: Vec<(u32, u32, u8)> = Vec::with_capacity(nb); // (mid-node, element, side)
     for (e, (v, nbrs)) in mesh.elements.chunks_exact(3).zip(mesh.neighbors.chunks_exact(3)).enumerate() {
-        let mut mids = [NONE; 3];
-        for (i, m) in mids.iter_mut().enumerate() {
-            let f = nbrs[i];
-            *m = if f == NONE {
-                let (a, b) = (v[i], v[(i + 1) % 3]);
-                let j = find_edge(a, b)?;
-                let chord = midpoint(mesh.point(a), mesh.point(b));
-                let (p, on_curve) = boundary_mid_node(&mesh.curves, spans.get(j), chord);
-                if on_curve {
-                    curved_sides.push((e, i, j));
-                }
-                coords.extend_from_slice(&p);
-                node_markers.push(mesh.boundary_markers[j]);
-                boundary_mid[j] = next;
-                next += 1;
-                next - 1
-            } else if f as usize > e {
-                coords.extend_from_slice(&midpoint(mesh.point(v[i]), mesh.point(v[(i + 1) % 3])));
-                node_markers.push(0);
-                next += 1;
-                next - 1
-            } else {
-                let f = f as usize;
-                match mesh.neighbors[3 * f..3 * f + 3].iter().position(|&g| g as usize == e) {
-                    Some(s) => elements[6 * f + 3 + s],
-                    None => {
-                        return Err(Error::Internal {
-                            message: format!("element {e} side {i} got no mid-node"),
-                        })
-                    }
-                }
-            };
+        let corner = [mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2])];
+        let e32 = e as u32;
+        let mids = elements.len() + 3;
+        elements.extend_from_slice(v);
+        for (i, &f) in nbrs.iter().enumerate() {
+            let (id, owns) = side_mid(f, e, &mesh.neighbors, &elements, &mut next, &mut unmatched);
+            coords.extend_from_slice(&midpoint(corner[i], corner[[1, 2, 0][i]]));
+            coords.truncate(coords.len() - 2 * usize::from(!owns));
+            elements.push(id);
         }
-        elements.extend_from_slice(&[v[0], v[1], v[2], mids[0], mids[1], mids[2]]);
+        if nbrs.contains(&NONE) {
+            for i in (0..3).filter(|&i| nbrs[i] == NONE) {
+                boundary_sides.push((elements[mids + i], e32, i as u8));
+            }
+        }
+    }
+    if unmatched {
+        return Err(Error::Internal { message: "a side's neighbour does not name it back".into() });
+    }
+    for &(id, e, i) in &boundary_sides {
+        let (e, i, id) = (e as usize, usize::from(i), id as usize);
+        let (a, b) = (mesh.elements[3 * e + i], mesh.elements[3 * e + (i + 1) % 3]);
+        let j = find_edge(a, b)?;
+        let chord = [coords[2 * id], coords[2 * id + 1]];
+        let (p, on_curve) = boundary_mid_node(&mesh.curves, spans.get(j), chord);
+        if on_curve {
+            curved_sides.push((e, i, j));
+        }
+        coords[2 * id..2 * id + 2].copy_from_slice(&p);
+        node_markers[id] = mesh.boundary_markers[j];
+        boundary_mid[j] = id as u32;
     }
 
     // Curved-element check and repair, on the elements with a curved side only.
@@ -242,6 +249,30 @@ fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
         report,
     };
     Ok((out, repaired))
+}
+
+/// The mid-node of the side of element `e` whose neighbour is `f`, and whether the side owns it
+/// (a new node, `next`, which then advances): see the conversion loop in [`convert`]. Sets
+/// `unmatched` when `f` does not name `e` back.
+#[inline(always)]
+fn side_mid(
+    f: u32,
+    e: usize,
+    neighbors: &[u32],
+    elements: &[u32],
+    next: &mut u32,
+    unmatched: &mut bool,
+) -> (u32, bool) {
+    let e32 = e as u32;
+    let owns = f > e32;
+    // f itself when it is smaller, else the previous element (always written, result unused).
+    let w = (f as usize).min(e.saturating_sub(1));
+    let back = &neighbors[3 * w..3 * w + 3];
+    let s = usize::from(back[1] == e32) + 2 * usize::from(back[2] == e32);
+    *unmatched |= !owns & ((back[s] != e32) | (f == e32));
+    let given = elements.get(6 * w + 3 + s).copied().unwrap_or(NONE);
+    *next += u32::from(owns);
+    (if owns { *next - 1 } else { given }, owns)
 }
 
 /// Where the mid-node of a boundary edge goes: on its curve at the parameter midpoint of `span`,
@@ -365,6 +396,42 @@ mod tests {
             assert!((x - want).abs() < 1e-14 * want, "{x} vs {want}");
         }
         assert!(curved_element_ok(&p));
+    }
+
+    /// The unit square as two triangles (0, 1, 2) and (0, 2, 3) sharing the diagonal 0–2.
+    fn two_triangles() -> Mesh {
+        Mesh {
+            coords: vec![0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0],
+            order: 1,
+            elements: vec![0, 1, 2, 0, 2, 3],
+            neighbors: vec![NONE, NONE, 1, 0, NONE, NONE],
+            node_markers: vec![1; 4],
+            boundary_edges: vec![0, 1, 1, 2, 2, 3, 3, 0],
+            boundary_markers: vec![1, 2, 3, 4],
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn mid_nodes_numbered_in_element_and_side_order_shared_side_once() {
+        let (q, repaired) = convert(&two_triangles()).unwrap();
+        // Element 0: sides 0–1, 1–2, 2–0 get 4, 5, 6; element 1 takes 6 for 0–2, then 7, 8.
+        assert_eq!(q.elements, [0, 1, 2, 4, 5, 6, 0, 2, 3, 6, 7, 8]);
+        assert_eq!(q.boundary_edges, [0, 1, 4, 1, 2, 5, 2, 3, 7, 3, 0, 8]);
+        assert_eq!(q.node_markers, [1, 1, 1, 1, 1, 2, 0, 3, 4]);
+        assert_eq!(&q.coords[8..], [0.5, 0.0, 1.0, 0.5, 0.5, 0.5, 0.5, 1.0, 0.0, 0.5]);
+        assert!(repaired.is_empty());
+        q.validate().unwrap();
+    }
+
+    #[test]
+    fn neighbour_that_does_not_name_the_side_back_is_an_error() {
+        let mut m = two_triangles();
+        m.neighbors[2] = NONE; // element 1 names element 0, which does not name it back
+        assert!(matches!(convert(&m), Err(Error::Internal { .. })));
+        let mut m = two_triangles();
+        m.neighbors = vec![NONE, NONE, 1, 1, NONE, NONE]; // element 1 names itself
+        assert!(matches!(convert(&m), Err(Error::Internal { .. })));
     }
 
     #[test]
