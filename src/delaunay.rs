@@ -19,7 +19,7 @@
 //! point.
 
 use crate::error::{Error, Result};
-use crate::geometry::{in_circle, orient_value, Point};
+use crate::geometry::{in_circle, max, min, orient_value, Point};
 use crate::mesh::NONE;
 
 /// A Delaunay triangulation of a point set; see the module doc for the conventions.
@@ -62,7 +62,7 @@ pub fn delaunay(coords: &[f64]) -> Result<Delaunay> {
             return Err(Error::OutOfRange { value: v });
         }
     }
-    let order = hilbert_order(coords)?;
+    let (order, side) = hilbert_order(coords)?;
     let mut pts: Vec<Point> = Vec::new();
     reserve(&mut pts, n)?;
     pts.extend(order.iter().map(|&i| [coords[2 * i as usize], coords[2 * i as usize + 1]]));
@@ -70,7 +70,7 @@ pub fn delaunay(coords: &[f64]) -> Result<Delaunay> {
     let Some((i0, i1, i2)) = seed(&pts) else {
         return Ok(Delaunay { hull: collinear_hull(&pts, &order), ..Default::default() });
     };
-    let mut b = Builder::new(pts, i0, i1, i2)?;
+    let mut b = Builder::new(pts, i0, i1, i2, StaticBounds::of_side(side))?;
     let mut last = 0u32;
     for i in 0..n as u32 {
         if i != i0 && i != i1 && i != i2 {
@@ -88,21 +88,23 @@ fn reserve<T>(v: &mut Vec<T>, n: usize) -> Result<()> {
     })
 }
 
-/// Point ids sorted along a Hilbert curve over the bounding box (ties by id). The grid has about
-/// four cells per point (at most 2^16 × 2^16): finer buys no locality, only sorting work.
-fn hilbert_order(coords: &[f64]) -> Result<Vec<u32>> {
+/// Point ids sorted along a Hilbert curve over the bounding box (ties by id), and the box's
+/// longer side. The grid has about four cells per point (at most 2^13 × 2^13): finer buys no
+/// locality, only sorting work.
+fn hilbert_order(coords: &[f64]) -> Result<(Vec<u32>, f64)> {
     let n = coords.len() / 2;
     let (mut x0, mut y0, mut x1, mut y1) =
         (f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
     for p in coords.chunks_exact(2) {
-        x0 = x0.min(p[0]);
-        x1 = x1.max(p[0]);
-        y0 = y0.min(p[1]);
-        y1 = y1.max(p[1]);
+        // Not f64::min / max: those are library calls in wasm (NaN handling; none here).
+        x0 = min(x0, p[0]);
+        x1 = max(x1, p[0]);
+        y0 = min(y0, p[1]);
+        y1 = max(y1, p[1]);
     }
     let bits = ((usize::BITS - n.leading_zeros()) / 2 + 1).clamp(1, 13);
     let cells = ((1u32 << bits) - 1) as f64;
-    let side = (x1 - x0).max(y1 - y0);
+    let side = max(x1 - x0, y1 - y0);
     let scale = if side > 0.0 { cells / side } else { 0.0 };
     let top = (1u32 << bits) - 1;
     // Rounds of a biased randomised insertion order (BRIO): the last round holds about half the
@@ -123,7 +125,7 @@ fn hilbert_order(coords: &[f64]) -> Result<Vec<u32>> {
         (u64::from(key) << 32) | i as u64
     }));
     radix_sort_high32(&mut keys, 2 * bits + 6)?;
-    Ok(keys.into_iter().map(|k| k as u32).collect())
+    Ok((keys.into_iter().map(|k| k as u32).collect(), side))
 }
 
 /// A 32-bit hash of `i` (the splitmix64 finaliser, high half).
@@ -231,6 +233,63 @@ fn collinear_hull(pts: &[Point], order: &[u32]) -> Vec<u32> {
     ids.into_iter().map(|i| order[i as usize]).collect()
 }
 
+/// First-stage error bounds that hold for every orientation and in-circle test among points of
+/// a box of side `side`: Shewchuk's bounds (as in [`crate::geometry`]) applied to the largest
+/// possible permanent, every coordinate difference being at most `side` (and rounding monotone).
+/// A determinant beyond them has the exact sign, so the per-test bound (six absolute values and
+/// five products for an in-circle test) is only computed, by the geometry predicates, for the
+/// few tests within them; the decisions are the same as theirs.
+#[derive(Clone, Copy, Debug)]
+struct StaticBounds {
+    orient: f64,
+    in_circle: f64,
+}
+
+impl StaticBounds {
+    fn of_side(side: f64) -> StaticBounds {
+        const EPS: f64 = 1.0 / 9_007_199_254_740_992.0; // 2^-53
+                                                        // Shewchuk's orient2d and incircle bounds, with a margin of 2^-20 for good measure.
+        const CCW: f64 = (3.0 + 16.0 * EPS) * EPS * (1.0 + 1.0 / 1_048_576.0);
+        const ICC: f64 = (10.0 + 96.0 * EPS) * EPS * (1.0 + 1.0 / 1_048_576.0);
+        let dd = side * side;
+        let two = dd + dd;
+        let (orient, in_circle) = (CCW * two, ICC * ((two * two + two * two) + two * two));
+        // Near underflow the relative bounds mean nothing: always ask the full predicates.
+        let usable = |b: f64| if b.is_finite() && b > 1e-200 { b } else { f64::INFINITY };
+        StaticBounds { orient: usable(orient), in_circle: usable(in_circle) }
+    }
+
+    /// [`orient_value`] of a, b, p (the same value).
+    #[inline(always)]
+    fn orient(self, a: Point, b: Point, p: Point) -> f64 {
+        let det = (a[0] - p[0]) * (b[1] - p[1]) - (a[1] - p[1]) * (b[0] - p[0]);
+        if det.abs() > self.orient {
+            det
+        } else {
+            orient_value(a, b, p)
+        }
+    }
+
+    /// [`in_circle`] of a, b, c, d.
+    #[inline(always)]
+    fn in_circle(self, a: Point, b: Point, c: Point, d: Point) -> bool {
+        let (adx, ady) = (a[0] - d[0], a[1] - d[1]);
+        let (bdx, bdy) = (b[0] - d[0], b[1] - d[1]);
+        let (cdx, cdy) = (c[0] - d[0], c[1] - d[1]);
+        let alift = adx * adx + ady * ady;
+        let blift = bdx * bdx + bdy * bdy;
+        let clift = cdx * cdx + cdy * cdy;
+        let det = alift * (bdx * cdy - cdx * bdy)
+            + blift * (cdx * ady - adx * cdy)
+            + clift * (adx * bdy - bdx * ady);
+        if det.abs() > self.in_circle {
+            det > 0.0
+        } else {
+            in_circle(a, b, c, d)
+        }
+    }
+}
+
 /// Offset of the next / previous halfedge within a triangle, by position.
 const NEXT: [u32; 3] = [1, 2, 0];
 const PREV: [u32; 3] = [2, 0, 1];
@@ -252,11 +311,12 @@ struct Builder {
     half: Vec<u32>,
     ghost: u32,
     stack: Vec<u32>,
+    bounds: StaticBounds,
 }
 
 impl Builder {
     /// One real triangle on the seed points and the three ghosts around it.
-    fn new(pts: Vec<Point>, i0: u32, i1: u32, i2: u32) -> Result<Builder> {
+    fn new(pts: Vec<Point>, i0: u32, i1: u32, i2: u32, bounds: StaticBounds) -> Result<Builder> {
         let n = pts.len();
         let ghost = n as u32;
         let (a, mut b, mut c) = (i0, i1, i2);
@@ -272,7 +332,7 @@ impl Builder {
         // Real (a, b, c); the ghost of hull edge u → v is (v, u, ghost).
         tri.extend_from_slice(&[a, b, c, b, a, ghost, c, b, ghost, a, c, ghost]);
         half.extend_from_slice(&[3, 6, 9, 0, 11, 7, 1, 5, 10, 2, 8, 4]);
-        Ok(Builder { pts, tri, half, ghost, stack: Vec::with_capacity(64) })
+        Ok(Builder { pts, tri, half, ghost, stack: Vec::with_capacity(64), bounds })
     }
 
     #[inline]
@@ -312,7 +372,7 @@ impl Builder {
                 // Ghost (v, u, ghost) of hull edge u → v, G at position k.
                 let a = v[(k + 1) % 3];
                 let b = v[(k + 2) % 3];
-                if orient_value(self.pt(a), self.pt(b), p) > 0.0 {
+                if self.bounds.orient(self.pt(a), self.pt(b), p) > 0.0 {
                     return t;
                 }
                 let across = self.half[(e + (k as u32 + 1) % 3) as usize];
@@ -327,7 +387,7 @@ impl Builder {
                 if f != entry {
                     let a = self.tri[f as usize];
                     let b = self.tri[next(f) as usize];
-                    if orient_value(self.pt(a), self.pt(b), p) < 0.0 {
+                    if self.bounds.orient(self.pt(a), self.pt(b), p) < 0.0 {
                         entry = self.half[f as usize];
                         t = entry / 3;
                         moved = true;
@@ -384,17 +444,19 @@ impl Builder {
     /// `prev(e)`; it flips while `p` is inside the circle of the triangle across.
     fn legalize(&mut self, p: u32) {
         let g = self.ghost;
-        let pp = self.pt(p);
-        while let Some(a) = self.stack.pop() {
-            let b = self.half[a as usize];
-            let (ba, ia) = (a - a % 3, a % 3);
-            let (bb, ib) = (b - b % 3, b % 3);
-            let a1 = ba + NEXT[ia as usize];
-            let b1 = bb + NEXT[ib as usize];
-            let b2 = bb + PREV[ib as usize];
-            let x = self.tri[a as usize];
-            let y = self.tri[a1 as usize];
-            let q = self.tri[b2 as usize];
+        // Disjoint local borrows: a store into one array cannot then alias the others' lengths.
+        let Builder { pts, tri, half, stack, bounds, .. } = self;
+        let (pts, tri, half) = (&pts[..], &mut tri[..], &mut half[..]);
+        let pp = pts[p as usize];
+        while let Some(a) = stack.pop() {
+            let b = half[a as usize];
+            let (ia, ib) = (a % 3, b % 3);
+            let a1 = a - ia + NEXT[ia as usize];
+            let b1 = b - ib + NEXT[ib as usize];
+            let b2 = b - ib + PREV[ib as usize];
+            let x = tri[a as usize];
+            let y = tri[a1 as usize];
+            let q = tri[b2 as usize];
             // Triangle across is (y, x, q).
             let inside = if x == g || y == g || q == g {
                 let (u, v) = if q == g {
@@ -404,43 +466,26 @@ impl Builder {
                 } else {
                     (x, q)
                 };
-                self.in_ghost(u, v, pp)
+                in_ghost(pts[u as usize], pts[v as usize], pp)
             } else {
-                in_circle(self.pt(y), self.pt(x), self.pt(q), pp)
+                bounds.in_circle(pts[y as usize], pts[x as usize], pts[q as usize], pp)
             };
             if !inside {
                 continue;
             }
             // (x, y, p) + (y, x, q) → (x, q, p) + (y, p, q), reusing both slots.
-            let ha1 = self.half[a1 as usize];
-            let hb1 = self.half[b1 as usize];
-            self.tri[a1 as usize] = q;
-            self.tri[b1 as usize] = p;
-            self.half[a as usize] = hb1;
-            self.half[hb1 as usize] = a;
-            self.half[b as usize] = ha1;
-            self.half[ha1 as usize] = b;
-            self.half[a1 as usize] = b1;
-            self.half[b1 as usize] = a1;
-            self.stack.push(a);
-            self.stack.push(b2);
-        }
-    }
-
-    /// Whether `p` is in the "circle" of ghost (u, v, ghost): strictly left of u → v, or on the
-    /// open segment uv.
-    #[inline]
-    fn in_ghost(&self, u: u32, v: u32, p: Point) -> bool {
-        let (pu, pv) = (self.pt(u), self.pt(v));
-        let o = orient_value(pu, pv, p);
-        if o != 0.0 {
-            return o > 0.0;
-        }
-        let between = |a: f64, b: f64, c: f64| (a < c && c < b) || (b < c && c < a);
-        if pu[0] != pv[0] {
-            between(pu[0], pv[0], p[0])
-        } else {
-            between(pu[1], pv[1], p[1])
+            let ha1 = half[a1 as usize];
+            let hb1 = half[b1 as usize];
+            tri[a1 as usize] = q;
+            tri[b1 as usize] = p;
+            half[a as usize] = hb1;
+            half[hb1 as usize] = a;
+            half[b as usize] = ha1;
+            half[ha1 as usize] = b;
+            half[a1 as usize] = b1;
+            half[b1 as usize] = a1;
+            stack.push(a);
+            stack.push(b2);
         }
     }
 
@@ -493,6 +538,22 @@ impl Builder {
             *v = order[*v as usize];
         }
         Delaunay { triangles: self.tri, halfedges: self.half, hull }
+    }
+}
+
+/// Whether `p` is in the "circle" of ghost (u, v, ghost), `pu` and `pv` the points of u and v:
+/// strictly left of u → v, or on the open segment uv.
+#[inline]
+fn in_ghost(pu: Point, pv: Point, p: Point) -> bool {
+    let o = orient_value(pu, pv, p);
+    if o != 0.0 {
+        return o > 0.0;
+    }
+    let between = |a: f64, b: f64, c: f64| (a < c && c < b) || (b < c && c < a);
+    if pu[0] != pv[0] {
+        between(pu[0], pv[0], p[0])
+    } else {
+        between(pu[1], pv[1], p[1])
     }
 }
 

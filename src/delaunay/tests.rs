@@ -233,3 +233,33 @@ fn hilbert_table_matches_the_rotation_formulation() {
         }
     }
 }
+
+#[test]
+fn static_bounds_decide_like_the_exact_predicates() {
+    // Points of a box of side `s` at offset `o`, many of them nearly collinear or cocircular
+    // (snapped to a coarse lattice and nudged by a few ulps), at scales from underflow-prone to
+    // the largest accepted coordinates: the box-wide filter must never disagree with the exact
+    // predicates, and must hand the undecided tests on (the lattice has exact zeros).
+    let mut r = Rng(99);
+    for (s, o) in [(1e-170, 0.0), (1e-9, 3.0), (1.0, 0.0), (1.0, -1e4), (1e9, 0.0), (1e60, -1e60)] {
+        let bounds = StaticBounds::of_side(s);
+        let mut pt = || {
+            let mut q = [(r.f() * 8.0).floor() / 8.0, (r.f() * 8.0).floor() / 8.0];
+            if r.f() < 0.5 {
+                q[0] = f64::from_bits(q[0].to_bits() + (r.f() * 4.0) as u64);
+            }
+            [q[0] * s + o, q[1] * s + o]
+        };
+        for _ in 0..20_000 {
+            let (a, b, c, d) = (pt(), pt(), pt(), pt());
+            let exact = orient(a, b, c);
+            let fast = bounds.orient(a, b, c);
+            assert_eq!(fast > 0.0, exact == Orientation::Ccw, "{a:?} {b:?} {c:?}");
+            assert_eq!(fast < 0.0, exact == Orientation::Cw, "{a:?} {b:?} {c:?}");
+            if exact == Orientation::Ccw {
+                assert_eq!(bounds.in_circle(a, b, c, d), in_circle(a, b, c, d), "{a:?} {b:?} {c:?} {d:?}");
+            }
+        }
+    }
+    assert_eq!(StaticBounds::of_side(1e-170).in_circle, f64::INFINITY);
+}
