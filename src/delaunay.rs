@@ -160,19 +160,41 @@ const HILBERT_STEP: [u8; 16] = {
     table
 };
 
+/// Two levels of [`HILBERT_STEP`] at once: indexed by `16 * state + 4 * x_bits + y_bits` (two
+/// bits of each coordinate, the higher level first), an entry holds the two digits (bits 0–3)
+/// and the state after them (bits 4–5).
+const HILBERT_STEP2: [u8; 64] = {
+    let mut table = [0u8; 64];
+    let mut i = 0;
+    while i < 64 {
+        let (state, qx, qy) = (i / 16, (i / 4) % 4, i % 4);
+        let first = HILBERT_STEP[4 * state + 2 * (qx >> 1) + (qy >> 1)] as usize;
+        let second = HILBERT_STEP[4 * (first >> 2) + 2 * (qx & 1) + (qy & 1)] as usize;
+        table[i] = (((first & 3) << 2) | (second & 3) | ((second >> 2) << 4)) as u8;
+        i += 1;
+    }
+    table
+};
+
 /// Position of cell (x, y) of a 2^bits × 2^bits grid along the Hilbert curve (starting at
-/// (0, 0), first step along y). Branch-free: one table step per level.
+/// (0, 0), first step along y). Branch-free: one table step per two levels.
 #[inline]
 pub(crate) fn hilbert_index(x: u32, y: u32, bits: u32) -> u32 {
     let mut d = 0u32;
     let mut state = 0u32;
     let mut level = bits;
-    while level > 0 {
+    if level % 2 == 1 {
         level -= 1;
-        let quadrant = (((x >> level) & 1) << 1) | ((y >> level) & 1);
-        let step = u32::from(HILBERT_STEP[(4 * state + quadrant) as usize]);
-        d = (d << 2) | (step & 3);
+        let step = u32::from(HILBERT_STEP[((((x >> level) & 1) << 1) | ((y >> level) & 1)) as usize]);
+        d = step & 3;
         state = step >> 2;
+    }
+    while level > 0 {
+        level -= 2;
+        let quads = (((x >> level) & 3) << 2) | ((y >> level) & 3);
+        let step = u32::from(HILBERT_STEP2[(16 * state + quads) as usize & 63]);
+        d = (d << 4) | (step & 15);
+        state = step >> 4;
     }
     d
 }
@@ -290,18 +312,12 @@ impl StaticBounds {
     }
 }
 
+/// Positions 0, 1, 2 and on around a triangle: `ROT[k + i]` is `(k + i) % 3` for `k + i < 5`.
+const ROT: [usize; 5] = [0, 1, 2, 0, 1];
+
 /// Offset of the next / previous halfedge within a triangle, by position.
 const NEXT: [u32; 3] = [1, 2, 0];
 const PREV: [u32; 3] = [2, 0, 1];
-
-#[inline]
-fn next(e: u32) -> u32 {
-    if e % 3 == 2 {
-        e - 2
-    } else {
-        e + 1
-    }
-}
 
 /// The triangulation under construction, in Hilbert-sorted point ids, closed by ghost triangles
 /// on the extra vertex `ghost = pts.len()`.
@@ -361,43 +377,46 @@ impl Builder {
     /// beyond. Visibility walk from `start`; it terminates on Delaunay triangulations, and a full
     /// scan backs it up should it ever exceed the number of triangles.
     fn locate(&self, p: Point, start: u32) -> u32 {
-        let g = self.ghost;
-        let mut t = start;
-        let mut entry = NONE; // the halfedge we came in through: p is strictly inside it
-        let limit = self.tri.len() / 3 + 8;
+        let (tri, half, pts, g) = (&self.tri[..], &self.half[..], &self.pts[..], self.ghost);
+        let pt = |v: u32| pts[v as usize];
+        let mut t = start as usize;
+        // Position in t of the halfedge we came in through (p is strictly inside it); 3: none.
+        let mut skip = 3;
+        let limit = tri.len() / 3 + 8;
         for _ in 0..limit {
             let e = 3 * t;
-            let v = [self.tri[e as usize], self.tri[e as usize + 1], self.tri[e as usize + 2]];
-            if let Some(k) = v.iter().position(|&x| x == g) {
-                // Ghost (v, u, ghost) of hull edge u → v, G at position k.
-                let a = v[(k + 1) % 3];
-                let b = v[(k + 2) % 3];
-                if self.bounds.orient(self.pt(a), self.pt(b), p) > 0.0 {
-                    return t;
+            let v = &tri[e..e + 3];
+            if v[0] == g || v[1] == g || v[2] == g {
+                // Ghost (v, u, ghost) of hull edge u → v, the ghost at position k.
+                let k = if v[0] == g {
+                    0
+                } else if v[1] == g {
+                    1
+                } else {
+                    2
+                };
+                let (a, b) = (v[ROT[k + 1]], v[ROT[k + 2]]);
+                if self.bounds.orient(pt(a), pt(b), p) > 0.0 {
+                    return t as u32;
                 }
-                let across = self.half[(e + (k as u32 + 1) % 3) as usize];
-                entry = across;
-                t = across / 3;
+                let across = half[e + ROT[k + 1]] as usize;
+                (t, skip) = (across / 3, across % 3);
                 continue;
             }
+            // The sides after the entry one, in order (all three at the start).
+            let (from, count) = if skip == 3 { (0, 3) } else { (skip + 1, 2) };
             let mut moved = false;
-            let first = if entry == NONE { e } else { next(entry) };
-            let mut f = first;
-            for _ in 0..3 {
-                if f != entry {
-                    let a = self.tri[f as usize];
-                    let b = self.tri[next(f) as usize];
-                    if self.bounds.orient(self.pt(a), self.pt(b), p) < 0.0 {
-                        entry = self.half[f as usize];
-                        t = entry / 3;
-                        moved = true;
-                        break;
-                    }
+            for j in 0..count {
+                let k = ROT[from + j];
+                if self.bounds.orient(pt(v[k]), pt(v[ROT[k + 1]]), p) < 0.0 {
+                    let across = half[e + k] as usize;
+                    (t, skip) = (across / 3, across % 3);
+                    moved = true;
+                    break;
                 }
-                f = next(f);
             }
             if !moved {
-                return t;
+                return t as u32;
             }
         }
         self.locate_by_scan(p)
@@ -445,7 +464,9 @@ impl Builder {
     fn legalize(&mut self, p: u32) {
         let g = self.ghost;
         // Disjoint local borrows: a store into one array cannot then alias the others' lengths.
-        let Builder { pts, tri, half, stack, bounds, .. } = self;
+        // The stack as a local value (its length in a register), put back for the next point.
+        let mut stack = std::mem::take(&mut self.stack);
+        let Builder { pts, tri, half, bounds, .. } = self;
         let (pts, tri, half) = (&pts[..], &mut tri[..], &mut half[..]);
         let pp = pts[p as usize];
         while let Some(a) = stack.pop() {
@@ -487,6 +508,7 @@ impl Builder {
             stack.push(a);
             stack.push(b2);
         }
+        self.stack = stack;
     }
 
     /// Drops the ghosts, walks the hull and maps ids back to the input's. The ghosts are the
