@@ -151,17 +151,14 @@ fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     for (e, (v, nbrs)) in mesh.elements.chunks_exact(3).zip(mesh.neighbors.chunks_exact(3)).enumerate() {
         let corner = [mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2])];
         let e32 = e as u32;
-        let mids = elements.len() + 3;
-        elements.extend_from_slice(v);
-        for (i, &f) in nbrs.iter().enumerate() {
-            let (id, owns) = side_mid(f, e, &mesh.neighbors, &elements, &mut next, &mut unmatched);
-            coords.extend_from_slice(&midpoint(corner[i], corner[[1, 2, 0][i]]));
-            coords.truncate(coords.len() - 2 * usize::from(!owns));
-            elements.push(id);
-        }
+        let (ns, es) = (&mesh.neighbors[..], &elements[..]);
+        let m0 = side_mid(nbrs[0], e, ns, es, (corner[0], corner[1]), &mut coords, &mut next, &mut unmatched);
+        let m1 = side_mid(nbrs[1], e, ns, es, (corner[1], corner[2]), &mut coords, &mut next, &mut unmatched);
+        let m2 = side_mid(nbrs[2], e, ns, es, (corner[2], corner[0]), &mut coords, &mut next, &mut unmatched);
+        elements.extend_from_slice(&[v[0], v[1], v[2], m0, m1, m2]);
         if nbrs.contains(&NONE) {
             for i in (0..3).filter(|&i| nbrs[i] == NONE) {
-                boundary_sides.push((elements[mids + i], e32, i as u8));
+                boundary_sides.push(([m0, m1, m2][i], e32, i as u8));
             }
         }
     }
@@ -251,18 +248,22 @@ fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     Ok((out, repaired))
 }
 
-/// The mid-node of the side of element `e` whose neighbour is `f`, and whether the side owns it
-/// (a new node, `next`, which then advances): see the conversion loop in [`convert`]. Sets
-/// `unmatched` when `f` does not name `e` back.
+/// The mid-node of the side (a, b) of element `e` whose neighbour is `f`: a new node (`next`,
+/// which then advances; its midpoint appended to `coords`) when the side owns it, else the one
+/// `f` gave it (see the conversion loop in [`convert`]). Sets `unmatched` when `f` does not name
+/// `e` back. Reads only elements before `e`.
+#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn side_mid(
     f: u32,
     e: usize,
     neighbors: &[u32],
     elements: &[u32],
+    (a, b): (Point, Point),
+    coords: &mut Vec<f64>,
     next: &mut u32,
     unmatched: &mut bool,
-) -> (u32, bool) {
+) -> u32 {
     let e32 = e as u32;
     let owns = f > e32;
     // f itself when it is smaller, else the previous element (always written, result unused).
@@ -271,8 +272,14 @@ fn side_mid(
     let s = usize::from(back[1] == e32) + 2 * usize::from(back[2] == e32);
     *unmatched |= !owns & ((back[s] != e32) | (f == e32));
     let given = elements.get(6 * w + 3 + s).copied().unwrap_or(NONE);
+    coords.extend_from_slice(&midpoint(a, b));
+    coords.truncate(coords.len() - 2 * usize::from(!owns));
     *next += u32::from(owns);
-    (if owns { *next - 1 } else { given }, owns)
+    if owns {
+        *next - 1
+    } else {
+        given
+    }
 }
 
 /// Where the mid-node of a boundary edge goes: on its curve at the parameter midpoint of `span`,
