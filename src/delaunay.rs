@@ -269,8 +269,8 @@ struct StaticBounds {
 
 impl StaticBounds {
     fn of_side(side: f64) -> StaticBounds {
-        const EPS: f64 = 1.0 / 9_007_199_254_740_992.0; // 2^-53
-                                                        // Shewchuk's orient2d and incircle bounds, with a margin of 2^-20 for good measure.
+        // ε = 2^-53 and Shewchuk's orient2d and incircle bounds, with a margin of 2^-20.
+        const EPS: f64 = 1.0 / 9_007_199_254_740_992.0;
         const CCW: f64 = (3.0 + 16.0 * EPS) * EPS * (1.0 + 1.0 / 1_048_576.0);
         const ICC: f64 = (10.0 + 96.0 * EPS) * EPS * (1.0 + 1.0 / 1_048_576.0);
         let dd = side * side;
