@@ -19,7 +19,7 @@
 //! point.
 
 use crate::error::{Error, Result};
-use crate::geometry::{in_circle, max, min, orient_value, Point};
+use crate::geometry::{hilbert_index, in_circle, max, min, orient_value, Point};
 use crate::mesh::NONE;
 
 /// A Delaunay triangulation of a point set; see the module doc for the conventions.
@@ -135,68 +135,6 @@ fn mix(i: u64) -> u32 {
     z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
     ((z ^ (z >> 31)) >> 32) as u32
-}
-
-/// One level of the Hilbert curve as a state machine: the state says how the current quadrant's
-/// sub-curve is transformed (bit 0: x and y swapped, bit 1: both complemented; the two commute);
-/// indexed by `4 * state + 2 * x_bit + y_bit`, an entry holds the quadrant's digit (bits 0–1)
-/// and the next state (bits 2–3).
-const HILBERT_STEP: [u8; 16] = {
-    let mut table = [0u8; 16];
-    let mut i = 0;
-    while i < 16 {
-        let (state, bx, by) = (i / 4, (i / 2) % 2, i % 2);
-        let (swap, comp) = (state % 2, state / 2);
-        let (mut tx, mut ty) = if swap == 1 { (by, bx) } else { (bx, by) };
-        tx ^= comp;
-        ty ^= comp;
-        let digit = (3 * tx) ^ ty;
-        // The standard rotation: in the lower quadrants the sub-curve is transposed, and in
-        // the lower-right one also reflected.
-        let (swap, comp) = if ty == 0 { (swap ^ 1, comp ^ tx) } else { (swap, comp) };
-        table[i] = (digit | ((swap + 2 * comp) << 2)) as u8;
-        i += 1;
-    }
-    table
-};
-
-/// Two levels of [`HILBERT_STEP`] at once: indexed by `16 * state + 4 * x_bits + y_bits` (two
-/// bits of each coordinate, the higher level first), an entry holds the two digits (bits 0–3)
-/// and the state after them (bits 4–5).
-const HILBERT_STEP2: [u8; 64] = {
-    let mut table = [0u8; 64];
-    let mut i = 0;
-    while i < 64 {
-        let (state, qx, qy) = (i / 16, (i / 4) % 4, i % 4);
-        let first = HILBERT_STEP[4 * state + 2 * (qx >> 1) + (qy >> 1)] as usize;
-        let second = HILBERT_STEP[4 * (first >> 2) + 2 * (qx & 1) + (qy & 1)] as usize;
-        table[i] = (((first & 3) << 2) | (second & 3) | ((second >> 2) << 4)) as u8;
-        i += 1;
-    }
-    table
-};
-
-/// Position of cell (x, y) of a 2^bits × 2^bits grid along the Hilbert curve (starting at
-/// (0, 0), first step along y). Branch-free: one table step per two levels.
-#[inline]
-pub(crate) fn hilbert_index(x: u32, y: u32, bits: u32) -> u32 {
-    let mut d = 0u32;
-    let mut state = 0u32;
-    let mut level = bits;
-    if level % 2 == 1 {
-        level -= 1;
-        let step = u32::from(HILBERT_STEP[((((x >> level) & 1) << 1) | ((y >> level) & 1)) as usize]);
-        d = step & 3;
-        state = step >> 2;
-    }
-    while level > 0 {
-        level -= 2;
-        let quads = (((x >> level) & 3) << 2) | ((y >> level) & 3);
-        let step = u32::from(HILBERT_STEP2[(16 * state + quads) as usize & 63]);
-        d = (d << 4) | (step & 15);
-        state = step >> 4;
-    }
-    d
 }
 
 /// Stable LSD radix sort of the keys by their high 32 bits, of which only the low `key_bits` are

@@ -184,57 +184,6 @@ fn bad_input_is_an_error() {
 }
 
 #[test]
-fn hilbert_index_visits_every_cell_once_between_neighbours() {
-    // On a 4 × 4 sub-grid at the top level, consecutive curve positions are adjacent cells.
-    let mut cells: Vec<(u32, u32, u32)> = Vec::new();
-    for x in 0..256u32 {
-        for y in 0..256u32 {
-            cells.push((hilbert_index(x, y, 8), x, y));
-        }
-    }
-    cells.sort_unstable();
-    for w in cells.windows(2) {
-        let (dx, dy) = (w[0].1.abs_diff(w[1].1), w[0].2.abs_diff(w[1].2));
-        assert_eq!(dx + dy, 1, "{w:?}");
-    }
-}
-
-#[test]
-fn hilbert_table_matches_the_rotation_formulation() {
-    // The textbook per-level rotation (Wikipedia's xy2d), which the table steps encode.
-    fn by_rotation(mut x: u32, mut y: u32, bits: u32) -> u32 {
-        let mut d = 0u32;
-        let mut s = 1u32 << (bits - 1);
-        while s > 0 {
-            let (rx, ry) = (u32::from(x & s != 0), u32::from(y & s != 0));
-            d += s * s * ((3 * rx) ^ ry);
-            if ry == 0 {
-                if rx == 1 {
-                    x = (2 * s - 1) - (x & (2 * s - 1));
-                    y = (2 * s - 1) - (y & (2 * s - 1));
-                }
-                std::mem::swap(&mut x, &mut y);
-            }
-            x &= s - 1;
-            y &= s - 1;
-            s >>= 1;
-        }
-        d
-    }
-    let mut z = 12345u32;
-    for bits in 1..=16u32 {
-        for _ in 0..2000 {
-            z ^= z << 13;
-            z ^= z >> 17;
-            z ^= z << 5;
-            let mask = (1u32 << bits) - 1;
-            let (x, y) = (z & mask, z.rotate_left(16) & mask);
-            assert_eq!(hilbert_index(x, y, bits), by_rotation(x, y, bits), "({x}, {y}) at {bits} bits");
-        }
-    }
-}
-
-#[test]
 fn static_bounds_decide_like_the_exact_predicates() {
     // Points of a box of side `s` at offset `o`, many of them nearly collinear or cocircular
     // (snapped to a coarse lattice and nudged by a few ulps), at scales from underflow-prone to

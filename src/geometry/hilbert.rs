@@ -1,6 +1,6 @@
 //! Position along a Hilbert curve, for sorting points so that neighbours in the order are
-//! neighbours in the plane: the curve of [`crate::delaunay::hilbert_index`], two levels per table
-//! step (half the dependent steps; used where every vertex or element gets a key).
+//! neighbours in the plane (the points-only Delaunay's insertion order, the mesher's spatial
+//! renumbering and density queue), two levels per table step (half the dependent steps).
 
 /// One level of the curve. The state says how the current sub-square is drawn: bit 0 set when
 /// it is transposed, bit 1 when it is also reflected through its centre. From the state and the
@@ -34,7 +34,7 @@ const TWO_LEVELS: [u8; 64] = {
 };
 
 /// Position of cell (x, y) of a 2^bits × 2^bits grid (`bits` ≤ 16, x and y below 2^bits) along
-/// the Hilbert curve that starts at (0, 0). Equal to [`crate::delaunay::hilbert_index`].
+/// the Hilbert curve that starts at (0, 0), first step along y.
 #[inline]
 pub fn hilbert_index(x: u32, y: u32, bits: u32) -> u32 {
     // An odd number of levels starts one level higher, in the transposed state: the cell lies
@@ -56,14 +56,36 @@ pub fn hilbert_index(x: u32, y: u32, bits: u32) -> u32 {
 mod tests {
     use super::*;
 
+    /// The textbook per-level rotation (xy2d), which the table steps encode.
+    fn by_rotation(mut x: u32, mut y: u32, bits: u32) -> u32 {
+        let mut d = 0u32;
+        let mut s = 1u32 << (bits - 1);
+        while s > 0 {
+            let (rx, ry) = (u32::from(x & s != 0), u32::from(y & s != 0));
+            d += s * s * ((3 * rx) ^ ry);
+            if ry == 0 {
+                if rx == 1 {
+                    x = (2 * s - 1) - (x & (2 * s - 1));
+                    y = (2 * s - 1) - (y & (2 * s - 1));
+                }
+                std::mem::swap(&mut x, &mut y);
+            }
+            x &= s - 1;
+            y &= s - 1;
+            s >>= 1;
+        }
+        d
+    }
+
     #[test]
-    fn same_curve_as_one_level_per_step() {
-        for bits in 0..=7 {
+    fn same_curve_as_the_rotation_formulation() {
+        assert_eq!(hilbert_index(0, 0, 0), 0);
+        for bits in 1..=7 {
             for x in 0..1u32 << bits {
                 for y in 0..1u32 << bits {
                     assert_eq!(
                         hilbert_index(x, y, bits),
-                        crate::delaunay::hilbert_index(x, y, bits),
+                        by_rotation(x, y, bits),
                         "({x}, {y}) at {bits} bits"
                     );
                 }
@@ -74,18 +96,14 @@ mod tests {
         for bits in 8..=16 {
             let top = (1u32 << bits) - 1;
             for (x, y) in [(0, 0), (top, 0), (0, top), (top, top)] {
-                assert_eq!(hilbert_index(x, y, bits), crate::delaunay::hilbert_index(x, y, bits));
+                assert_eq!(hilbert_index(x, y, bits), by_rotation(x, y, bits));
             }
             for _ in 0..20_000 {
                 s ^= s << 13;
                 s ^= s >> 7;
                 s ^= s << 17;
                 let (x, y) = ((s as u32) & top, ((s >> 32) as u32) & top);
-                assert_eq!(
-                    hilbert_index(x, y, bits),
-                    crate::delaunay::hilbert_index(x, y, bits),
-                    "({x}, {y}) at {bits} bits"
-                );
+                assert_eq!(hilbert_index(x, y, bits), by_rotation(x, y, bits), "({x}, {y}) at {bits} bits");
             }
         }
     }
