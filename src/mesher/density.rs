@@ -220,6 +220,6 @@ impl Generator<'_> {
 
     /// True when `q` lies inside the diametral circle of a fixed edge of the opened cavity.
     pub(super) fn encroaches_cavity_boundary(&self, q: Point) -> bool {
-        self.cav.boundary.iter().any(|&e| self.tri.seg[e as usize] != NONE && self.inside_diametral(e, q))
+        self.cav.boundary.iter().any(|&e| self.tri.is_fixed(e) && self.inside_diametral(e, q))
     }
 }

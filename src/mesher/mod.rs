@@ -19,7 +19,7 @@ use crate::geometry::{math, Point};
 use crate::mesh::{Mesh, Report, NONE};
 use crate::options::Options;
 use crate::trace::{Recorder, Stage};
-use crate::triangulation::{Cavity, Triangulation};
+use crate::triangulation::{Cavity, Triangulation, MAX_VERTICES};
 
 /// Meshes an already discretised boundary (see [`crate::domain::discretize`]) with 3-node
 /// elements.
@@ -47,11 +47,17 @@ impl<'a> Generator<'a> {
         if total < 3 {
             return Err(Error::InvalidDomain { message: "the boundary has fewer than three nodes".into() });
         }
-        if total as u64 >= options.max_nodes as u64 {
+        if total as u64 >= node_cap(options) {
+            return Err(Error::TooLarge { requested: total as u64, limit: node_cap(options), what: "nodes" });
+        }
+        // The density points are inserted before the node cap is next checked: together with the
+        // boundary they must stay within the triangulation's limit.
+        let seeded = total as u64 + sizes.len() as u64;
+        if seeded >= MAX_NODES {
             return Err(Error::TooLarge {
-                requested: total as u64,
-                limit: options.max_nodes as u64,
-                what: "nodes",
+                requested: seeded,
+                limit: MAX_NODES,
+                what: "nodes (boundary and density points)",
             });
         }
         // Translate to the bounding-box centre.
@@ -111,6 +117,16 @@ impl<'a> Generator<'a> {
         g.record_stage(Stage::Smoothing);
         Ok(g)
     }
+}
+
+/// The most nodes a mesh may have, whatever [`Options::max_nodes`] says: the triangulation's
+/// halfedge ids must leave bit 31 free for its fixed flag ([`MAX_VERTICES`], the three enclosing
+/// vertices included).
+const MAX_NODES: u64 = MAX_VERTICES as u64 - 3;
+
+/// The node cap in force: [`Options::max_nodes`], at most [`MAX_NODES`].
+fn node_cap(options: &Options) -> u64 {
+    (options.max_nodes as u64).min(MAX_NODES)
 }
 
 /// The state shared by the stages.
@@ -241,11 +257,11 @@ impl Generator<'_> {
                 estimate += area / (0.75 * h2);
             }
         }
-        let cap = self.options.max_nodes as f64;
+        let cap = node_cap(self.options) as f64;
         if !(estimate <= cap) {
             return Err(Error::TooLarge {
                 requested: if estimate.is_finite() { estimate as u64 } else { u64::MAX },
-                limit: self.options.max_nodes as u64,
+                limit: node_cap(self.options),
                 what: "nodes (estimated from the spacing)",
             });
         }
@@ -262,10 +278,10 @@ impl Generator<'_> {
     /// Inserts a vertex through the current cavity and records its data.
     pub fn commit(&mut self, p: Point, h: f64, curve: u32, t: f64) -> Result<u32> {
         self.check_work()?;
-        if self.node_count() + 1 >= self.options.max_nodes as usize {
+        if self.node_count() as u64 + 1 >= node_cap(self.options) {
             return Err(Error::TooLarge {
                 requested: self.node_count() as u64 + 1,
-                limit: self.options.max_nodes as u64,
+                limit: node_cap(self.options),
                 what: "nodes",
             });
         }
@@ -286,5 +302,29 @@ impl Generator<'_> {
             self.vt[v as usize] = t;
         }
         Ok(v)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{mesh, Domain};
+
+    #[test]
+    fn the_node_cap_keeps_halfedge_ids_below_the_fixed_flag() {
+        assert_eq!(node_cap(&Options::default()), 10_000_000);
+        assert_eq!(node_cap(&Options::default().with_max_nodes(u32::MAX)), MAX_NODES);
+        // Fewer than two triangle slots per vertex (the enclosing three included), three
+        // halfedges each: all ids stay below bit 31.
+        assert!(3 * 2 * (MAX_NODES + 3) <= 1 << 31);
+        // A request beyond it is refused, whatever `max_nodes` allows.
+        let d = Domain::from_json(r#"{ "boundary": ["M0 0 L1 0 L1 1 L0 1 Z"], "h": 1e-5 }"#).unwrap();
+        match mesh(&d, &Options::default().with_max_nodes(u32::MAX)) {
+            Err(Error::TooLarge { limit, requested, .. }) => {
+                assert_eq!(limit, MAX_NODES);
+                assert!(requested > MAX_NODES);
+            }
+            other => panic!("{:?}", other.map(|m| m.elements.len())),
+        }
     }
 }

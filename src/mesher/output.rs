@@ -76,10 +76,14 @@ impl Generator<'_> {
             }
             let corners = tri.corners(t);
             elements.extend_from_slice(&corners.map(|v| node_id[v as usize]));
-            let i = 3 * t as usize;
-            let twins = &tri.twin[i..i + 3];
-            let nbs =
-                [0, 1, 2].map(|k| if twins[k] == NONE { NONE } else { elem_id[(twins[k] / 3) as usize] });
+            let nbs = [0, 1, 2].map(|k| {
+                let f = tri.twin(3 * t + k);
+                if f == NONE {
+                    NONE
+                } else {
+                    elem_id[(f / 3) as usize]
+                }
+            });
             neighbors.extend_from_slice(&nbs);
             for (i, &nb) in (0..3).zip(&nbs) {
                 let e = 3 * t + i;
@@ -87,7 +91,7 @@ impl Generator<'_> {
                     let (a, b) = (tri.tri[e as usize], tri.tri[next(e) as usize]);
                     boundary_edges.push(node_id[a as usize]);
                     boundary_edges.push(node_id[b as usize]);
-                    let s = tri.seg[e as usize];
+                    let s = tri.seg(e);
                     if s == NONE {
                         return Err(Error::Internal {
                             message: "a domain side without neighbour is not a boundary edge".into(),
@@ -138,7 +142,7 @@ impl Generator<'_> {
         let mut split = 0;
         for (a, b) in ends {
             let Some(h) = self.tri.find_edge(a, b) else { continue };
-            if self.tri.seg[h as usize] != NONE && self.split_segment(h)? {
+            if self.tri.is_fixed(h) && self.split_segment(h)? {
                 split += 1;
             }
         }

@@ -29,8 +29,7 @@ impl Generator<'_> {
         let budget = (4 * self.node_count() + 10_000).min(self.options.max_nodes as usize);
         let mut segq: Vec<u32> = Vec::new();
         for e in 0..self.tri.tri.len() as u32 {
-            if self.tri.seg[e as usize] != NONE && self.tri.alive(e / 3) && self.tri.inside[(e / 3) as usize]
-            {
+            if self.tri.is_fixed(e) && self.tri.alive(e / 3) && self.tri.inside[(e / 3) as usize] {
                 segq.push(e);
             }
         }
@@ -47,10 +46,7 @@ impl Generator<'_> {
                 if self.node_count() >= budget {
                     break;
                 }
-                if !self.tri.alive(e / 3)
-                    || self.tri.seg[e as usize] == NONE
-                    || !self.tri.inside[(e / 3) as usize]
-                {
+                if !self.tri.alive(e / 3) || self.tri.seg(e) == NONE || !self.tri.inside[(e / 3) as usize] {
                     continue;
                 }
                 if self.encroached(e) && self.split_segment(e)? {
@@ -96,15 +92,12 @@ impl Generator<'_> {
                         .boundary
                         .iter()
                         .copied()
-                        .filter(|&e| self.tri.seg[e as usize] != NONE && self.inside_diametral(e, cc))
+                        .filter(|&e| self.tri.is_fixed(e) && self.inside_diametral(e, cc))
                         .collect();
                     if !encroached.is_empty() {
                         let mut split_any = false;
                         for e in encroached {
-                            if self.tri.alive(e / 3)
-                                && self.tri.seg[e as usize] != NONE
-                                && self.split_segment(e)?
-                            {
+                            if self.tri.alive(e / 3) && self.tri.is_fixed(e) && self.split_segment(e)? {
                                 split_any = true;
                                 self.queue_created(&mut segq, &mut triq);
                             }
@@ -157,15 +150,15 @@ impl Generator<'_> {
             triq.push(t);
             for i in 0..3 {
                 let e = 3 * t + i;
-                if self.tri.seg[e as usize] != NONE {
+                if self.tri.is_fixed(e) {
                     segq.push(e);
                 }
             }
             // The far side of the fan's outer edge may now see a fixed edge encroached.
-            let outer = self.tri.twin[3 * t as usize];
+            let outer = self.tri.twin(3 * t);
             if outer != NONE {
                 for k in [outer, next(outer), prev(outer)] {
-                    if self.tri.seg[k as usize] != NONE {
+                    if self.tri.is_fixed(k) {
                         segq.push(k);
                     }
                 }
@@ -210,7 +203,7 @@ impl Generator<'_> {
         }
         let e_out = 3 * t + k as u32; // leaves the small-angle vertex
         let e_in = prev(e_out);
-        if self.tri.seg[e_out as usize] != NONE && self.tri.seg[e_in as usize] != NONE {
+        if self.tri.is_fixed(e_out) && self.tri.is_fixed(e_in) {
             return true;
         }
         // Shortest side joining two boundary curves that meet at a sharp corner c, its ends at
@@ -294,7 +287,7 @@ impl Generator<'_> {
     /// Splits the subsegment of fixed halfedge `e` at its curve's parameter midpoint. Returns
     /// false when the split point cannot be inserted validly (the subsegment is then kept).
     pub(super) fn split_segment(&mut self, e: u32) -> Result<bool> {
-        let s = self.tri.seg[e as usize];
+        let s = self.tri.seg(e);
         let Subsegment { a, b, curve, ta, tb } = self.tri.subsegs[s as usize];
         if dist2(self.tri.p(a), self.tri.p(b)) < 4.0 * self.min_edge * self.min_edge {
             return Ok(false);
@@ -306,7 +299,7 @@ impl Generator<'_> {
         let Some(cv) = self.curves.get(curve as usize) else { return Ok(false) };
         let q = cv.point(tm);
         let p = [q[0] - self.shift[0], q[1] - self.shift[1]];
-        let f = self.tri.twin[e as usize];
+        let f = self.tri.twin(e);
         let mut seeds = vec![e / 3];
         if f != NONE {
             seeds.push(f / 3);
@@ -323,11 +316,7 @@ impl Generator<'_> {
         self.tri.subsegs.push(Subsegment { a: v, b, curve, ta: tm, tb });
         for (w, id) in [(a, s), (b, s2)] {
             if let Some(h) = self.tri.fan_edge_to(v, w) {
-                self.tri.seg[h as usize] = id;
-                let tw = self.tri.twin[h as usize];
-                if tw != NONE {
-                    self.tri.seg[tw as usize] = id;
-                }
+                self.tri.fix(h, id);
             }
         }
         Ok(true)

@@ -63,10 +63,10 @@ impl Generator<'_> {
                 // Each side's quad holds the element's three corners and the far apex.
                 let own = tri.corners(t).iter().any(|&v| moved_node[v as usize]);
                 for e in 3 * t..3 * t + 3 {
-                    let f = tri.twin[e as usize];
+                    let f = tri.twin(e);
                     if f != NONE
                         && e < f
-                        && tri.seg[e as usize] == NONE
+                        && tri.seg(e) == NONE
                         && (own || moved_node[tri.tri[prev(f) as usize] as usize])
                     {
                         stack.push(e);
@@ -90,7 +90,7 @@ impl Generator<'_> {
             let n = next(e) as usize;
             ring.far.push(tri.p(tri.tri[n]));
             ring.inside.push(tri.inside[(e / 3) as usize]);
-            ring.outer_fixed.push(tri.seg[n] != NONE);
+            ring.outer_fixed.push(tri.is_fixed(n as u32));
         }
         ring.far.push(ring.far[0]);
         true
@@ -127,7 +127,7 @@ impl Generator<'_> {
         let t = self.vt[v as usize];
         let mut range = (f64::NAN, f64::NAN);
         for &e in &ring.edges {
-            let s = self.tri.seg[e as usize];
+            let s = self.tri.seg(e);
             if s == NONE {
                 continue;
             }
@@ -234,7 +234,7 @@ impl Generator<'_> {
     fn slide_parameters(&mut self, v: u32, ring: &[u32], t: f64) {
         self.vt[v as usize] = t;
         for &e in ring {
-            let s = self.tri.seg[e as usize];
+            let s = self.tri.seg(e);
             if s == NONE {
                 continue;
             }

@@ -68,14 +68,6 @@ impl Triangulation {
         Ok(())
     }
 
-    fn fix(&mut self, e: u32, s: u32) {
-        self.seg[e as usize] = s;
-        let f = self.twin[e as usize];
-        if f != NONE {
-            self.seg[f as usize] = s;
-        }
-    }
-
     /// The edges crossing the open segment u→v, as vertex pairs, found by walking from `u`.
     fn crossing_edges(&self, u: u32, v: u32) -> Result<Vec<(u32, u32)>, ConstrainError> {
         let (pu, pv) = (self.p(u), self.p(v));
@@ -113,11 +105,11 @@ impl Triangulation {
         let mut h = found; // right → left, crossing
         loop {
             let (r, l) = (self.tri[h as usize], self.tri[next(h) as usize]);
-            if self.seg[h as usize] != NONE {
+            if self.is_fixed(h) {
                 return Err(ConstrainError::CrossesFixed(r, l));
             }
             out.push((r, l));
-            let f = self.twin[h as usize];
+            let f = self.twin(h);
             if f == NONE {
                 return Err(ConstrainError::Stuck);
             }

@@ -2,7 +2,7 @@
 //! (paper §3 iv–v: collect the elements whose circumcircles contain the new node, remove them,
 //! and connect the node to the boundary of the opened block).
 
-use super::{next, Triangulation};
+use super::{next, tagged_fixed, untag, Triangulation, FIXED};
 use crate::geometry::{dist2, in_circle, orient, Orientation, Point};
 use crate::mesh::NONE;
 
@@ -78,10 +78,11 @@ impl Triangulation {
             if exit == NONE {
                 return Located::Lost;
             }
-            if self.seg[exit as usize] != NONE && !cross_fixed {
+            let raw = self.twin[exit as usize];
+            if tagged_fixed(raw) && !cross_fixed {
                 return Located::Blocked(exit);
             }
-            let f = self.twin[exit as usize];
+            let f = untag(raw);
             if f == NONE {
                 return Located::Lost;
             }
@@ -105,7 +106,7 @@ impl Triangulation {
                 let u = self.p(self.tri[e as usize]);
                 let v = self.p(self.tri[next(e) as usize]);
                 if orient(u, v, p) == Orientation::Cw {
-                    let f = self.twin[e as usize];
+                    let f = self.twin(e);
                     if f == NONE {
                         return Located::Lost;
                     }
@@ -146,24 +147,25 @@ impl Triangulation {
                 cav.triangles.push(t);
             }
         }
-        let crossable_twin = if crossable == NONE { NONE } else { self.twin[crossable as usize] };
+        let crossable_twin = if crossable == NONE { NONE } else { self.twin(crossable) };
         let mut fixed_boundary = false;
         let mut k = 0;
         while k < cav.triangles.len() {
             let t = cav.triangles[k];
             k += 1;
             let i = 3 * t as usize;
-            let (twins, segs) = (&self.twin[i..i + 3], &self.seg[i..i + 3]);
+            // The stored twins carry the fixed flags: no `seg` read.
+            let twins = &self.twin[i..i + 3];
             for j in 0..3 {
                 let e = i as u32 + j as u32;
-                let f = twins[j];
-                let fixed = segs[j] != NONE && e != crossable && e != crossable_twin;
-                if f == NONE || fixed {
+                let raw = twins[j];
+                let fixed = tagged_fixed(raw) && e != crossable && e != crossable_twin;
+                if raw == NONE || fixed {
                     fixed_boundary |= fixed;
                     cav.boundary.push(e);
                     continue;
                 }
-                let u = f / 3;
+                let u = (raw & !FIXED) / 3;
                 if self.stamp[u as usize] == g {
                     continue;
                 }
@@ -182,7 +184,7 @@ impl Triangulation {
         // an edge would be lost inside the cavity, which is then refused.
         if fixed_boundary {
             for &e in &cav.boundary {
-                let f = self.twin[e as usize];
+                let f = self.twin(e);
                 if f != NONE && self.stamp[(f / 3) as usize] == g {
                     return false;
                 }
@@ -229,12 +231,13 @@ impl Triangulation {
     /// inherit the region of the cavity triangle that owned their boundary edge; they are listed
     /// in `cav.created`.
     pub fn commit_cavity(&mut self, v: u32, cav: &mut Cavity) {
-        // Record each boundary edge before overwriting the slots.
+        // Record each boundary edge before overwriting the slots: its stored twin (with the
+        // fixed flag) and, only for a fixed edge, its subsegment.
         let mut edges = std::mem::take(&mut cav.edges);
         edges.clear();
         edges.extend(cav.boundary.iter().map(|&e| {
             let i = e as usize;
-            (self.tri[i], self.tri[next(e) as usize], self.twin[i], self.seg[i], self.inside[i / 3])
+            (self.tri[i], self.tri[next(e) as usize], self.twin[i], self.seg(e), self.inside[i / 3])
         }));
         // The fan reuses the cavity's slots, last first (as if they had gone through the free
         // list), then free or new ones; a fan always has two triangles more than its cavity, so
@@ -252,14 +255,17 @@ impl Triangulation {
             let t = self.alloc_triangle();
             cav.created.push(t);
         }
-        for (&t, &(a, b, outer, s, ins)) in cav.created.iter().zip(&edges) {
+        for (&t, &(a, b, outer_raw, s, ins)) in cav.created.iter().zip(&edges) {
             let i = 3 * t as usize;
             self.tri[i..i + 3].copy_from_slice(&[a, b, v]);
-            self.twin[i..i + 3].copy_from_slice(&[outer, NONE, NONE]);
-            self.seg[i..i + 3].copy_from_slice(&[s, NONE, NONE]);
-            // (The outer side already carries the same fixed id: twins share it.)
-            if outer != NONE {
-                self.twin[outer as usize] = i as u32;
+            // The two fan sides are linked below; `seg` is written only for a fixed edge.
+            self.twin[i..i + 3].copy_from_slice(&[outer_raw, NONE, NONE]);
+            if s != NONE {
+                self.seg[i] = s;
+            }
+            // (The outer side already carries the same fixed id and flag: twins share them.)
+            if outer_raw != NONE {
+                self.twin[(outer_raw & !FIXED) as usize] = i as u32 | (outer_raw & FIXED);
             }
             self.inside[t as usize] = ins;
             self.fan_of[a as usize] = t;

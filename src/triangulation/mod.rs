@@ -2,10 +2,15 @@
 //! Bowyer–Watson insertion, edge flips, constraint recovery and region flooding.
 //!
 //! Vocabulary (Triangle's): halfedge `e = 3t + i` of triangle `t` runs from its *origin*
-//! `tri[e]` to its *destination* `tri[next(e)]`; the third corner is the *apex*. `twin[e]` is the
+//! `tri[e]` to its *destination* `tri[next(e)]`; the third corner is the *apex*. `twin(e)` is the
 //! opposite halfedge in the neighbouring triangle, or [`NONE`] on the hull. Every live triangle is
-//! counter-clockwise. A halfedge with `seg[e] != NONE` is *fixed*: it lies on boundary subsegment
-//! `seg[e]` and neither flips nor cavities cross it (except the one a split removes).
+//! counter-clockwise. A halfedge with `seg(e) != NONE` is *fixed*: it lies on boundary subsegment
+//! `seg(e)` and neither flips nor cavities cross it (except the one a split removes).
+//!
+//! The stored `twin` entry also carries the fixed flag in bit 31 ([`FIXED`]), so that the walks
+//! and the cavity search learn whether an edge is fixed from the array they read anyway; `seg`
+//! is read only for the id of a fixed edge. Halfedge ids stay below bit 31 because a
+//! triangulation holds at most [`MAX_VERTICES`] vertices (the generator's node cap enforces it).
 //!
 //! The triangulation always covers a large enclosing triangle (three *super* vertices `0, 1, 2`),
 //! so walks never fall off the hull; [`Triangulation::inside`] says which triangles are domain.
@@ -22,6 +27,20 @@ pub(crate) use permute::by_vertex;
 
 use crate::geometry::{in_circle, orient, Orientation, Point};
 use crate::mesh::NONE;
+
+/// Bit 31 of a stored `twin` entry: the edge is fixed. The hull's entry ([`NONE`]) is never fixed.
+const FIXED: u32 = 1 << 31;
+
+/// The most triangle slots whose halfedge ids (`3t + i`) stay below [`FIXED`] and, with the flag,
+/// never equal [`NONE`].
+const MAX_SLOTS: usize = (FIXED as usize - 1) / 3;
+
+/// The most vertices (the three enclosing ones included) a triangulation may hold: it has fewer
+/// than two triangle slots per vertex (a fan always reuses all of its cavity's slots, so none is
+/// left free), which keeps the slots within [`MAX_SLOTS`].
+pub const MAX_VERTICES: usize = MAX_SLOTS / 2 - 1;
+
+const _: () = assert!(3 * (2 * MAX_VERTICES) <= FIXED as usize - 1);
 
 /// `next(e)`: the following halfedge in the same triangle.
 #[inline]
@@ -58,8 +77,11 @@ pub struct Subsegment {
 pub struct Triangulation {
     pub pts: Vec<Point>,
     pub tri: Vec<u32>,
-    pub twin: Vec<u32>,
-    pub seg: Vec<u32>,
+    /// Per halfedge: the twin, with the [`FIXED`] flag (read through [`Triangulation::twin`]).
+    twin: Vec<u32>,
+    /// Per halfedge: the subsegment of a fixed edge (read through [`Triangulation::seg`], written
+    /// with the flag by [`Triangulation::fix`] and `link`; stale where the flag is clear).
+    seg: Vec<u32>,
     pub inside: Vec<bool>,
     /// One halfedge leaving each vertex (NONE before the vertex is inserted).
     pub vert_edge: Vec<u32>,
@@ -147,6 +169,28 @@ impl Triangulation {
         [c[0], c[1], c[2]]
     }
 
+    /// The twin of halfedge `e`, or NONE on the hull.
+    #[inline]
+    pub fn twin(&self, e: u32) -> u32 {
+        untag(self.twin[e as usize])
+    }
+
+    /// True when halfedge `e` is fixed (lies on a subsegment).
+    #[inline]
+    pub fn is_fixed(&self, e: u32) -> bool {
+        tagged_fixed(self.twin[e as usize])
+    }
+
+    /// The subsegment of fixed halfedge `e`, or NONE (`seg` is read only for a fixed edge).
+    #[inline]
+    pub fn seg(&self, e: u32) -> u32 {
+        if self.is_fixed(e) {
+            self.seg[e as usize]
+        } else {
+            NONE
+        }
+    }
+
     /// True for one of the three enclosing vertices.
     #[inline]
     pub fn is_super(v: u32) -> bool {
@@ -157,12 +201,28 @@ impl Triangulation {
     #[inline]
     fn link(&mut self, a: u32, b: u32, s: u32) {
         if a != NONE {
-            self.twin[a as usize] = b;
-            self.seg[a as usize] = s;
+            self.twin[a as usize] = tag(b, s);
+            if s != NONE {
+                self.seg[a as usize] = s;
+            }
         }
         if b != NONE {
-            self.twin[b as usize] = a;
-            self.seg[b as usize] = s;
+            self.twin[b as usize] = tag(a, s);
+            if s != NONE {
+                self.seg[b as usize] = s;
+            }
+        }
+    }
+
+    /// Fixes the edge of halfedge `e` (both sides) as subsegment `s`.
+    pub fn fix(&mut self, e: u32, s: u32) {
+        let f = self.twin(e);
+        debug_assert!(f != NONE, "a hull edge is never fixed");
+        self.twin[e as usize] = tag(f, s);
+        self.seg[e as usize] = s;
+        if f != NONE {
+            self.twin[f as usize] = tag(e, s);
+            self.seg[f as usize] = s;
         }
     }
 
@@ -170,6 +230,7 @@ impl Triangulation {
         if let Some(t) = self.free.pop() {
             t
         } else {
+            debug_assert!(self.slots() < MAX_SLOTS, "more vertices than MAX_VERTICES");
             let t = self.slots() as u32;
             self.tri.extend_from_slice(&[NONE; 3]);
             self.twin.extend_from_slice(&[NONE; 3]);
@@ -184,12 +245,7 @@ impl Triangulation {
     /// vertex, or NONE at the hull.
     #[inline]
     pub fn rotate_ccw(&self, e: u32) -> u32 {
-        let t = self.twin[prev(e) as usize];
-        if t == NONE {
-            NONE
-        } else {
-            t
-        }
+        self.twin(prev(e))
     }
 
     /// The halfedge from `a` to `b`, if that edge exists.
@@ -214,7 +270,7 @@ impl Triangulation {
         // The vertex may be on the hull: walk clockwise too.
         let mut e = start;
         for _ in 0..limit {
-            let tw = self.twin[e as usize];
+            let tw = self.twin(e);
             if tw == NONE {
                 return None;
             }
@@ -258,17 +314,17 @@ impl Triangulation {
     /// halfedge `d→c`. The caller checks that the quad is strictly convex.
     pub fn flip(&mut self, e: u32) -> u32 {
         self.work += 1;
-        let f = self.twin[e as usize];
+        let f = self.twin(e);
         let t = e / 3;
         let t2 = f / 3;
         let a = self.tri[e as usize];
         let b = self.tri[next(e) as usize];
         let c = self.tri[prev(e) as usize];
         let d = self.tri[prev(f) as usize];
-        let (n_bc, s_bc) = (self.twin[next(e) as usize], self.seg[next(e) as usize]);
-        let (n_ca, s_ca) = (self.twin[prev(e) as usize], self.seg[prev(e) as usize]);
-        let (n_ad, s_ad) = (self.twin[next(f) as usize], self.seg[next(f) as usize]);
-        let (n_db, s_db) = (self.twin[prev(f) as usize], self.seg[prev(f) as usize]);
+        let (n_bc, s_bc) = (self.twin(next(e)), self.seg(next(e)));
+        let (n_ca, s_ca) = (self.twin(prev(e)), self.seg(prev(e)));
+        let (n_ad, s_ad) = (self.twin(next(f)), self.seg(next(f)));
+        let (n_db, s_db) = (self.twin(prev(f)), self.seg(prev(f)));
         let (i, j) = (3 * t, 3 * t2);
         // t = (a, d, c), t2 = (b, c, d)
         self.tri[i as usize] = a;
@@ -292,8 +348,8 @@ impl Triangulation {
     /// True when the edge of `e` may be flipped: it has a twin, is not fixed, and its quad is
     /// strictly convex.
     pub fn flippable(&self, e: u32) -> bool {
-        let f = self.twin[e as usize];
-        if f == NONE || self.seg[e as usize] != NONE {
+        let f = self.twin(e);
+        if f == NONE || self.is_fixed(e) {
             return false;
         }
         let a = self.p(self.tri[e as usize]);
@@ -305,8 +361,8 @@ impl Triangulation {
 
     /// True when the edge of `e` is locally Delaunay (or fixed, or on the hull).
     pub fn locally_delaunay(&self, e: u32) -> bool {
-        let f = self.twin[e as usize];
-        if f == NONE || self.seg[e as usize] != NONE {
+        let f = self.twin(e);
+        if f == NONE || self.is_fixed(e) {
             return true;
         }
         let t = e / 3;
@@ -333,7 +389,7 @@ impl Triangulation {
             let dc = self.flip(e);
             flips += 1;
             let t = dc / 3;
-            let t2 = self.twin[dc as usize] / 3;
+            let t2 = self.twin(dc) / 3;
             // The four outer edges of the new quad.
             stack.push(3 * t);
             stack.push(3 * t + 2);
@@ -357,12 +413,12 @@ impl Triangulation {
                     self.inside[t as usize] = ins;
                     for i in 0..3 {
                         let e = 3 * t + i;
-                        let f = self.twin[e as usize];
+                        let f = self.twin(e);
                         if f == NONE || seen[(f / 3) as usize] {
                             continue;
                         }
                         seen[(f / 3) as usize] = true;
-                        let flip = self.seg[e as usize] != NONE;
+                        let flip = self.is_fixed(e);
                         stack.push((f / 3, ins ^ flip));
                     }
                 }
@@ -371,7 +427,7 @@ impl Triangulation {
     }
 
     /// Checks the structural invariants (twins symmetric, triangles CCW, fixed flags shared by
-    /// twins, vertex edges valid). For tests and debugging.
+    /// twins and agreeing with the subsegment ids, vertex edges valid). For tests and debugging.
     pub fn sanity_check(&self) -> Result<(), String> {
         for t in 0..self.slots() as u32 {
             if !self.alive(t) {
@@ -383,19 +439,22 @@ impl Triangulation {
             }
             for i in 0..3 {
                 let e = 3 * t + i;
-                let f = self.twin[e as usize];
+                if self.is_fixed(e) && self.seg[e as usize] == NONE {
+                    return Err(format!("fixed halfedge {e} has no subsegment"));
+                }
+                let f = self.twin(e);
                 if f == NONE {
                     continue;
                 }
-                if self.twin[f as usize] != e {
-                    return Err(format!("twin of {e} is {f} but twin of {f} is {}", self.twin[f as usize]));
+                if self.twin(f) != e {
+                    return Err(format!("twin of {e} is {f} but twin of {f} is {}", self.twin(f)));
                 }
                 if self.tri[f as usize] != self.tri[next(e) as usize]
                     || self.tri[next(f) as usize] != self.tri[e as usize]
                 {
                     return Err(format!("halfedges {e} and {f} do not share their vertices"));
                 }
-                if self.seg[e as usize] != self.seg[f as usize] {
+                if self.is_fixed(e) != self.is_fixed(f) || self.seg(e) != self.seg(f) {
                     return Err(format!("fixed flag differs across {e}/{f}"));
                 }
             }
@@ -407,6 +466,33 @@ impl Triangulation {
         }
         Ok(())
     }
+}
+
+/// The stored `twin` entry of a halfedge whose twin is `f` (NONE on the hull) and whose
+/// subsegment is `s` (NONE when not fixed).
+#[inline]
+fn tag(f: u32, s: u32) -> u32 {
+    if s != NONE && f != NONE {
+        f | FIXED
+    } else {
+        f
+    }
+}
+
+/// The twin in a stored `twin` entry.
+#[inline]
+fn untag(raw: u32) -> u32 {
+    if raw == NONE {
+        NONE
+    } else {
+        raw & !FIXED
+    }
+}
+
+/// The fixed flag of a stored `twin` entry.
+#[inline]
+fn tagged_fixed(raw: u32) -> bool {
+    raw != NONE && raw & FIXED != 0
 }
 
 #[cfg(test)]

@@ -1,7 +1,7 @@
 //! Renumbering of vertices and triangle slots (for memory locality), keeping the triangulation
 //! the same; releasing what an output no longer needs.
 
-use super::{Subsegment, Triangulation};
+use super::{Subsegment, Triangulation, FIXED};
 use crate::mesh::NONE;
 
 impl Triangulation {
@@ -28,7 +28,14 @@ impl Triangulation {
             *s = Subsegment { a: new_vertex[s.a as usize], b: new_vertex[s.b as usize], ..*s };
         }
         per_halfedge(&mut self.tri, old_slot, |v| new_vertex[v as usize]);
-        per_halfedge(&mut self.twin, old_slot, halfedge);
+        // (The fixed flag stays with its halfedge.)
+        per_halfedge(&mut self.twin, old_slot, |raw| {
+            if raw == NONE {
+                NONE
+            } else {
+                halfedge(raw & !FIXED) | raw & FIXED
+            }
+        });
         per_halfedge(&mut self.seg, old_slot, |s| s);
         per_triangle(&mut self.inside, old_slot);
         self.stamp.truncate(old_slot.len());

@@ -35,7 +35,7 @@ fn assert_delaunay(t: &Triangulation) {
         }
         let [a, b, c] = t.corners(tr);
         for i in 0..3 {
-            let f = t.twin[(3 * tr + i) as usize];
+            let f = t.twin(3 * tr + i);
             if f == NONE {
                 continue;
             }
@@ -109,7 +109,7 @@ fn constraints_are_recovered_and_fixed() {
         match t.insert_constraint(w[0], w[1], s) {
             Ok(()) => {
                 let e = t.find_edge(w[0], w[1]).expect("constraint edge present");
-                assert_eq!(t.seg[e as usize], s);
+                assert_eq!(t.seg(e), s);
             }
             // A zig-zag may cross an earlier constraint; that must be reported, not forced.
             Err(ConstrainError::CrossesFixed(..)) | Err(ConstrainError::VertexOnSegment(_)) => {}
@@ -154,7 +154,7 @@ fn permuting_vertices_and_slots_keeps_the_triangulation() {
     let s = t.subsegs[0];
     assert_eq!((s.a, s.b), (new_vertex[a as usize], new_vertex[b as usize]));
     let e = t.find_edge(s.a, s.b).expect("the fixed edge survives");
-    assert_eq!(t.seg[e as usize], 0);
+    assert_eq!(t.seg(e), 0);
     // Insertion still works on the renumbered arrays, whose cavity scratch (fan slots, stamps)
     // was reset or kept rather than permuted: every later cavity is still the exact one.
     let Located::In(home) = t.locate(0, [0.25, 0.75]) else { panic!("lost") };
@@ -173,4 +173,53 @@ fn permuting_vertices_and_slots_keeps_the_triangulation() {
     // No vertex lost: Euler's count for a triangular hull.
     let live = (0..t.slots() as u32).filter(|&x| t.alive(x)).count();
     assert_eq!(live, 2 * t.pts.len() - 5);
+}
+
+#[test]
+fn fixed_flags_stop_walks_and_cavities_and_follow_a_split() {
+    let mut t = random_triangulation(600, 3);
+    let (a, b) = (5, 400);
+    t.subsegs.push(Subsegment { a, b, curve: 0, ta: 0.0, tb: 1.0 });
+    t.insert_constraint(a, b, 0).unwrap();
+    let fixed = |t: &Triangulation| -> Vec<u32> {
+        (0..t.tri.len() as u32).filter(|&e| t.alive(e / 3) && t.is_fixed(e)).collect()
+    };
+    let e = t.find_edge(a, b).unwrap();
+    let f = t.twin(e);
+    assert_eq!(fixed(&t), [e.min(f), e.max(f)]);
+    assert_eq!((t.seg(e), t.seg(f), t.seg(next(e))), (0, 0, NONE));
+    // Just across the edge's midpoint, seen from the triangle on its left (that of a→b).
+    let (pa, pb) = (t.p(a), t.p(b));
+    let mid = [0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1])];
+    let right = [1e-7 * (pb[1] - pa[1]), 1e-7 * (pa[0] - pb[0])];
+    let beyond = [mid[0] + right[0], mid[1] + right[1]];
+    assert_eq!(t.walk(e / 3, beyond, false), Located::Blocked(e));
+    assert_eq!(t.walk(e / 3, beyond, true), Located::In(f / 3));
+    // A cavity on one side never takes the other side's triangle, though its circumcircle
+    // contains the point.
+    let before = [mid[0] - right[0], mid[1] - right[1]];
+    let [x, y, z] = t.corners(f / 3);
+    assert!(in_circle(t.p(x), t.p(y), t.p(z), before));
+    let mut cav = Cavity::new();
+    assert!(t.open_cavity(before, &[e / 3], NONE, &mut cav));
+    assert!(!cav.triangles.contains(&(f / 3)) && cav.boundary.contains(&e));
+    let v = t.push_point(before);
+    t.commit_cavity(v, &mut cav);
+    t.sanity_check().unwrap();
+    let e = t.find_edge(a, b).expect("the fixed edge stays");
+    assert_eq!((fixed(&t).len(), t.seg(e)), (2, 0));
+    // Splitting it: the cavity crosses the one edge it may, and the halves are fixed anew.
+    let f = t.twin(e);
+    assert!(t.open_cavity(mid, &[e / 3, f / 3], e, &mut cav));
+    let m = t.push_point(mid);
+    t.commit_cavity(m, &mut cav);
+    assert!(fixed(&t).is_empty());
+    t.subsegs.push(Subsegment { a: m, b, curve: 0, ta: 0.5, tb: 1.0 });
+    for (w, s) in [(a, 0), (b, 1)] {
+        let h = t.fan_edge_to(m, w).unwrap();
+        t.fix(h, s);
+        assert_eq!((t.seg(h), t.seg(t.twin(h)), t.is_fixed(t.twin(h))), (s, s, true));
+    }
+    assert_eq!(fixed(&t).len(), 4);
+    t.sanity_check().unwrap();
 }
