@@ -38,8 +38,10 @@ async function runCase(name, n, reps) {
   const cold = cpu() - t;
   // V8 compiles wasm twice (Liftoff at once, TurboFan in background threads whose CPU time counts
   // here): the first few calls after the cold one still pay for the optimising tier, more for a
-  // larger module. The same untimed warm-up calls for every tool, so "warm" is the steady state.
-  for (let i = 0; i < WARMUP(n); i++) f(input);
+  // larger module. The same untimed warm-up for every tool, so "warm" is the steady state: at
+  // least WARMUP(n) calls and at least WARMUP_CPU_S of process CPU time since the cold call began
+  // (on a loaded machine the background compile can outlast a fixed number of short calls).
+  for (let i = 0; i < WARMUP(n) || cpu() - t < WARMUP_CPU_S; i++) f(input);
   const times = [];
   for (let i = 0; i < reps; i++) {
     t = cpu();
@@ -52,6 +54,7 @@ async function runCase(name, n, reps) {
 
 /** Untimed calls between the cold one and the timed ones (see runCase). */
 const WARMUP = (n) => (n <= 1e4 ? 20 : n <= 1e5 ? 4 : 1);
+const WARMUP_CPU_S = 1.0;
 
 const [mode, a, b, c] = process.argv.slice(2);
 if (mode === 'case') {
