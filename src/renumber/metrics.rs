@@ -141,7 +141,8 @@ pub(crate) fn metrics_before_and_after(graph: &Graph, pos: &[u32]) -> (Metrics, 
 }
 
 /// The profile measures of `graph` numbered by `new_to_old` (`order[new] = old`; an invalid
-/// permutation is completed as in [`positions`]).
+/// permutation is completed: entries out of range or repeated are skipped, nodes never listed
+/// follow in id order).
 pub fn metrics(graph: &Graph, new_to_old: &[u32]) -> Metrics {
     dof_metrics(graph, new_to_old, 1)
 }
