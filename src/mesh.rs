@@ -244,3 +244,21 @@ impl Mesh {
         Ok(())
     }
 }
+
+#[cfg(test)]
+impl Mesh {
+    /// The unit square [0,1]² as two triangles (0, 1, 2) and (0, 2, 3) sharing the diagonal
+    /// 0–2; node markers 1–4 by corner, boundary markers bottom 1, right 2, top 3, left 4.
+    pub(crate) fn two_triangle_square() -> Mesh {
+        Mesh {
+            coords: vec![0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0],
+            order: 1,
+            elements: vec![0, 1, 2, 0, 2, 3],
+            neighbors: vec![NONE, NONE, 1, 0, NONE, NONE],
+            node_markers: vec![1, 2, 3, 4],
+            boundary_edges: vec![0, 1, 1, 2, 2, 3, 3, 0],
+            boundary_markers: vec![1, 2, 3, 4],
+            ..Mesh::default()
+        }
+    }
+}

@@ -405,27 +405,14 @@ mod tests {
         assert!(curved_element_ok(&p));
     }
 
-    /// The unit square as two triangles (0, 1, 2) and (0, 2, 3) sharing the diagonal 0–2.
-    fn two_triangles() -> Mesh {
-        Mesh {
-            coords: vec![0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0],
-            order: 1,
-            elements: vec![0, 1, 2, 0, 2, 3],
-            neighbors: vec![NONE, NONE, 1, 0, NONE, NONE],
-            node_markers: vec![1; 4],
-            boundary_edges: vec![0, 1, 1, 2, 2, 3, 3, 0],
-            boundary_markers: vec![1, 2, 3, 4],
-            ..Default::default()
-        }
-    }
-
     #[test]
     fn mid_nodes_numbered_in_element_and_side_order_shared_side_once() {
-        let (q, repaired) = convert(&two_triangles()).unwrap();
+        let (q, repaired) = convert(&Mesh::two_triangle_square()).unwrap();
         // Element 0: sides 0–1, 1–2, 2–0 get 4, 5, 6; element 1 takes 6 for 0–2, then 7, 8.
         assert_eq!(q.elements, [0, 1, 2, 4, 5, 6, 0, 2, 3, 6, 7, 8]);
         assert_eq!(q.boundary_edges, [0, 1, 4, 1, 2, 5, 2, 3, 7, 3, 0, 8]);
-        assert_eq!(q.node_markers, [1, 1, 1, 1, 1, 2, 0, 3, 4]);
+        // Corners keep their markers, boundary mid-nodes take their side's, the interior one 0.
+        assert_eq!(q.node_markers, [1, 2, 3, 4, 1, 2, 0, 3, 4]);
         assert_eq!(&q.coords[8..], [0.5, 0.0, 1.0, 0.5, 0.5, 0.5, 0.5, 1.0, 0.0, 0.5]);
         assert!(repaired.is_empty());
         q.validate().unwrap();
@@ -433,10 +420,10 @@ mod tests {
 
     #[test]
     fn neighbour_that_does_not_name_the_side_back_is_an_error() {
-        let mut m = two_triangles();
+        let mut m = Mesh::two_triangle_square();
         m.neighbors[2] = NONE; // element 1 names element 0, which does not name it back
         assert!(matches!(convert(&m), Err(Error::Internal { .. })));
-        let mut m = two_triangles();
+        let mut m = Mesh::two_triangle_square();
         m.neighbors = vec![NONE, NONE, 1, 1, NONE, NONE]; // element 1 names itself
         assert!(matches!(convert(&m), Err(Error::Internal { .. })));
     }

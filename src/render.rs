@@ -895,19 +895,8 @@ pub fn render_sparsity(mesh: &Mesh, size: u32) -> Result<Vec<u8>> {
 mod tests {
     use super::*;
 
-    /// Two triangles forming the unit square [0,1]², split along (0,0)–(1,1). Boundary markers:
-    /// bottom 1, right 2, top 3, left 4.
     fn square() -> Mesh {
-        Mesh {
-            coords: vec![0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0],
-            order: 1,
-            elements: vec![0, 1, 2, 0, 2, 3],
-            neighbors: vec![NONE, NONE, 1, 0, NONE, NONE],
-            node_markers: vec![1, 2, 3, 4],
-            boundary_edges: vec![0, 1, 1, 2, 2, 3, 3, 0],
-            boundary_markers: vec![1, 2, 3, 4],
-            ..Mesh::default()
-        }
+        Mesh::two_triangle_square()
     }
 
     /// One equilateral triangle of side 1 with its base on the x axis.
