@@ -4,6 +4,7 @@
 //! `Display` text is a sentence a calculator can show to its user, and [`Error::code`] gives the
 //! stable upper-case code that the JavaScript binding puts on its `Error` objects.
 
+use crate::float_text::{Plain, Sci};
 use std::fmt;
 
 /// What went wrong. Ids are zero-based: `loop_index` counts the entries of `boundary`,
@@ -83,7 +84,8 @@ impl fmt::Display for Error {
             }
             Error::OutOfRange { value } => write!(
                 f,
-                "coordinate {value:e} is outside the supported range (magnitudes 1e-40 to 1e60 after centring)"
+                "coordinate {} is outside the supported range (magnitudes 1e-40 to 1e60 after centring)",
+                Sci(*value)
             ),
             Error::DegenerateLoop { loop_index } => {
                 write!(f, "boundary {loop_index} encloses no area (too few or collapsed segments)")
@@ -93,12 +95,18 @@ impl fmt::Display for Error {
             }
             Error::SelfIntersection { loop_a, loop_b, at } => {
                 if loop_a == loop_b {
-                    write!(f, "boundary {loop_a} crosses or touches itself near ({}, {})", at[0], at[1])
+                    write!(
+                        f,
+                        "boundary {loop_a} crosses or touches itself near ({}, {})",
+                        Plain(at[0]),
+                        Plain(at[1])
+                    )
                 } else {
                     write!(
                         f,
                         "boundaries {loop_a} and {loop_b} cross or touch near ({}, {})",
-                        at[0], at[1]
+                        Plain(at[0]),
+                        Plain(at[1])
                     )
                 }
             }
@@ -115,7 +123,8 @@ impl fmt::Display for Error {
                 f,
                 "elements near ({}, {}) would be too small for the precision of coordinates this far from \
                  the origin; move the shape nearer the origin or use a coarser spacing",
-                at[0], at[1]
+                Plain(at[0]),
+                Plain(at[1])
             ),
             Error::InvalidMesh { line, message } => write!(f, "mesh file, line {line}: {message}"),
             Error::Internal { message } => write!(f, "internal error (please report): {message}"),

@@ -46,6 +46,7 @@
 mod delaunay;
 mod domain;
 mod error;
+mod float_text;
 mod geometry;
 mod io;
 mod mesh;

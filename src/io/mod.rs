@@ -7,7 +7,7 @@
 //! zero-based otherwise (VTK, JSON). Writers check the mesh arrays first and return
 //! [`Error::Internal`] for a mesh whose ids or lengths are inconsistent, instead of panicking.
 
-mod json;
+pub(crate) mod json;
 mod msh;
 mod msh_read;
 mod svg;
@@ -16,6 +16,7 @@ mod triangle;
 mod vtk;
 
 use crate::error::{Error, Result};
+use crate::float_text::{Plain, Sci};
 use crate::mesh::{Mesh, NONE};
 use std::fmt::Write as _;
 use std::str::FromStr;
@@ -131,9 +132,9 @@ pub(crate) fn check(mesh: &Mesh) -> Result<()> {
 pub(crate) fn push_f64(out: &mut String, x: f64) {
     let a = x.abs();
     if a == 0.0 || (1e-5..1e16).contains(&a) {
-        let _ = write!(out, "{x}");
+        let _ = write!(out, "{}", Plain(x));
     } else {
-        let _ = write!(out, "{x:e}");
+        let _ = write!(out, "{}", Sci(x));
     }
 }
 

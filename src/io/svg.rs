@@ -51,10 +51,12 @@ pub(super) fn write_svg(mesh: &Mesh) -> String {
     let (pw, ph) =
         if vw >= vh { (800.0, (800.0 * vh / vw).max(1.0)) } else { ((800.0 * vw / vh).max(1.0), 800.0) };
     let mut out = String::new();
+    // `{:.0}` of a number in [1, 800]: rounded half to even, exactly (no float formatter).
     let _ = write!(
         out,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0}\" height=\"{:.0}\" viewBox=\"",
-        pw, ph
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"",
+        pw.round_ties_even() as u32,
+        ph.round_ties_even() as u32
     );
     push_f64(&mut out, b[0] - margin);
     out.push(' ');

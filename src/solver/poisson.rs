@@ -81,7 +81,10 @@ pub(crate) fn physical_gradients(
     if !(det > 0.0 && det.is_finite()) {
         return Err(Error::InvalidMesh {
             line: 0,
-            message: format!("element {element} has a non-positive Jacobian ({det:e}) inside"),
+            message: format!(
+                "element {element} has a non-positive Jacobian ({}) inside",
+                crate::float_text::Sci(det)
+            ),
         });
     }
     // ∇N = J⁻ᵀ ∇_ξ N.

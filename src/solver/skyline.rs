@@ -168,7 +168,8 @@ impl Skyline {
             if !(d > 0.0 && d.is_finite()) {
                 return Err(Error::Internal {
                     message: format!(
-                        "skyline: pivot {d:e} at column {j}, the matrix is not positive definite"
+                        "skyline: pivot {} at column {j}, the matrix is not positive definite",
+                        crate::float_text::Sci(d)
                     ),
                 });
             }
