@@ -17,6 +17,8 @@
 use js_sys::Uint8ClampedArray;
 use js_sys::{Array, Float64Array, Function, Int32Array, Object, Reflect, Uint32Array};
 use serde_json::{Map, Value};
+
+use crate::io::json::Json;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
@@ -160,7 +162,7 @@ fn number(x: f64, path: &[String]) -> Result<Value, Error> {
         Some(n) => Ok(Value::Number(n)),
         None => {
             let at = path.join("");
-            let message = format!("{at} is {x}, not a finite number");
+            let message = format!("{at} is {}, not a finite number", crate::float_text::Plain(x));
             // Spacings have their own code; other numbers are coordinates or markers.
             if path.last().is_some_and(|k| k == ".h" || k == "h")
                 || at.contains(".h[")
@@ -321,11 +323,10 @@ impl JsMesh {
         self.mesh
     }
 
-    fn stats_json(&self) -> Value {
-        let mut stats = serde_json::to_value(crate::quality_stats(&self.mesh)).unwrap_or(Value::Null);
-        let Value::Object(map) = &mut stats else { return stats };
-        map.insert("order".into(), self.mesh.order.into());
-        map.insert("boundaryEdges".into(), (self.mesh.boundary_markers.len() as u64).into());
+    /// The `stats` object as JSON text, keys in sorted order (as the `serde_json::Value` it was
+    /// built as before gave them).
+    fn stats_json(&self) -> String {
+        let q = crate::quality_stats(&self.mesh);
         let current = match &self.renumbering {
             Some(r) => Some(r.after),
             None => self
@@ -334,23 +335,50 @@ impl JsMesh {
                 .as_ref()
                 .map(|r| r.after),
         };
-        if let Some(m) = current {
-            if let Value::Object(metrics) = metrics_json(&m) {
-                map.extend(metrics);
+        let mut j = Json::new();
+        j.begin_object();
+        j.key("angleHistogram").u32s(&q.angle_histogram);
+        if let Some(m) = &current {
+            j.key("averageProfile").f64(m.average_profile);
+        }
+        j.key("boundaryEdges").uint(self.mesh.boundary_markers.len() as u64);
+        j.key("elements").uint(q.elements.into());
+        if let Some(m) = &current {
+            j.key("envelope").uint(m.envelope);
+            j.key("halfBandwidth").uint(m.half_bandwidth.into());
+        }
+        j.key("histogram").u32s(&q.histogram);
+        j.key("maxAngle").f64(q.max_angle);
+        if let Some(m) = &current {
+            j.key("maxWavefront").uint(m.max_wavefront.into());
+        }
+        j.key("minAngle").f64(q.min_angle);
+        j.key("nodes").uint(q.nodes.into());
+        j.key("order").uint(self.mesh.order.into());
+        j.key("qMean").f64(q.q_mean);
+        j.key("qMin").f64(q.q_min);
+        j.key("renumbering");
+        match &self.renumbering {
+            Some(r) => {
+                j.begin_object();
+                metrics_json(j.key("after"), &r.after);
+                metrics_json(j.key("before"), &r.before);
+                j.key("maxFront").uint(r.max_front.into());
+                j.key("method").str(r.method.as_str());
+                j.key("rmsFront").f64(r.rms_front);
+                j.end_object();
+            }
+            None => {
+                j.null();
             }
         }
-        let renumbering = match &self.renumbering {
-            Some(r) => serde_json::json!({
-                "method": r.method.as_str(),
-                "before": metrics_json(&r.before),
-                "after": metrics_json(&r.after),
-                "maxFront": r.max_front,
-                "rmsFront": r.rms_front,
-            }),
-            None => Value::Null,
-        };
-        map.insert("renumbering".into(), renumbering);
-        stats
+        if let Some(m) = &current {
+            j.key("rmsWavefront").f64(m.rms_wavefront);
+            j.key("totalProfile").uint(m.total_profile);
+        }
+        j.key("worst").u32s(&q.worst);
+        j.end_object();
+        j.into_string()
     }
 
     fn export(&self, format: Format) -> Result<String, JsValue> {
@@ -358,15 +386,16 @@ impl JsMesh {
     }
 }
 
-fn metrics_json(m: &crate::Metrics) -> Value {
-    serde_json::json!({
-        "halfBandwidth": m.half_bandwidth,
-        "envelope": m.envelope,
-        "totalProfile": m.total_profile,
-        "averageProfile": m.average_profile,
-        "maxWavefront": m.max_wavefront,
-        "rmsWavefront": m.rms_wavefront,
-    })
+/// Profile metrics as a JSON object, keys sorted.
+fn metrics_json(j: &mut Json, m: &crate::Metrics) {
+    j.begin_object();
+    j.key("averageProfile").f64(m.average_profile);
+    j.key("envelope").uint(m.envelope);
+    j.key("halfBandwidth").uint(m.half_bandwidth.into());
+    j.key("maxWavefront").uint(m.max_wavefront.into());
+    j.key("rmsWavefront").f64(m.rms_wavefront);
+    j.key("totalProfile").uint(m.total_profile);
+    j.end_object();
 }
 
 #[wasm_bindgen(js_class = Mesh)]
@@ -503,7 +532,11 @@ impl JsMesh {
     #[wasm_bindgen(js_name = toTriangle, unchecked_return_type = "{ node: string; ele: string; poly: string }")]
     pub fn to_triangle(&self) -> Result<JsValue, JsValue> {
         let (node, ele, poly) = crate::write_triangle(&self.mesh).map_err(|e| js_error(&e))?;
-        Ok(to_js(&serde_json::json!({ "node": node, "ele": ele, "poly": poly })))
+        let o = Object::new();
+        for (k, v) in [("ele", ele), ("node", node), ("poly", poly)] {
+            let _ = Reflect::set(&o, &k.into(), &v.into());
+        }
+        Ok(o.into())
     }
 
     /// Saint-Venant torsion on this mesh (−Δφ = 2, φ = 0 on the boundary):
@@ -581,6 +614,10 @@ fn pixels(name: &str, v: f64) -> Result<u32, Error> {
 }
 
 /// A render style from JS: every key optional; unknown keys are `UNKNOWN_OPTION`.
+///
+/// Read key by key from the object (a serde `Deserialize` through `serde_json::Value` did this
+/// before, 9 KB of wasm). Which error a style with several wrong keys gives is kept from then:
+/// that of the first wrong key in sorted order (serde visited the keys of a sorted map).
 #[cfg(feature = "render")]
 fn read_style(v: &JsValue) -> Result<RenderStyle, Error> {
     if v.is_undefined() || v.is_null() {
@@ -589,44 +626,126 @@ fn read_style(v: &JsValue) -> Result<RenderStyle, Error> {
     if !v.is_object() || Array::is_array(v) || v.is_function() {
         return Err(bad_option("style", "must be an object"));
     }
-    let value = js_to_json(v, &mut vec!["style".to_string()]).map_err(|e| match e {
+    // Only JSON data, as for a domain: no functions, cycles or non-finite numbers, at any key.
+    js_to_json(v, &mut vec!["style".to_string()]).map_err(|e| match e {
         Error::InvalidDomain { message } | Error::BadSpacing { message } => bad_option("style", &message),
         other => other,
     })?;
-    serde_json::from_value::<RenderStyle>(value).map_err(|e| serde_error("style", &e.to_string()))
-}
-
-/// Maps a serde message to `UNKNOWN_OPTION` (for "unknown field `k`") or `BAD_OPTION`.
-#[cfg(feature = "render")]
-fn serde_error(name: &str, message: &str) -> Error {
-    if let Some(rest) = message.strip_prefix("unknown field `") {
-        if let Some(end) = rest.find('`') {
-            return Error::UnknownOption { key: rest[..end].to_string() };
+    let entries = option_entries(v, "style")?;
+    let has_center = entries.iter().any(|(k, _)| k == "center");
+    let mut style = RenderStyle::default();
+    let mut first: Option<(&str, Error)> = None;
+    for (key, value) in &entries {
+        let read = if key == "centre" && has_center {
+            Err(bad_option("style", "has both center and centre"))
+        } else {
+            set_style_key(&mut style, key, value)
+        };
+        if let Err(e) = read {
+            if first.as_ref().map_or(true, |(k, _)| key.as_str() < *k) {
+                first = Some((key, e));
+            }
         }
     }
-    bad_option(name, message)
+    match first {
+        Some((_, e)) => Err(e),
+        None => Ok(style),
+    }
 }
 
-fn report_json(m: &Mesh) -> Value {
+/// Sets the style field named `key` (camelCase, `centre` for `center`) from `value`.
+#[cfg(feature = "render")]
+fn set_style_key(style: &mut RenderStyle, key: &str, value: &JsValue) -> Result<(), Error> {
+    use crate::render::{FillMode, Rgba};
+    let bad = |what: &str| bad_option("style", &format!("{key} must be {what}"));
+    let number = || value.as_f64().ok_or_else(|| bad("a number"));
+    let flag = || value.as_bool().ok_or_else(|| bad("true or false"));
+    let colour = |v: &JsValue| {
+        let s = v.as_string().ok_or_else(|| bad("a colour string"))?;
+        Rgba::parse(&s).ok_or_else(|| {
+            bad_option("style", &format!("\"{s}\" is not a colour (use #rgb, #rrggbb or #rrggbbaa)"))
+        })
+    };
+    match key {
+        "background" => style.background = colour(value)?,
+        "edgeColor" => style.edge_color = colour(value)?,
+        "edgeWidth" => style.edge_width = number()? as f32,
+        "fill" => {
+            style.fill = match value.as_string().as_deref() {
+                Some("none") => FillMode::None,
+                Some("solid") => FillMode::Solid,
+                Some("quality") => FillMode::Quality,
+                Some("marker") => FillMode::Marker,
+                _ => return Err(bad("one of \"none\", \"solid\", \"quality\", \"marker\"")),
+            }
+        }
+        "fillColor" => style.fill_color = colour(value)?,
+        "boundary" => style.boundary = flag()?,
+        "boundaryWidth" => style.boundary_width = number()? as f32,
+        "markerColors" => {
+            if !Array::is_array(value) {
+                return Err(bad("an array of colours"));
+            }
+            let a: &Array = value.unchecked_ref();
+            style.marker_colors = a.iter().map(|c| colour(&c)).collect::<Result<_, _>>()?;
+        }
+        "nodes" => style.nodes = flag()?,
+        "nodeRadius" => style.node_radius = number()? as f32,
+        "nodeColor" => style.node_color = colour(value)?,
+        "curved" => style.curved = flag()?,
+        "center" | "centre" => {
+            style.center = if value.is_null() || value.is_undefined() {
+                None
+            } else {
+                let xy: Vec<Option<f64>> = if Array::is_array(value) {
+                    value.unchecked_ref::<Array>().iter().map(|x| x.as_f64()).collect()
+                } else if js_sys::ArrayBuffer::is_view(value) {
+                    Float64Array::from(value.clone()).to_vec().into_iter().map(Some).collect()
+                } else {
+                    Vec::new()
+                };
+                match xy[..] {
+                    [Some(x), Some(y)] => Some([x, y]),
+                    _ => return Err(bad("[x, y] or null")),
+                }
+            }
+        }
+        "zoom" => style.zoom = number()?,
+        "padding" => style.padding = number()? as f32,
+        "pixelRatio" => style.pixel_ratio = number()? as f32,
+        "minSidePixels" => style.min_side_pixels = number()? as f32,
+        _ => return Err(Error::UnknownOption { key: key.to_string() }),
+    }
+    Ok(())
+}
+
+/// The `report` object as JSON text, keys sorted.
+fn report_json(m: &Mesh) -> String {
     let r = &m.report;
-    serde_json::json!({
-        "boundaryNodes": r.boundary_nodes,
-        "densityNodes": r.density_nodes,
-        "refinementNodes": r.refinement_nodes,
-        "spaceRejections": r.space_rejections,
-        "refinementComplete": r.refinement_complete,
-        "unresolved": r.unresolved.iter().map(|p| [p[0], p[1]]).collect::<Vec<_>>(),
-        "smoothingSweeps": r.smoothing_sweeps,
-        "smoothingMoves": r.smoothing_moves,
-        "smoothingFlips": r.smoothing_flips,
-        "curvedRepairs": r.curved_repairs,
-        "work": r.work,
-    })
+    let mut j = Json::new();
+    j.begin_object();
+    j.key("boundaryNodes").uint(r.boundary_nodes.into());
+    j.key("curvedRepairs").uint(r.curved_repairs.into());
+    j.key("densityNodes").uint(r.density_nodes.into());
+    j.key("refinementComplete").bool(r.refinement_complete);
+    j.key("refinementNodes").uint(r.refinement_nodes.into());
+    j.key("smoothingFlips").uint(r.smoothing_flips.into());
+    j.key("smoothingMoves").uint(r.smoothing_moves.into());
+    j.key("smoothingSweeps").uint(r.smoothing_sweeps.into());
+    j.key("spaceRejections").uint(r.space_rejections.into());
+    j.key("unresolved").begin_array();
+    for p in &r.unresolved {
+        j.f64s(p);
+    }
+    j.end_array();
+    j.key("work").uint(r.work);
+    j.end_object();
+    j.into_string()
 }
 
-/// JSON data → a plain JS object (through `JSON.parse`, so objects are plain and arrays real).
-fn to_js(v: &Value) -> JsValue {
-    js_sys::JSON::parse(&v.to_string()).unwrap_or(JsValue::NULL)
+/// JSON text → a plain JS object (through `JSON.parse`, so objects are plain and arrays real).
+fn to_js(text: &str) -> JsValue {
+    js_sys::JSON::parse(text).unwrap_or(JsValue::NULL)
 }
 
 /// Calls `progress({ stage })` when a callback was given; its exceptions are ignored.
@@ -766,62 +885,96 @@ impl JsTrace {
     }
 }
 
-fn steps_json(trace: &crate::Trace) -> Value {
+/// The steps as a JSON array of objects, each object's keys sorted (the common `caption`,
+/// `section`, `stage`, `title` among the step's own).
+fn steps_json(trace: &crate::Trace) -> String {
     use crate::Step;
-    let user = |p: [f64; 2]| serde_json::json!([p[0] + trace.shift[0], p[1] + trace.shift[1]]);
-    let inside = |ts: &[crate::Tri]| ts.iter().filter(|t| t.inside).count();
-    let steps = trace.steps.iter().map(|step| {
+    let inside = |ts: &[crate::Tri]| ts.iter().filter(|t| t.inside).count() as u64;
+    let mut j = Json::new();
+    j.begin_array();
+    for step in &trace.steps {
         let stage = step.stage();
-        let mut o = serde_json::json!({
-            "stage": stage.as_str(),
-            "title": stage.title(),
-            "section": stage.section(),
-            "caption": stage.caption(),
-        });
-        let extra = match step {
-            Step::BoundaryNodes { loop_index, nodes, .. } => {
-                serde_json::json!({ "kind": "boundaryNodes", "loop": loop_index, "nodes": nodes.len() })
-            }
-            Step::BoundaryTriangulation { points, triangles, density_points } => serde_json::json!({
-                "kind": "boundaryTriangulation",
-                "nodes": points.len() - 3,
-                "elements": inside(triangles),
-                "densityPoints": density_points.len(),
-            }),
-            Step::Insertion { reason, node, point, cavity, fan, .. } => serde_json::json!({
-                "kind": "insertion",
-                "reason": reason.as_str(),
-                "node": node - 3,
-                "point": user(*point),
-                "cavity": cavity.len(),
-                "fan": fan.len(),
-                "cavityInside": inside(cavity),
-                "fanInside": inside(fan),
-            }),
-            Step::Smoothing { sweep, moved } => {
-                serde_json::json!({ "kind": "smoothing", "sweep": sweep, "moved": moved.len() })
-            }
-            Step::Flips { removed, .. } => serde_json::json!({ "kind": "flips", "flips": removed.len() / 2 }),
-            Step::MidNodes { mesh, boundary_mid_nodes } => serde_json::json!({
-                "kind": "midNodes",
-                "nodes": mesh.node_count(),
-                "elements": mesh.element_count(),
-                "boundaryMidNodes": boundary_mid_nodes.len(),
-            }),
-            Step::Renumbering { method, node_old_to_new, before, after, .. } => serde_json::json!({
-                "kind": "renumbering",
-                "method": method.as_str(),
-                "nodeOldToNew": node_old_to_new,
-                "before": metrics_json(before),
-                "after": metrics_json(after),
-            }),
+        let caption = |j: &mut Json| {
+            j.key("caption").str(stage.caption());
         };
-        if let (Value::Object(o), Value::Object(extra)) = (&mut o, extra) {
-            o.extend(extra);
+        let rest = |j: &mut Json| {
+            j.key("section").str(stage.section());
+            j.key("stage").str(stage.as_str());
+        };
+        let title = |j: &mut Json| {
+            j.key("title").str(stage.title());
+        };
+        j.begin_object();
+        match step {
+            Step::BoundaryNodes { loop_index, nodes, .. } => {
+                caption(&mut j);
+                j.key("kind").str("boundaryNodes");
+                j.key("loop").uint(*loop_index as u64);
+                j.key("nodes").uint(nodes.len() as u64);
+                rest(&mut j);
+                title(&mut j);
+            }
+            Step::BoundaryTriangulation { points, triangles, density_points } => {
+                caption(&mut j);
+                j.key("densityPoints").uint(density_points.len() as u64);
+                j.key("elements").uint(inside(triangles));
+                j.key("kind").str("boundaryTriangulation");
+                j.key("nodes").uint(points.len() as u64 - 3);
+                rest(&mut j);
+                title(&mut j);
+            }
+            Step::Insertion { reason, node, point, cavity, fan, .. } => {
+                caption(&mut j);
+                j.key("cavity").uint(cavity.len() as u64);
+                j.key("cavityInside").uint(inside(cavity));
+                j.key("fan").uint(fan.len() as u64);
+                j.key("fanInside").uint(inside(fan));
+                j.key("kind").str("insertion");
+                j.key("node").uint(u64::from(*node) - 3);
+                j.key("point").f64s(&[point[0] + trace.shift[0], point[1] + trace.shift[1]]);
+                j.key("reason").str(reason.as_str());
+                rest(&mut j);
+                title(&mut j);
+            }
+            Step::Smoothing { sweep, moved } => {
+                caption(&mut j);
+                j.key("kind").str("smoothing");
+                j.key("moved").uint(moved.len() as u64);
+                rest(&mut j);
+                j.key("sweep").uint(u64::from(*sweep));
+                title(&mut j);
+            }
+            Step::Flips { removed, .. } => {
+                caption(&mut j);
+                j.key("flips").uint(removed.len() as u64 / 2);
+                j.key("kind").str("flips");
+                rest(&mut j);
+                title(&mut j);
+            }
+            Step::MidNodes { mesh, boundary_mid_nodes } => {
+                j.key("boundaryMidNodes").uint(boundary_mid_nodes.len() as u64);
+                caption(&mut j);
+                j.key("elements").uint(mesh.element_count() as u64);
+                j.key("kind").str("midNodes");
+                j.key("nodes").uint(mesh.node_count() as u64);
+                rest(&mut j);
+                title(&mut j);
+            }
+            Step::Renumbering { method, node_old_to_new, before, after, .. } => {
+                metrics_json(j.key("after"), after);
+                metrics_json(j.key("before"), before);
+                caption(&mut j);
+                j.key("kind").str("renumbering");
+                j.key("method").str(method.as_str());
+                j.key("nodeOldToNew").u32s(node_old_to_new);
+                rest(&mut j);
+                title(&mut j);
+            }
         }
-        o
-    });
-    Value::Array(steps.collect())
+        j.end_object();
+    }
+    j.end_array();
+    j.into_string()
 }
 
 /// Meshes `domain` exactly like `mesh()` while recording every step of the generator, for

@@ -129,6 +129,76 @@ test("render() rejects misspelt style keys and bad sizes, then keeps working", (
   assert.equal(m1.render(8, 8).length, 256);
 });
 
+test("render() reads a style key by key: types checked, the first wrong key in sorted order decides", () => {
+  const same = (a, b) => a.length === b.length && a.every((v, i) => v === b[i]);
+  for (const [style, code] of [
+    [{ zoom: "x", edgeColour: "red" }, "UNKNOWN_OPTION"], // edgeColour sorts first
+    [{ aaa: 1, background: 3 }, "UNKNOWN_OPTION"],
+    [{ background: 3, zzz: 1 }, "BAD_OPTION"], // background sorts first
+    [{ edgeWidth: "1" }, "BAD_OPTION"],
+    [{ boundary: 1 }, "BAD_OPTION"],
+    [{ background: "#12" }, "BAD_OPTION"],
+    [{ markerColors: "#fff" }, "BAD_OPTION"],
+    [{ markerColors: ["#fff", 3] }, "BAD_OPTION"],
+    [{ center: [1] }, "BAD_OPTION"],
+    [{ center: [0, 0], centre: [0, 0] }, "BAD_OPTION"],
+    [{ zoom: NaN }, "BAD_OPTION"],
+    [{ unknown: () => 1 }, "BAD_OPTION"], // not JSON data
+  ]) {
+    assert.throws(() => m2.render(16, 16, style), (e) => e.code === code, JSON.stringify(Object.keys(style)));
+  }
+  // Every key changes the picture (against the style without it), and its forms agree.
+  const base = m2.render(40, 30);
+  for (const [style, against] of [
+    [{ background: "#102030" }, {}],
+    [{ edgeColor: "#ff0000" }, {}],
+    [{ edgeWidth: 2 }, {}],
+    [{ fill: "solid" }, {}],
+    [{ fill: "solid", fillColor: "#00ff00" }, { fill: "solid" }],
+    [{ boundary: false }, {}],
+    [{ boundaryWidth: 4 }, {}],
+    [{ markerColors: ["#123456", "#abcdef80"] }, {}],
+    [{ nodes: true }, {}],
+    [{ nodes: true, nodeRadius: 3 }, { nodes: true }],
+    [{ nodes: true, nodeColor: "#f00" }, { nodes: true }],
+    [{ curved: false }, {}],
+    [{ center: [1, 1] }, {}],
+    [{ zoom: 2 }, {}],
+    [{ padding: 0 }, {}],
+    [{ pixelRatio: 2 }, {}],
+    [{ minSidePixels: 20 }, {}],
+  ]) {
+    assert.ok(!same(m2.render(40, 30, style), m2.render(40, 30, against)), JSON.stringify(style));
+  }
+  const centred = m2.render(40, 30, { center: [1, 1], zoom: 2 });
+  assert.ok(same(m2.render(40, 30, { center: new Float64Array([1, 1]), zoom: 2 }), centred), "center as a typed array");
+  assert.ok(same(m2.render(40, 30, { centre: [1, 1], zoom: 2 }), centred), "centre is center");
+  assert.ok(same(m2.render(40, 30, { center: null }), base), "center null fits the mesh");
+});
+
+test("stats, report and trace steps keep their keys in sorted order", () => {
+  const sorted = (o, what) => {
+    const keys = Object.keys(o);
+    assert.deepEqual(keys, [...keys].sort(), what);
+  };
+  for (const m of [m1, m2]) {
+    sorted(m.stats, "stats");
+    sorted(m.report, "report");
+  }
+  const r = m2.stats.renumbering;
+  for (const [o, what] of [[r, "renumbering"], [r.before, "before"], [r.after, "after"]]) sorted(o, what);
+  assert.equal(m1.stats.renumbering, null);
+  assert.ok(["halfBandwidth", "envelope", "totalProfile", "averageProfile", "maxWavefront", "rmsWavefront"].every((k) => k in m1.stats));
+  const steps = p2.steps({ boundary: ["M0 0 H1 V1 H0 Z"], h: 0.25 }, { order: 2, renumber: "rcm" });
+  const kinds = new Set(steps.map((s) => s.kind));
+  for (const k of ["boundaryNodes", "boundaryTriangulation", "insertion", "smoothing", "midNodes", "renumbering"]) {
+    assert.ok(kinds.has(k), `a ${k} step`);
+  }
+  for (const s of steps) sorted(s, s.kind);
+  const t = m1.toTriangle();
+  assert.deepEqual(Object.keys(t), ["ele", "node", "poly"]);
+});
+
 test("sparsity() marks the diagonal of the stiffness pattern", () => {
   const n = 64;
   const px = m1.sparsity(n);
