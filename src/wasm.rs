@@ -13,17 +13,16 @@
 //! - option objects are checked key by key: a misspelt key is an `UNKNOWN_OPTION` error, never
 //!   silently ignored.
 
+use crate::io::json::Json;
 #[cfg(feature = "render")]
 use js_sys::Uint8ClampedArray;
 use js_sys::{Array, Float64Array, Function, Int32Array, Object, Reflect, Uint32Array};
-use serde_json::{Map, Value};
-
-use crate::io::json::Json;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
 use std::cell::OnceCell;
 
+use crate::domain::JsonValue;
 #[cfg(feature = "render")]
 use crate::RenderStyle;
 use crate::{Domain, Error, Format, Mesh, Method, Options, Renumbering};
@@ -86,34 +85,36 @@ pub fn js_error(e: &Error) -> JsValue {
     err.into()
 }
 
+/// Out of line: the binding builds this error in ~40 places.
+#[inline(never)]
 fn bad_option(name: &str, message: &str) -> Error {
     Error::BadOption { name: name.into(), message: message.into() }
 }
 
 // ---------------------------------------------------------------------------------------------
-// JS values → serde_json values (for the domain)
+// JS values → JSON data (for the domain)
 
 /// Deepest nesting accepted in a domain object (also stops cyclic objects).
 const MAX_DEPTH: usize = 32;
 
 /// Converts a JS value into JSON data. Unlike `serde-wasm-bindgen` this stops cycles and deep
 /// nesting, names the place of a non-finite number, and accepts typed arrays as number lists.
-fn js_to_json(v: &JsValue, path: &mut Vec<String>) -> Result<Value, Error> {
+fn js_to_json(v: &JsValue, path: &mut Vec<String>) -> Result<JsonValue, Error> {
     let here = |path: &[String]| if path.is_empty() { "the domain".to_string() } else { path.join("") };
     if path.len() > MAX_DEPTH {
         return Err(Error::InvalidDomain { message: format!("{} is nested too deeply", here(path)) });
     }
     if v.is_null() || v.is_undefined() {
-        return Ok(Value::Null);
+        return Ok(JsonValue::Null);
     }
     if let Some(b) = v.as_bool() {
-        return Ok(Value::Bool(b));
+        return Ok(JsonValue::Bool(b));
     }
     if let Some(x) = v.as_f64() {
         return number(x, path);
     }
     if let Some(s) = v.as_string() {
-        return Ok(Value::String(s));
+        return Ok(JsonValue::String(s));
     }
     if Array::is_array(v) {
         let a: &Array = v.unchecked_ref();
@@ -123,7 +124,7 @@ fn js_to_json(v: &JsValue, path: &mut Vec<String>) -> Result<Value, Error> {
             out.push(js_to_json(&item, path)?);
             path.pop();
         }
-        return Ok(Value::Array(out));
+        return Ok(JsonValue::Array(out));
     }
     if js_sys::ArrayBuffer::is_view(v) && !v.is_instance_of::<js_sys::DataView>() {
         // Any typed array: read it as numbers through a Float64Array copy.
@@ -134,19 +135,19 @@ fn js_to_json(v: &JsValue, path: &mut Vec<String>) -> Result<Value, Error> {
             out.push(number(x, path)?);
             path.pop();
         }
-        return Ok(Value::Array(out));
+        return Ok(JsonValue::Array(out));
     }
     if v.is_object() && !v.is_function() {
-        let mut map = Map::new();
+        let mut map = Vec::new();
         for entry in Object::entries(v.unchecked_ref()).iter() {
             let pair: Array = entry.unchecked_into();
             let key = pair.get(0).as_string().unwrap_or_default();
             path.push(if path.is_empty() { key.clone() } else { format!(".{key}") });
             let value = js_to_json(&pair.get(1), path)?;
             path.pop();
-            map.insert(key, value);
+            map.push((key, value));
         }
-        return Ok(Value::Object(map));
+        return Ok(JsonValue::Object(map));
     }
     Err(Error::InvalidDomain {
         message: format!(
@@ -157,10 +158,10 @@ fn js_to_json(v: &JsValue, path: &mut Vec<String>) -> Result<Value, Error> {
     })
 }
 
-fn number(x: f64, path: &[String]) -> Result<Value, Error> {
-    match serde_json::Number::from_f64(x) {
-        Some(n) => Ok(Value::Number(n)),
-        None => {
+fn number(x: f64, path: &[String]) -> Result<JsonValue, Error> {
+    match x.is_finite() {
+        true => Ok(JsonValue::Number(x)),
+        false => {
             let at = path.join("");
             let message = format!("{at} is {}, not a finite number", crate::float_text::Plain(x));
             // Spacings have their own code; other numbers are coordinates or markers.
@@ -184,7 +185,7 @@ fn number(x: f64, path: &[String]) -> Result<Value, Error> {
 /// natively: a syntax error, or a number too large for an `f64` (`Infinity` after parsing).
 fn read_domain(domain: &JsValue) -> Result<Domain, Error> {
     let Some(text) = domain.as_string() else {
-        return Domain::from_value(&js_to_json(domain, &mut Vec::new())?);
+        return crate::domain::from_json_value(&js_to_json(domain, &mut Vec::new())?);
     };
     let not_json = |message: String| Error::InvalidDomain { message: format!("not valid JSON: {message}") };
     let parsed = js_sys::JSON::parse(&text).map_err(|e| {
@@ -197,7 +198,7 @@ fn read_domain(domain: &JsValue) -> Result<Domain, Error> {
         Error::BadSpacing { message } | Error::InvalidDomain { message } => not_json(message),
         e => e,
     })?;
-    Domain::from_value(&value)
+    crate::domain::from_json_value(&value)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -653,11 +654,18 @@ fn read_style(v: &JsValue) -> Result<RenderStyle, Error> {
     }
 }
 
+/// `option style: KEY must be WHAT`.
+#[cfg(feature = "render")]
+#[inline(never)]
+fn style_error(key: &str, what: &str) -> Error {
+    bad_option("style", &format!("{key} must be {what}"))
+}
+
 /// Sets the style field named `key` (camelCase, `centre` for `center`) from `value`.
 #[cfg(feature = "render")]
 fn set_style_key(style: &mut RenderStyle, key: &str, value: &JsValue) -> Result<(), Error> {
     use crate::render::{FillMode, Rgba};
-    let bad = |what: &str| bad_option("style", &format!("{key} must be {what}"));
+    let bad = |what: &str| style_error(key, what);
     let number = || value.as_f64().ok_or_else(|| bad("a number"));
     let flag = || value.as_bool().ok_or_else(|| bad("true or false"));
     let colour = |v: &JsValue| {

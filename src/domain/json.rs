@@ -31,41 +31,113 @@ use super::path::{parse_path, PathSegment, Subpath};
 use super::{Curve, Domain, Loop, Segment, SizeGrid, SizePoint};
 use crate::error::{Error, Result};
 use crate::geometry::{math, Point};
-use serde_json::{Map, Value};
+
+/// JSON data as the reader walks it: what `serde_json` parses natively and what the wasm binding
+/// reads off a JS object, without serde in the wasm file. Numbers are `f64` (a JS number, and
+/// every number serde_json parses, is read as one anyway); an object keeps its keys once each, in
+/// any order ([`check_keys`] names the first unknown one in sorted order, whatever the order).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum JsonValue {
+    Null,
+    Bool(bool),
+    Number(f64),
+    String(String),
+    Array(Vec<JsonValue>),
+    Object(Vec<(String, JsonValue)>),
+}
+
+/// The entries of an object.
+type Map = [(String, JsonValue)];
+
+impl JsonValue {
+    fn as_f64(&self) -> Option<f64> {
+        match self {
+            JsonValue::Number(x) => Some(*x),
+            _ => None,
+        }
+    }
+
+    fn as_array(&self) -> Option<&[JsonValue]> {
+        match self {
+            JsonValue::Array(a) => Some(a),
+            _ => None,
+        }
+    }
+
+    fn as_object(&self) -> Option<&Map> {
+        match self {
+            JsonValue::Object(o) => Some(o),
+            _ => None,
+        }
+    }
+
+    /// Deeper than this, serde_json data is read as `null`: no domain value is nested half as
+    /// deep, so the reader fails (or ignores the part) the same way, and the copy cannot overflow
+    /// the stack on a value built in code.
+    const MAX_DEPTH: usize = 64;
+
+    /// The same data, from serde_json.
+    pub(crate) fn from_serde(v: &serde_json::Value) -> JsonValue {
+        Self::from_serde_at(v, 0)
+    }
+
+    fn from_serde_at(v: &serde_json::Value, depth: usize) -> JsonValue {
+        use serde_json::Value;
+        if depth > Self::MAX_DEPTH {
+            return JsonValue::Null;
+        }
+        match v {
+            Value::Null => JsonValue::Null,
+            Value::Bool(b) => JsonValue::Bool(*b),
+            Value::Number(n) => n.as_f64().map_or(JsonValue::Null, JsonValue::Number),
+            Value::String(s) => JsonValue::String(s.clone()),
+            Value::Array(a) => {
+                JsonValue::Array(a.iter().map(|x| Self::from_serde_at(x, depth + 1)).collect())
+            }
+            Value::Object(o) => JsonValue::Object(
+                o.iter().map(|(k, x)| (k.clone(), Self::from_serde_at(x, depth + 1))).collect(),
+            ),
+        }
+    }
+}
+
+fn get<'v>(obj: &'v Map, key: &str) -> Option<&'v JsonValue> {
+    obj.iter().find(|(k, _)| k == key).map(|(_, v)| v)
+}
 
 pub(crate) fn domain_from_json(text: &str) -> Result<Domain> {
-    let v: Value = serde_json::from_str(text).map_err(|e| Error::InvalidDomain {
+    let v: serde_json::Value = serde_json::from_str(text).map_err(|e| Error::InvalidDomain {
         message: format!("not valid JSON (line {}, column {}): {e}", e.line(), e.column()),
     })?;
-    domain_from_value(&v)
+    domain_from_value(&JsonValue::from_serde(&v))
 }
 
 fn invalid(message: String) -> Error {
     Error::InvalidDomain { message }
 }
 
-fn check_keys(obj: &Map<String, Value>, allowed: &[&str], prefix: &str) -> Result<()> {
-    for k in obj.keys() {
-        if !allowed.contains(&k.as_str()) {
-            return Err(Error::UnknownOption { key: format!("{prefix}{k}") });
-        }
+/// Rejects keys outside `allowed`, naming the first unknown one in sorted order.
+fn check_keys(obj: &Map, allowed: &[&str], prefix: &str) -> Result<()> {
+    let unknown = obj.iter().map(|(k, _)| k.as_str()).filter(|k| !allowed.contains(k)).min();
+    match unknown {
+        Some(k) => Err(Error::UnknownOption { key: format!("{prefix}{k}") }),
+        None => Ok(()),
     }
-    Ok(())
 }
 
-fn number(v: &Value, what: &str) -> Result<f64> {
+fn number(v: &JsonValue, what: &str) -> Result<f64> {
     v.as_f64().ok_or_else(|| invalid(format!("{what} must be a number")))
 }
 
-fn spacing(v: &Value, what: &str) -> Result<f64> {
+fn spacing(v: &JsonValue, what: &str) -> Result<f64> {
     match v.as_f64() {
         Some(h) if h > 0.0 && h.is_finite() => Ok(h),
         _ => Err(Error::BadSpacing { message: format!("{what} must be a positive number") }),
     }
 }
 
-fn point(v: &Value, what: &str) -> Result<Point> {
-    match v.as_array().map(Vec::as_slice) {
+fn point(v: &JsonValue, what: &str) -> Result<Point> {
+    match v.as_array() {
         Some([x, y]) => match (x.as_f64(), y.as_f64()) {
             (Some(x), Some(y)) => Ok([x, y]),
             _ => Err(invalid(format!("{what} must be [x, y] with two numbers"))),
@@ -74,10 +146,11 @@ fn point(v: &Value, what: &str) -> Result<Point> {
     }
 }
 
-fn marker(v: &Value, what: &str) -> Result<i32> {
-    let m =
-        v.as_i64().or_else(|| v.as_f64().filter(|f| f.fract() == 0.0 && f.abs() < 1e10).map(|f| f as i64));
-    m.and_then(|m| i32::try_from(m).ok())
+/// A whole number (written `7`, `7.0` or `7e0`) within ±2147483647.
+fn marker(v: &JsonValue, what: &str) -> Result<i32> {
+    v.as_f64()
+        .filter(|f| f.fract() == 0.0 && f.abs() < 1e10)
+        .and_then(|f| i32::try_from(f as i64).ok())
         .ok_or_else(|| invalid(format!("{what} must be an integer within ±2147483647")))
 }
 
@@ -88,10 +161,14 @@ enum PerLoop<T> {
     Each(Vec<T>),
 }
 
-fn per_loop<T>(v: Option<&Value>, what: &str, one: impl Fn(&Value, &str) -> Result<T>) -> Result<PerLoop<T>> {
+fn per_loop<T>(
+    v: Option<&JsonValue>,
+    what: &str,
+    one: impl Fn(&JsonValue, &str) -> Result<T>,
+) -> Result<PerLoop<T>> {
     match v {
         None => Ok(PerLoop::Default),
-        Some(Value::Array(a)) => a
+        Some(JsonValue::Array(a)) => a
             .iter()
             .enumerate()
             .map(|(i, x)| one(x, &format!("{what}[{i}]")))
@@ -121,10 +198,10 @@ fn polygon(points: &[Point]) -> (Vec<Subpath>, usize) {
     (vec![Subpath { segments, first: 0, count: n }], n)
 }
 
-fn read_entry(v: &Value, k: usize) -> Result<RawEntry> {
+fn read_entry(v: &JsonValue, k: usize) -> Result<RawEntry> {
     let at = format!("boundary[{k}]");
     match v {
-        Value::String(d) => {
+        JsonValue::String(d) => {
             let p = parse_path(d, k)?;
             Ok(RawEntry {
                 subpaths: p.subpaths,
@@ -133,17 +210,17 @@ fn read_entry(v: &Value, k: usize) -> Result<RawEntry> {
                 marker: PerLoop::Default,
             })
         }
-        Value::Object(obj) => {
+        JsonValue::Object(obj) => {
             check_keys(obj, &["path", "points", "h", "marker"], &format!("{at}."))?;
-            let (subpaths, written) = match (obj.get("path"), obj.get("points")) {
-                (Some(Value::String(d)), None) => {
+            let (subpaths, written) = match (get(obj, "path"), get(obj, "points")) {
+                (Some(JsonValue::String(d)), None) => {
                     let p = parse_path(d, k)?;
                     (p.subpaths, p.written)
                 }
                 (Some(_), None) => {
                     return Err(invalid(format!("{at}.path must be a string of SVG path data")))
                 }
-                (None, Some(Value::Array(a))) => {
+                (None, Some(JsonValue::Array(a))) => {
                     let pts = a
                         .iter()
                         .enumerate()
@@ -155,8 +232,8 @@ fn read_entry(v: &Value, k: usize) -> Result<RawEntry> {
                 (Some(_), Some(_)) => return Err(invalid(format!("{at} has both \"path\" and \"points\""))),
                 (None, None) => return Err(invalid(format!("{at} needs \"path\" or \"points\""))),
             };
-            let h = per_loop(obj.get("h"), &format!("{at}.h"), spacing)?;
-            let marker = per_loop(obj.get("marker"), &format!("{at}.marker"), marker)?;
+            let h = per_loop(get(obj, "h"), &format!("{at}.h"), spacing)?;
+            let marker = per_loop(get(obj, "marker"), &format!("{at}.marker"), marker)?;
             Ok(RawEntry { subpaths, written, h, marker })
         }
         _ => Err(invalid(format!("{at} must be a path string or an object"))),
@@ -244,13 +321,13 @@ fn entry_loops(
     Ok(())
 }
 
-pub(crate) fn domain_from_value(v: &Value) -> Result<Domain> {
+pub(crate) fn domain_from_value(v: &JsonValue) -> Result<Domain> {
     let obj = v.as_object().ok_or_else(|| invalid("the domain must be a JSON object".into()))?;
     check_keys(obj, &["boundary", "h", "sizes", "sizeField"], "")?;
-    let domain_h = obj.get("h").map(|h| spacing(h, "h")).transpose()?;
-    let entries = match obj.get("boundary") {
-        Some(Value::Array(a)) if !a.is_empty() => a,
-        Some(Value::Array(_)) => return Err(invalid("\"boundary\" is empty".into())),
+    let domain_h = get(obj, "h").map(|h| spacing(h, "h")).transpose()?;
+    let entries = match get(obj, "boundary") {
+        Some(JsonValue::Array(a)) if !a.is_empty() => a,
+        Some(JsonValue::Array(_)) => return Err(invalid("\"boundary\" is empty".into())),
         Some(_) => return Err(invalid("\"boundary\" must be an array of loops".into())),
         None => return Err(invalid("the domain needs a \"boundary\" array".into())),
     };
@@ -283,9 +360,9 @@ pub(crate) fn domain_from_value(v: &Value) -> Result<Domain> {
         entry_loops(e, k, default_h, &mut loops, &mut corners, &mut origin)?;
     }
 
-    let sizes = match obj.get("sizes") {
+    let sizes = match get(obj, "sizes") {
         None => Vec::new(),
-        Some(Value::Array(a)) => a
+        Some(JsonValue::Array(a)) => a
             .iter()
             .enumerate()
             .map(|(i, s)| {
@@ -294,30 +371,31 @@ pub(crate) fn domain_from_value(v: &Value) -> Result<Domain> {
                     .as_object()
                     .ok_or_else(|| invalid(format!("{at} must be {{ \"at\": [x, y], \"h\": h }}")))?;
                 check_keys(o, &["at", "h"], &format!("{at}."))?;
-                let p = point(o.get("at").unwrap_or(&Value::Null), &format!("{at}.at"))?;
-                let h = spacing(o.get("h").unwrap_or(&Value::Null), &format!("{at}.h"))?;
+                let p = point(get(o, "at").unwrap_or(&JsonValue::Null), &format!("{at}.at"))?;
+                let h = spacing(get(o, "h").unwrap_or(&JsonValue::Null), &format!("{at}.h"))?;
                 Ok(SizePoint { at: p, h })
             })
             .collect::<Result<_>>()?,
         Some(_) => return Err(invalid("\"sizes\" must be an array".into())),
     };
 
-    let size_field = match obj.get("sizeField") {
+    let size_field = match get(obj, "sizeField") {
         None => None,
-        Some(Value::Object(o)) => {
+        Some(JsonValue::Object(o)) => {
             check_keys(o, &["origin", "step", "nx", "ny", "h"], "sizeField.")?;
-            let get = |k: &str| o.get(k).ok_or_else(|| invalid(format!("sizeField needs \"{k}\"")));
+            let get = |k: &str| get(o, k).ok_or_else(|| invalid(format!("sizeField needs \"{k}\"")));
             let origin = point(get("origin")?, "sizeField.origin")?;
             let step = point(get("step")?, "sizeField.step")?;
             let count = |k: &str| -> Result<u32> {
                 get(k)?
-                    .as_u64()
-                    .and_then(|n| u32::try_from(n).ok())
+                    .as_f64()
+                    .filter(|n| n.fract() == 0.0 && (0.0..=u32::MAX as f64).contains(n))
+                    .map(|n| n as u32)
                     .ok_or_else(|| invalid(format!("sizeField.{k} must be a whole number")))
             };
             let (nx, ny) = (count("nx")?, count("ny")?);
             let h = match get("h")? {
-                Value::Array(a) => a
+                JsonValue::Array(a) => a
                     .iter()
                     .enumerate()
                     .map(|(i, x)| number(x, &format!("sizeField.h[{i}]")))
@@ -408,6 +486,49 @@ mod tests {
         ] {
             assert_eq!(Domain::from_json(text), Err(Error::UnknownOption { key: key.into() }));
         }
+    }
+
+    #[test]
+    fn keys_in_any_order_name_the_first_unknown_in_sorted_order() {
+        let tri = || JsonValue::Array(vec![JsonValue::String("M0 0 L1 0 L0 1 Z".into())]);
+        let obj = |keys: &[&str]| {
+            JsonValue::Object(
+                keys.iter()
+                    .map(|&k| (k.to_string(), if k == "boundary" { tri() } else { JsonValue::Number(1.0) }))
+                    .collect(),
+            )
+        };
+        for keys in [["zz", "boundary", "hh"], ["hh", "zz", "boundary"], ["boundary", "zz", "hh"]] {
+            assert_eq!(domain_from_value(&obj(&keys)), Err(Error::UnknownOption { key: "hh".into() }));
+        }
+        assert!(domain_from_value(&obj(&["h", "boundary"])).is_ok());
+    }
+
+    #[test]
+    fn size_field_counts_are_whole_numbers_however_written() {
+        let field = |nx: &str| {
+            format!(
+                r#"{{ "boundary": ["M0 0 L1 0 L0 1 Z"], "sizeField": {{ "origin": [0, 0], "step": [1, 1], "nx": {nx}, "ny": 2, "h": [1, 1, 1, 1] }} }}"#
+            )
+        };
+        let a = Domain::from_json(&field("2")).unwrap();
+        assert_eq!(Domain::from_json(&field("2.0")).unwrap(), a);
+        assert_eq!(Domain::from_json(&field("2e0")).unwrap(), a);
+        for bad in ["2.5", "-2", "4294967296", "\"2\""] {
+            assert_eq!(Domain::from_json(&field(bad)).unwrap_err().code(), "INVALID_DOMAIN", "{bad}");
+        }
+    }
+
+    #[test]
+    fn deep_serde_values_are_cut_off_not_walked() {
+        let mut deep = serde_json::json!(1);
+        for _ in 0..500 {
+            deep = serde_json::json!([deep]);
+        }
+        let v = serde_json::json!({ "boundary": ["M0 0 L1 0 L0 1 Z"], "zz": deep });
+        assert_eq!(Domain::from_value(&v), Err(Error::UnknownOption { key: "zz".into() }));
+        let v = serde_json::json!({ "boundary": [deep] });
+        assert_eq!(Domain::from_value(&v).unwrap_err().code(), "INVALID_DOMAIN");
     }
 
     #[test]

@@ -22,6 +22,9 @@ mod path;
 
 pub use curve::Curve;
 pub use discretize::{discretize, Boundary, BoundaryNode};
+/// For the wasm binding, which reads a JS object into [`JsonValue`] itself.
+#[cfg(target_arch = "wasm32")]
+pub(crate) use json::{domain_from_value as from_json_value, JsonValue};
 
 use crate::error::{Error, Result};
 use crate::geometry::{orient, Orientation, Point};
@@ -174,7 +177,7 @@ impl Domain {
 
     /// Same as [`Domain::from_json`], from an already parsed value.
     pub fn from_value(v: &serde_json::Value) -> Result<Domain> {
-        json::domain_from_value(v)
+        json::domain_from_value(&json::JsonValue::from_serde(v))
     }
 
     /// The exact start vertices of the segments of loop `l`: `corners[l]` when it holds one point

@@ -18,7 +18,8 @@ use crate::mesh::{Mesh, NONE};
 use crate::quality::{element_quality, quality_stats, QualityStats};
 use std::fmt::Write as _;
 
-/// JSON text built value by value; commas are placed from the text already written.
+/// JSON text built value by value; commas are placed from the text already written. The
+/// methods stay out of line: the JS binding calls them from ~150 places, each call a few bytes.
 pub(crate) struct Json {
     out: String,
 }
@@ -40,6 +41,7 @@ impl Json {
     }
 
     /// `"key":` (keys are p2mesh's own names: no character needs escaping).
+    #[inline(never)]
     pub(crate) fn key(&mut self, key: &str) -> &mut Json {
         self.comma();
         self.out.push('"');
@@ -48,6 +50,7 @@ impl Json {
         self
     }
 
+    #[inline(never)]
     pub(crate) fn begin_object(&mut self) -> &mut Json {
         self.comma();
         self.out.push('{');
@@ -59,6 +62,7 @@ impl Json {
         self
     }
 
+    #[inline(never)]
     pub(crate) fn begin_array(&mut self) -> &mut Json {
         self.comma();
         self.out.push('[');
@@ -71,6 +75,7 @@ impl Json {
     }
 
     /// A float as serde_json writes it: zmij's shortest digits, `null` when not finite.
+    #[inline(never)]
     pub(crate) fn f64(&mut self, x: f64) -> &mut Json {
         self.comma();
         if x.is_finite() {
@@ -81,24 +86,30 @@ impl Json {
         self
     }
 
+    #[inline(never)]
     pub(crate) fn int(&mut self, x: i64) -> &mut Json {
         self.comma();
         let _ = write!(self.out, "{x}");
         self
     }
 
+    #[inline(never)]
     pub(crate) fn uint(&mut self, x: u64) -> &mut Json {
         self.comma();
         let _ = write!(self.out, "{x}");
         self
     }
 
+    #[inline(never)]
+    #[cfg_attr(not(target_arch = "wasm32"), allow(dead_code))] // the JS binding's
     pub(crate) fn bool(&mut self, b: bool) -> &mut Json {
         self.comma();
         self.out.push_str(if b { "true" } else { "false" });
         self
     }
 
+    #[inline(never)]
+    #[cfg_attr(not(target_arch = "wasm32"), allow(dead_code))] // the JS binding's
     pub(crate) fn null(&mut self) -> &mut Json {
         self.comma();
         self.out.push_str("null");
@@ -106,6 +117,8 @@ impl Json {
     }
 
     /// A string, with `"`, `\` and control characters escaped.
+    #[inline(never)]
+    #[cfg_attr(not(target_arch = "wasm32"), allow(dead_code))] // the JS binding's
     pub(crate) fn str(&mut self, s: &str) -> &mut Json {
         self.comma();
         self.out.push('"');
