@@ -15,7 +15,38 @@
 use super::topology::{assemble, Imported, DEFAULT_MARKER};
 use crate::error::{Error, Result};
 use crate::mesh::{Mesh, NONE};
-use std::collections::BTreeMap;
+use crate::sort::{i64_key, sort_keyed};
+
+/// The value given last for each tag, as a map's `insert` keeps it, without a map: `(key, index)`
+/// pairs sorted by the crate's shared sort (ties by index, so the last entry of a tag ends its
+/// run) and a binary search. [`LastByTag::sort`] must follow the pushes that [`LastByTag::get`]
+/// is to see.
+struct LastByTag<V> {
+    keys: Vec<(u64, u32)>,
+    values: Vec<V>,
+}
+
+impl<V> LastByTag<V> {
+    fn new() -> Self {
+        LastByTag { keys: Vec::new(), values: Vec::new() }
+    }
+
+    fn push(&mut self, tag: i64, value: V) {
+        self.keys.push((i64_key(tag), self.values.len() as u32));
+        self.values.push(value);
+    }
+
+    fn sort(&mut self) {
+        sort_keyed(&mut self.keys);
+    }
+
+    fn get(&self, tag: i64) -> Option<&V> {
+        let key = i64_key(tag);
+        let end = self.keys.partition_point(|p| p.0 <= key);
+        let &(k, i) = self.keys.get(end.checked_sub(1)?)?;
+        (k == key).then(|| &self.values[i as usize])
+    }
+}
 
 /// Whitespace-separated tokens with their line numbers; `"…"` is one token (physical names).
 struct Tokens<'a> {
@@ -168,8 +199,9 @@ struct Elem {
 pub fn read_msh(text: &str) -> Result<Mesh> {
     let mut tk = Tokens::new(text);
     let mut version: Option<u8> = None; // 2 or 4
-    let mut names: BTreeMap<(i64, i64), String> = BTreeMap::new();
-    let mut entity_phys: BTreeMap<(i64, i64), i64> = BTreeMap::new();
+                                        // Only the names of dimension 1 (lines) are ever looked up; entities by dimension 0..=3.
+    let mut line_names: LastByTag<String> = LastByTag::new();
+    let mut entity_phys: [LastByTag<i64>; 4] = std::array::from_fn(|_| LastByTag::new());
     let mut nodes: Vec<(i64, f64, f64, usize)> = Vec::new();
     let mut elems: Vec<Elem> = Vec::new();
     let mut saw_nodes = false;
@@ -207,7 +239,9 @@ pub fn read_msh(text: &str) -> Result<Mesh> {
                     let (tag, _) = tk.int("a physical tag")?;
                     let (s, _) = tk.want("a physical name")?;
                     let s = s.strip_prefix('"').and_then(|s| s.strip_suffix('"')).unwrap_or(s);
-                    names.insert((dim, tag), s.to_string());
+                    if dim == 1 {
+                        line_names.push(tag, s.to_string());
+                    }
                 }
                 tk.end(name)?;
             }
@@ -227,7 +261,7 @@ pub fn read_msh(text: &str) -> Result<Mesh> {
                         for j in 0..np {
                             let (p, _) = tk.int("a physical tag")?;
                             if j == 0 {
-                                entity_phys.insert((dim as i64, tag), p);
+                                entity_phys[dim].push(tag, p);
                             }
                         }
                         if dim > 0 {
@@ -238,6 +272,7 @@ pub fn read_msh(text: &str) -> Result<Mesh> {
                         }
                     }
                 }
+                entity_phys.iter_mut().for_each(LastByTag::sort);
                 tk.end(name)?;
             }
             "Nodes" => {
@@ -313,7 +348,10 @@ pub fn read_msh(text: &str) -> Result<Mesh> {
                         let (ty, tl) = tk.int("an element type")?;
                         let (count, _) = tk.count("the number of elements in the block")?;
                         let k = nodes_of(ty).ok_or_else(|| unsupported(ty, tl))?;
-                        let phys = entity_phys.get(&(dim, entity)).copied().unwrap_or(0);
+                        let phys = usize::try_from(dim)
+                            .ok()
+                            .and_then(|d| entity_phys.get(d)?.get(entity).copied())
+                            .unwrap_or(0);
                         for _ in 0..count {
                             let (tag, el) = tk.int("an element tag")?;
                             let mut ns = Vec::with_capacity(k);
@@ -353,14 +391,15 @@ pub fn read_msh(text: &str) -> Result<Mesh> {
     if version.is_none() {
         return Err(bad(1, "not an MSH file: no $MeshFormat"));
     }
-    build(nodes, elems, &names, tk.line)
+    line_names.sort();
+    build(nodes, elems, &line_names, tk.line)
 }
 
 /// Turns the parsed sections into a mesh (see the module documentation).
 fn build(
     mut nodes: Vec<(i64, f64, f64, usize)>,
     mut elems: Vec<Elem>,
-    names: &BTreeMap<(i64, i64), String>,
+    line_names: &LastByTag<String>,
     last_line: usize,
 ) -> Result<Mesh> {
     crate::sort::sort_by_u64_key(&mut nodes, |n| crate::sort::i64_key(n.0));
@@ -427,7 +466,7 @@ fn build(
                 let marker = if e.phys == 0 {
                     DEFAULT_MARKER
                 } else {
-                    match names.get(&(1, e.phys)).and_then(|s| s.strip_prefix("marker ")) {
+                    match line_names.get(e.phys).and_then(|s| s.strip_prefix("marker ")) {
                         Some(m) => m.trim().parse::<i32>().map_err(|_| {
                             bad(
                                 e.line,
@@ -445,4 +484,39 @@ fn build(
     }
     let order = if tri_type == 9 { 2 } else { 1 };
     assemble(Imported { coords, order, elements, lines, marked_edges })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn last_by_tag_keeps_the_last_value_of_each_tag() {
+        let mut t = LastByTag::new();
+        for (tag, v) in [(5, "a"), (-3, "b"), (5, "c"), (i64::MIN, "d"), (i64::MAX, "e"), (0, "f"), (-3, "g")]
+        {
+            t.push(tag, v);
+        }
+        t.sort();
+        let got: Vec<Option<&str>> =
+            [5, -3, i64::MIN, i64::MAX, 0, 1, -4].iter().map(|&k| t.get(k).copied()).collect();
+        assert_eq!(got, [Some("c"), Some("g"), Some("d"), Some("e"), Some("f"), None, None]);
+        assert_eq!(LastByTag::<i64>::new().get(0), None);
+    }
+
+    #[test]
+    fn a_physical_name_given_twice_takes_the_last() {
+        let file = |names: &str| {
+            format!(
+                "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n{names}$EndPhysicalNames\n\
+                 $Nodes\n3\n1 0 0 0\n2 1 0 0\n3 0 1 0\n$EndNodes\n\
+                 $Elements\n2\n1 1 2 7 7 1 2\n2 2 2 1 1 1 2 3\n$EndElements\n"
+            )
+        };
+        let m = read_msh(&file("2\n1 7 \"marker 4\"\n1 7 \"marker 9\"\n")).unwrap();
+        assert_eq!(m.boundary_markers[0], 9);
+        // A name of another dimension with the same tag is not a line's.
+        let m = read_msh(&file("2\n1 7 \"marker 4\"\n2 7 \"marker 9\"\n")).unwrap();
+        assert_eq!(m.boundary_markers[0], 4);
+    }
 }
