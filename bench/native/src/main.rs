@@ -151,6 +151,11 @@ fn run_case(name: &str, size: usize, reps: usize) -> String {
         "mesh/p2mesh" => {
             time(square(h_for(size)), reps, |d| p2mesh::mesh(d, &bench_options()).unwrap().element_count())
         }
+        "mesh3/p2mesh" => {
+            // The same square with the demo's three smoothing sweeps (for smoothing profiles).
+            let opts = Options { smooth: 3, ..bench_options() };
+            time(square(h_for(size)), reps, |d| p2mesh::mesh(d, &opts).unwrap().element_count())
+        }
         "mesh/spade" => time(spade_area_for(size), reps, |&a| spade_refine(a)),
         "quadratic/p2mesh" => {
             let m = p2mesh::mesh(&square(h_for(size)), &bench_options()).unwrap();
