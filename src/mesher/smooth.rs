@@ -36,7 +36,7 @@ impl Generator<'_> {
                 let Some((target, t_new)) = self.smoothing_target(v, &ring, on_curve) else { continue };
                 if self.try_move(v, &ring, target, bound_cos) {
                     if let Some(t) = t_new {
-                        self.slide_parameters(v, &ring.edges, t);
+                        self.slide_parameters(v, ring.edges(), t);
                     }
                     moved += 1;
                     moved_node[v as usize] = true;
@@ -77,31 +77,53 @@ impl Generator<'_> {
         }
     }
 
-    /// Collects the ring of interior vertex `v` (false when it touches the hull).
+    /// Collects the ring of interior vertex `v` (false when it touches the hull): one walk that
+    /// writes each element's record into the ring's buffers, grown and walked again when full.
     fn gather_ring(&self, v: u32, ring: &mut Ring) -> bool {
-        if !self.tri.ring(v, &mut ring.edges) {
+        let tri = &self.tri;
+        let start = tri.vert_edge[v as usize];
+        if start == NONE {
             return false;
         }
-        let tri = &self.tri;
-        ring.far.clear();
-        ring.inside.clear();
-        ring.outer_fixed.clear();
-        for &e in &ring.edges {
-            let n = next(e) as usize;
-            ring.far.push(tri.p(tri.tri[n]));
-            ring.inside.push(tri.inside[(e / 3) as usize]);
-            ring.outer_fixed.push(tri.is_fixed(n as u32));
+        loop {
+            let cap = ring.edges.len();
+            let mut e = start;
+            let mut closed = None;
+            let records = ring.edges.iter_mut().zip(&mut ring.far).zip(ring.inside.iter_mut().zip(&mut ring.outer_fixed));
+            for (k, ((edge, far), (inside, outer_fixed))) in records.enumerate() {
+                let (d, fixed, rotated) = tri.fan_step(e);
+                *edge = e;
+                *far = tri.p(d);
+                *inside = tri.inside[(e / 3) as usize];
+                *outer_fixed = fixed;
+                if rotated == NONE {
+                    return false;
+                }
+                if rotated == start {
+                    closed = Some(k + 1);
+                    break;
+                }
+                e = rotated;
+            }
+            if let Some(n) = closed {
+                ring.len = n;
+                ring.far[n] = ring.far[0];
+                return true;
+            }
+            // A ring longer than the triangle slots means a broken adjacency: give up.
+            if cap > tri.slots() {
+                return false;
+            }
+            ring.grow();
         }
-        ring.far.push(ring.far[0]);
-        true
     }
 
     /// Where eq. (4) would put `v`, and for a sliding boundary node its new curve parameter.
     fn smoothing_target(&self, v: u32, ring: &Ring, on_curve: bool) -> Option<(Point, Option<f64>)> {
         let p = self.tri.p(v);
         let (mut sx, mut sy, mut sa) = (0.0, 0.0, 0.0);
-        for (k, [b, c]) in ring.triangles().enumerate() {
-            if !ring.inside[k] {
+        for (&inside, [b, c]) in ring.inside().iter().zip(ring.triangles()) {
+            if !inside {
                 if on_curve {
                     continue;
                 }
@@ -126,7 +148,7 @@ impl Generator<'_> {
         let curve = self.vcurve[v as usize];
         let t = self.vt[v as usize];
         let mut range = (f64::NAN, f64::NAN);
-        for &e in &ring.edges {
+        for &e in ring.edges() {
             let s = self.tri.seg(e);
             if s == NONE {
                 continue;
@@ -182,19 +204,21 @@ impl Generator<'_> {
         // Cosines of the smallest angles (larger = sharper), before and after the move.
         let (mut sharpest_cos, mut new_sharpest_cos) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
         let mut degenerate = false;
+        let (far, edges, inside, outer_fixed) = (ring.far(), ring.edges(), ring.inside(), ring.outer_fixed());
         // |p b|² and |target b|² of the element's first far corner b, carried from the element
         // before (each far corner is in two elements).
-        let (mut pb, mut tb) = (dist2(p, ring.far[0]), dist2(target, ring.far[0]));
-        for (k, [b, c]) in ring.triangles().enumerate() {
+        let (mut pb, mut tb) = (dist2(p, far[0]), dist2(target, far[0]));
+        for k in 0..edges.len() {
+            let (b, c) = (far[k], far[k + 1]);
             if orient(target, b, c) != Orientation::Ccw {
                 return false;
             }
             // Never into the lens between a boundary edge and its curve.
-            if ring.outer_fixed[k] && self.inside_diametral(next(ring.edges[k]), target) {
+            if outer_fixed[k] && self.inside_diametral(next(edges[k]), target) {
                 return false;
             }
             let (pc, tc) = (dist2(p, c), dist2(target, c));
-            if ring.inside[k] {
+            if inside[k] {
                 let bc = dist2(b, c);
                 let (q, before) = shape(area2(p, b, c), bc, pc, pb);
                 let (new_q, after) = shape(area2(target, b, c), bc, tc, tb);
@@ -217,7 +241,7 @@ impl Generator<'_> {
             margin > 0.0
         } else {
             let (mut sharpest, mut new_sharpest) = (f64::INFINITY, f64::INFINITY);
-            for (_, [b, c]) in ring.triangles().enumerate().filter(|&(k, _)| ring.inside[k]) {
+            for (_, [b, c]) in ring.inside().iter().zip(ring.triangles()).filter(|&(&inside, _)| inside) {
                 sharpest = sharpest.min(min_angle(p, b, c));
                 new_sharpest = new_sharpest.min(min_angle(target, b, c));
             }
@@ -248,9 +272,11 @@ impl Generator<'_> {
     }
 }
 
-/// The elements around a vertex `v`: element k is (v, far[k], far[k + 1]), CCW.
+/// The elements around a vertex `v`: element k is (v, far[k], far[k + 1]), CCW. The buffers
+/// are reused from node to node; the first `len` entries (`len + 1` of `far`) are the ring.
 #[derive(Default)]
 struct Ring {
+    len: usize,
     /// The halfedges leaving `v`, counter-clockwise.
     edges: Vec<u32>,
     /// The far end of each of them, and the first one again at the end.
@@ -262,9 +288,34 @@ struct Ring {
 }
 
 impl Ring {
+    fn edges(&self) -> &[u32] {
+        &self.edges[..self.len]
+    }
+
+    fn far(&self) -> &[Point] {
+        &self.far[..self.len + 1]
+    }
+
+    fn inside(&self) -> &[bool] {
+        &self.inside[..self.len]
+    }
+
+    fn outer_fixed(&self) -> &[bool] {
+        &self.outer_fixed[..self.len]
+    }
+
     /// The two far corners of each element, in ring order.
     fn triangles(&self) -> impl Iterator<Item = [Point; 2]> + '_ {
-        self.far.windows(2).map(|w| [w[0], w[1]])
+        self.far().windows(2).map(|w| [w[0], w[1]])
+    }
+
+    /// Doubles the room (16 elements at first; `far` one more).
+    fn grow(&mut self) {
+        let cap = (2 * self.edges.len()).max(16);
+        self.edges.resize(cap, NONE);
+        self.far.resize(cap + 1, [0.0; 2]);
+        self.inside.resize(cap, false);
+        self.outer_fixed.resize(cap, false);
     }
 }
 
