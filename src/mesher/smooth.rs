@@ -10,7 +10,7 @@
 //! the barycentre between its two boundary neighbours.
 
 use super::Generator;
-use crate::geometry::{area2, dist2, math, max, min, orient, shortest_first, Orientation, Point};
+use crate::geometry::{area2, dist2, math, max, min, orient, Orientation, Point};
 use crate::mesh::NONE;
 use crate::quality::quality_of;
 use crate::triangulation::{next, prev};
@@ -89,7 +89,11 @@ impl Generator<'_> {
             let cap = ring.edges.len();
             let mut e = start;
             let mut closed = None;
-            let records = ring.edges.iter_mut().zip(&mut ring.far).zip(ring.inside.iter_mut().zip(&mut ring.outer_fixed));
+            let records = ring
+                .edges
+                .iter_mut()
+                .zip(&mut ring.far)
+                .zip(ring.inside.iter_mut().zip(&mut ring.outer_fixed));
             for (k, ((edge, far), (inside, outer_fixed))) in records.enumerate() {
                 let (d, fixed, rotated) = tri.fan_step(e);
                 *edge = e;
@@ -203,7 +207,8 @@ impl Generator<'_> {
         let (mut worst, mut new_worst) = (f64::INFINITY, f64::INFINITY);
         // Cosines of the smallest angles (larger = sharper), before and after the move.
         let (mut sharpest_cos, mut new_sharpest_cos) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
-        let mut degenerate = false;
+        // +0 while every cosine is finite (x − x is +0 for a finite x, NaN otherwise).
+        let mut nonfinite = 0.0;
         let (far, edges, inside, outer_fixed) = (ring.far(), ring.edges(), ring.inside(), ring.outer_fixed());
         // |p b|² and |target b|² of the element's first far corner b, carried from the element
         // before (each far corner is in two elements).
@@ -224,12 +229,13 @@ impl Generator<'_> {
                 let (new_q, after) = shape(area2(target, b, c), bc, tc, tb);
                 worst = min(worst, q);
                 new_worst = min(new_worst, new_q);
-                degenerate |= !(before.is_finite() && after.is_finite());
+                nonfinite += (before - before) + (after - after);
                 sharpest_cos = max(sharpest_cos, before);
                 new_sharpest_cos = max(new_sharpest_cos, after);
             }
             (pb, tb) = (pc, tc);
         }
+        let degenerate = nonfinite != 0.0;
         if new_worst < worst {
             return false;
         }
@@ -324,13 +330,44 @@ impl Ring {
 /// a triangle abc from twice its signed area and its squared sides `bc`, `ca`, `ab`.
 #[inline]
 fn shape(area2: f64, bc: f64, ca: f64, ab: f64) -> (f64, f64) {
-    let q = quality_of(area2, max(max(ab, bc), ca));
-    let (s, o1, o2) = shortest_first(bc, ca, ab);
-    (q, (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt()))
+    // The sides sorted without branches: shortest s, middle m, longest l. The same values as
+    // `shortest_first` gives (the other two in either order: their sum and product commute).
+    let (lo, hi) = (min(bc, ca), max(bc, ca));
+    let (s, m, l) = (min(lo, ab), max(lo, min(hi, ab)), max(hi, ab));
+    (quality_of(area2, l), (m + l - s) / (2.0 * (m * l).sqrt()))
 }
 
 /// Smallest angle of triangle abc in degrees.
 fn min_angle(a: Point, b: Point, c: Point) -> f64 {
     let [x, y, z] = crate::quality::triangle_angles(a, b, c);
     x.min(y).min(z)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::shortest_first;
+
+    #[test]
+    fn shape_sorts_the_sides_as_shortest_first_does() {
+        // Every order of three squared sides, with ties and a zero side: the same Q and the
+        // same cosine bits as the law of cosines on `shortest_first`'s order.
+        let sides = [
+            [1.0, 2.0, 3.0],
+            [2.0, 2.0, 1.0],
+            [1.0, 1.0, 3.0],
+            [5.0, 5.0, 5.0],
+            [0.0, 1.0, 1.0],
+            [0.3, 0.7, 0.45],
+        ];
+        for [x, y, z] in sides {
+            for [bc, ca, ab] in [[x, y, z], [x, z, y], [y, x, z], [y, z, x], [z, x, y], [z, y, x]] {
+                let (q, cos) = shape(0.8, bc, ca, ab);
+                let (s, o1, o2) = shortest_first(bc, ca, ab);
+                let expected = (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt());
+                assert_eq!(q, quality_of(0.8, x.max(y).max(z)));
+                assert_eq!(cos.to_bits(), expected.to_bits(), "{bc} {ca} {ab}");
+            }
+        }
+    }
 }
