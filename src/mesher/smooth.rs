@@ -13,7 +13,7 @@ use super::Generator;
 use crate::geometry::{area2, dist2, math, max, min, orient, Orientation, Point};
 use crate::mesh::NONE;
 use crate::quality::quality_of;
-use crate::triangulation::{next, prev};
+use crate::triangulation::next;
 
 impl Generator<'_> {
     pub(super) fn smooth(&mut self) {
@@ -52,27 +52,10 @@ impl Generator<'_> {
             }
         }
         if sweeps > 0 {
-            // Restore Delaunay from the flippable inside edges (each once, by its lower
-            // halfedge) whose quad has a moved node; all others kept their incircle test.
-            let tri = &self.tri;
+            // Restore Delaunay from the edges whose quad has a moved node: all others kept their
+            // incircle test.
             let mut stack: Vec<u32> = Vec::new();
-            for t in 0..tri.slots() as u32 {
-                if !tri.alive(t) || !tri.inside[t as usize] {
-                    continue;
-                }
-                // Each side's quad holds the element's three corners and the far apex.
-                let own = tri.corners(t).iter().any(|&v| moved_node[v as usize]);
-                for e in 3 * t..3 * t + 3 {
-                    let f = tri.twin(e);
-                    if f != NONE
-                        && e < f
-                        && tri.seg(e) == NONE
-                        && (own || moved_node[tri.tri[prev(f) as usize] as usize])
-                    {
-                        stack.push(e);
-                    }
-                }
-            }
+            self.tri.inside_edges_near(&moved_node, &mut stack);
             self.report.smoothing_flips += self.tri.legalize(&mut stack);
         }
     }

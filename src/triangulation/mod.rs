@@ -387,6 +387,28 @@ impl Triangulation {
         !in_circle(self.p(a), self.p(b), self.p(c), self.p(d))
     }
 
+    /// Appends to `out`, in halfedge order, every flip candidate of the domain whose quad holds a
+    /// vertex marked in `marked` (indexed by vertex): each edge between two inside triangles that
+    /// is not fixed, once (by its lower halfedge). The edges whose incircle test a move of the
+    /// marked vertices can have changed, for [`Triangulation::legalize`].
+    pub fn inside_edges_near(&self, marked: &[bool], out: &mut Vec<u32>) {
+        let triangles = self.tri.chunks_exact(3).zip(self.twin.chunks_exact(3)).zip(&self.inside);
+        for (t, ((corners, twins), &inside)) in triangles.enumerate() {
+            if !inside || corners[0] == NONE {
+                continue;
+            }
+            // Each side's quad holds the triangle's three corners and the far apex.
+            let own = marked[corners[0] as usize] | marked[corners[1] as usize] | marked[corners[2] as usize];
+            let e0 = 3 * t as u32;
+            for (e, &raw) in (e0..e0 + 3).zip(twins) {
+                // Clear bit 31: neither the hull (NONE) nor fixed; `raw` is then the twin.
+                if raw & FIXED == 0 && e < raw && (own || marked[self.tri[prev(raw) as usize] as usize]) {
+                    out.push(e);
+                }
+            }
+        }
+    }
+
     /// Lawson's flip algorithm from the given edges: flips every non-Delaunay, flippable edge
     /// until none is left (within one region: fixed edges are never crossed). Returns the
     /// number of flips.
