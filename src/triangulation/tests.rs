@@ -223,3 +223,40 @@ fn fixed_flags_stop_walks_and_cavities_and_follow_a_split() {
     assert_eq!(fixed(&t).len(), 4);
     t.sanity_check().unwrap();
 }
+
+#[test]
+fn inside_edges_near_are_the_unfixed_inner_edges_of_quads_with_a_marked_vertex() {
+    let mut t = random_triangulation(600, 3);
+    // A few fixed edges, the triangles of every third slot inside.
+    for v in (10..t.pts.len() as u32).step_by(53) {
+        let e = t.vert_edge[v as usize];
+        if t.twin(e) != NONE {
+            let s = t.subsegs.len() as u32;
+            t.subsegs.push(Subsegment { a: v, b: t.tri[next(e) as usize], curve: 0, ta: 0.0, tb: 1.0 });
+            t.fix(e, s);
+        }
+    }
+    for (i, inside) in t.inside.iter_mut().enumerate() {
+        *inside = i % 3 != 0;
+    }
+    let marked: Vec<bool> = (0..t.pts.len()).map(|v| v % 7 == 0).collect();
+    let mut got = Vec::new();
+    t.inside_edges_near(&marked, &mut got);
+    // The same edges, in the same order, by the accessors one halfedge at a time.
+    let mut expected = Vec::new();
+    for tr in 0..t.slots() as u32 {
+        if !t.alive(tr) || !t.inside[tr as usize] {
+            continue;
+        }
+        let own = t.corners(tr).iter().any(|&v| marked[v as usize]);
+        for e in 3 * tr..3 * tr + 3 {
+            let f = t.twin(e);
+            if f != NONE && e < f && !t.is_fixed(e) && (own || marked[t.tri[prev(f) as usize] as usize]) {
+                expected.push(e);
+            }
+        }
+    }
+    assert!(expected.len() > 100 && expected.len() < 3 * t.slots() / 2, "{}", expected.len());
+    assert!((0..t.slots() as u32 * 3).any(|e| t.is_fixed(e)));
+    assert_eq!(got, expected);
+}
