@@ -34,7 +34,7 @@ impl Generator<'_> {
                     continue;
                 }
                 let Some((target, t_new)) = self.smoothing_target(v, &ring, on_curve) else { continue };
-                if self.try_move(v, &ring, target, bound_cos) {
+                if self.try_move(v, &mut ring, target, bound_cos) {
                     if let Some(t) = t_new {
                         self.slide_parameters(v, ring.edges(), t);
                     }
@@ -185,18 +185,18 @@ impl Generator<'_> {
 
     /// Moves `v` to `target` when every triangle around it stays valid and the worst quality of
     /// the domain elements around it does not drop (`bound_cos`: cosine of the angle bound).
-    fn try_move(&mut self, v: u32, ring: &Ring, target: Point, bound_cos: f64) -> bool {
+    /// The angle test runs only for a move that passes the others (most refusals are on Q).
+    fn try_move(&mut self, v: u32, ring: &mut Ring, target: Point, bound_cos: f64) -> bool {
         let p = self.tri.p(v);
         let (mut worst, mut new_worst) = (f64::INFINITY, f64::INFINITY);
-        // Cosines of the smallest angles (larger = sharper), before and after the move.
-        let (mut sharpest_cos, mut new_sharpest_cos) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
-        // +0 while every cosine is finite (x − x is +0 for a finite x, NaN otherwise).
-        let mut nonfinite = 0.0;
-        let (far, edges, inside, outer_fixed) = (ring.far(), ring.edges(), ring.inside(), ring.outer_fixed());
+        let n = ring.len;
+        let (far, edges) = (&ring.far[..n + 1], &ring.edges[..n]);
+        let (inside, outer_fixed) = (&ring.inside[..n], &ring.outer_fixed[..n]);
+        let angles = &mut ring.angles[..n];
         // |p b|² and |target b|² of the element's first far corner b, carried from the element
         // before (each far corner is in two elements).
         let (mut pb, mut tb) = (dist2(p, far[0]), dist2(target, far[0]));
-        for k in 0..edges.len() {
+        for k in 0..n {
             let (b, c) = (far[k], far[k + 1]);
             if orient(target, b, c) != Orientation::Ccw {
                 return false;
@@ -208,20 +208,30 @@ impl Generator<'_> {
             let (pc, tc) = (dist2(p, c), dist2(target, c));
             if inside[k] {
                 let bc = dist2(b, c);
-                let (q, before) = shape(area2(p, b, c), bc, pc, pb);
-                let (new_q, after) = shape(area2(target, b, c), bc, tc, tb);
+                let (q, [n_before, p_before]) = shape(area2(p, b, c), bc, pc, pb);
+                let (new_q, [n_after, p_after]) = shape(area2(target, b, c), bc, tc, tb);
                 worst = min(worst, q);
                 new_worst = min(new_worst, new_q);
-                nonfinite += (before - before) + (after - after);
-                sharpest_cos = max(sharpest_cos, before);
-                new_sharpest_cos = max(new_sharpest_cos, after);
+                angles[k] = [n_before, n_after, p_before, p_after];
             }
             (pb, tb) = (pc, tc);
         }
-        let degenerate = nonfinite != 0.0;
         if new_worst < worst {
             return false;
         }
+        // Cosines of the smallest angles (larger = sharper), before and after the move.
+        let (mut sharpest_cos, mut new_sharpest_cos) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+        // +0 while every cosine is finite (x − x is +0 for a finite x, NaN otherwise).
+        let mut nonfinite = 0.0;
+        for (&[n_before, n_after, p_before, p_after], _) in
+            angles.iter().zip(inside).filter(|&(_, &inside)| inside)
+        {
+            let (before, after) = (n_before / (2.0 * p_before.sqrt()), n_after / (2.0 * p_after.sqrt()));
+            nonfinite += (before - before) + (after - after);
+            sharpest_cos = max(sharpest_cos, before);
+            new_sharpest_cos = max(new_sharpest_cos, after);
+        }
+        let degenerate = nonfinite != 0.0;
         // Neither the angle bound that refinement reached nor the smallest angle around `v` may
         // suffer. Decided on the cosines; when they are too close to call (or degenerate), on
         // the angles themselves, so the decision is the one the angles give.
@@ -230,7 +240,9 @@ impl Generator<'_> {
             margin > 0.0
         } else {
             let (mut sharpest, mut new_sharpest) = (f64::INFINITY, f64::INFINITY);
-            for (_, [b, c]) in ring.inside().iter().zip(ring.triangles()).filter(|&(&inside, _)| inside) {
+            for (_, [b, c]) in
+                inside.iter().zip(far.windows(2).map(|w| [w[0], w[1]])).filter(|&(&inside, _)| inside)
+            {
                 sharpest = sharpest.min(min_angle(p, b, c));
                 new_sharpest = new_sharpest.min(min_angle(target, b, c));
             }
@@ -274,6 +286,9 @@ struct Ring {
     inside: Vec<bool>,
     /// Per element: its side opposite `v` is a boundary edge.
     outer_fixed: Vec<bool>,
+    /// Per element, scratch of the move test: the law-of-cosines numerators before and after
+    /// the move, then the products under the root.
+    angles: Vec<[f64; 4]>,
 }
 
 impl Ring {
@@ -289,10 +304,6 @@ impl Ring {
         &self.inside[..self.len]
     }
 
-    fn outer_fixed(&self) -> &[bool] {
-        &self.outer_fixed[..self.len]
-    }
-
     /// The two far corners of each element, in ring order.
     fn triangles(&self) -> impl Iterator<Item = [Point; 2]> + '_ {
         self.far().windows(2).map(|w| [w[0], w[1]])
@@ -305,19 +316,22 @@ impl Ring {
         self.far.resize(cap + 1, [0.0; 2]);
         self.inside.resize(cap, false);
         self.outer_fixed.resize(cap, false);
+        self.angles.resize(cap, [0.0; 4]);
     }
 }
 
-/// The quality index Q ([`crate::triangle_quality`]) and the cosine of the smallest angle (law
-/// of cosines, see [`crate::geometry::sides_shortest_first`]; NaN for a degenerate triangle) of
-/// a triangle abc from twice its signed area and its squared sides `bc`, `ca`, `ab`.
+/// The quality index Q ([`crate::triangle_quality`]) of a triangle abc from twice its signed
+/// area and its squared sides `bc`, `ca`, `ab`, and the cosine of its smallest angle as the
+/// numerator and the product under the root of the law of cosines `(o1 + o2 − s) / (2 √(o1 o2))`
+/// (`s` the shortest squared side, see [`crate::geometry::sides_shortest_first`]; NaN or infinite
+/// for a degenerate triangle).
 #[inline]
-fn shape(area2: f64, bc: f64, ca: f64, ab: f64) -> (f64, f64) {
+fn shape(area2: f64, bc: f64, ca: f64, ab: f64) -> (f64, [f64; 2]) {
     // The sides sorted without branches: shortest s, middle m, longest l. The same values as
     // `shortest_first` gives (the other two in either order: their sum and product commute).
     let (lo, hi) = (min(bc, ca), max(bc, ca));
     let (s, m, l) = (min(lo, ab), max(lo, min(hi, ab)), max(hi, ab));
-    (quality_of(area2, l), (m + l - s) / (2.0 * (m * l).sqrt()))
+    (quality_of(area2, l), [m + l - s, m * l])
 }
 
 /// Smallest angle of triangle abc in degrees.
@@ -345,7 +359,8 @@ mod tests {
         ];
         for [x, y, z] in sides {
             for [bc, ca, ab] in [[x, y, z], [x, z, y], [y, x, z], [y, z, x], [z, x, y], [z, y, x]] {
-                let (q, cos) = shape(0.8, bc, ca, ab);
+                let (q, [numerator, product]) = shape(0.8, bc, ca, ab);
+                let cos = numerator / (2.0 * product.sqrt());
                 let (s, o1, o2) = shortest_first(bc, ca, ab);
                 let expected = (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt());
                 assert_eq!(q, quality_of(0.8, x.max(y).max(z)));
