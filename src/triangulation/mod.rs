@@ -311,15 +311,14 @@ impl Triangulation {
 
     /// One step of the walk around the origin of `e`: the destination of `e`, whether the side
     /// opposite the origin (`next(e)`) is fixed, and [`Triangulation::rotate_ccw`]`(e)` (NONE at
-    /// the hull). The triangle's corners and twins are read as one 3-slice each.
+    /// the hull). The triangle's corners and twins are read as one 3-slice each, the positions
+    /// of `next(e)` and `prev(e)` in them chosen without branches (the walk meets all three).
     #[inline]
     pub fn fan_step(&self, e: u32) -> (u32, bool, u32) {
         let i = 3 * (e / 3) as usize;
-        let (r_next, r_prev) = match e % 3 {
-            0 => (1, 2),
-            1 => (2, 0),
-            _ => (0, 1),
-        };
+        let r = (e % 3) as usize;
+        let r_next = if r == 2 { 0 } else { r + 1 };
+        let r_prev = if r == 0 { 2 } else { r - 1 };
         let corners = &self.tri[i..i + 3];
         let twins = &self.twin[i..i + 3];
         (corners[r_next], tagged_fixed(twins[r_next]), untag(twins[r_prev]))
