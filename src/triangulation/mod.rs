@@ -374,18 +374,6 @@ impl Triangulation {
         orient(c, d, a) == Orientation::Cw && orient(c, d, b) == Orientation::Ccw
     }
 
-    /// True when the edge of `e` is locally Delaunay (or fixed, or on the hull).
-    pub fn locally_delaunay(&self, e: u32) -> bool {
-        let f = self.twin(e);
-        if f == NONE || self.is_fixed(e) {
-            return true;
-        }
-        let t = e / 3;
-        let [a, b, c] = self.corners(t);
-        let d = self.tri[prev(f) as usize];
-        !in_circle(self.p(a), self.p(b), self.p(c), self.p(d))
-    }
-
     /// Appends to `out`, in halfedge order, every flip candidate of the domain whose quad holds a
     /// vertex marked in `marked` (indexed by vertex): each edge between two inside triangles that
     /// is not fixed, once (by its lower halfedge). The edges whose incircle test a move of the
@@ -420,7 +408,15 @@ impl Triangulation {
             if steps > limit {
                 break;
             }
-            if !self.alive(e / 3) || self.locally_delaunay(e) || !self.flippable(e) {
+            // Skipped: a dead slot, an edge on the hull or fixed (bit 31 of the stored twin, one
+            // read), a locally Delaunay edge, a non-convex quad.
+            let [a, b, c] = self.corners(e / 3);
+            let raw = self.twin[e as usize];
+            if a == NONE || raw & FIXED != 0 {
+                continue;
+            }
+            let d = self.tri[prev(raw) as usize];
+            if !in_circle(self.p(a), self.p(b), self.p(c), self.p(d)) || !self.flippable(e) {
                 continue;
             }
             let dc = self.flip(e);
