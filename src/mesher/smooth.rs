@@ -10,10 +10,10 @@
 //! the barycentre between its two boundary neighbours.
 
 use super::Generator;
-use crate::geometry::{area2, dist2, math, max, min, orient, shortest_first, Orientation, Point};
+use crate::geometry::{area2, dist2, math, max, min, orient, Orientation, Point};
 use crate::mesh::NONE;
 use crate::quality::quality_of;
-use crate::triangulation::{next, prev};
+use crate::triangulation::next;
 
 impl Generator<'_> {
     pub(super) fn smooth(&mut self) {
@@ -34,9 +34,9 @@ impl Generator<'_> {
                     continue;
                 }
                 let Some((target, t_new)) = self.smoothing_target(v, &ring, on_curve) else { continue };
-                if self.try_move(v, &ring, target, bound_cos) {
+                if self.try_move(v, &mut ring, target, bound_cos) {
                     if let Some(t) = t_new {
-                        self.slide_parameters(v, &ring.edges, t);
+                        self.slide_parameters(v, ring.edges(), t);
                     }
                     moved += 1;
                     moved_node[v as usize] = true;
@@ -52,56 +52,65 @@ impl Generator<'_> {
             }
         }
         if sweeps > 0 {
-            // Restore Delaunay from the flippable inside edges (each once, by its lower
-            // halfedge) whose quad has a moved node; all others kept their incircle test.
-            let tri = &self.tri;
+            // Restore Delaunay from the edges whose quad has a moved node: all others kept their
+            // incircle test.
             let mut stack: Vec<u32> = Vec::new();
-            for t in 0..tri.slots() as u32 {
-                if !tri.alive(t) || !tri.inside[t as usize] {
-                    continue;
-                }
-                // Each side's quad holds the element's three corners and the far apex.
-                let own = tri.corners(t).iter().any(|&v| moved_node[v as usize]);
-                for e in 3 * t..3 * t + 3 {
-                    let f = tri.twin(e);
-                    if f != NONE
-                        && e < f
-                        && tri.seg(e) == NONE
-                        && (own || moved_node[tri.tri[prev(f) as usize] as usize])
-                    {
-                        stack.push(e);
-                    }
-                }
-            }
+            self.tri.inside_edges_near(&moved_node, &mut stack);
             self.report.smoothing_flips += self.tri.legalize(&mut stack);
         }
     }
 
-    /// Collects the ring of interior vertex `v` (false when it touches the hull).
+    /// Collects the ring of interior vertex `v` (false when it touches the hull): one walk that
+    /// writes each element's record into the ring's buffers, grown and walked again when full.
     fn gather_ring(&self, v: u32, ring: &mut Ring) -> bool {
-        if !self.tri.ring(v, &mut ring.edges) {
+        let tri = &self.tri;
+        let start = tri.vert_edge[v as usize];
+        if start == NONE {
             return false;
         }
-        let tri = &self.tri;
-        ring.far.clear();
-        ring.inside.clear();
-        ring.outer_fixed.clear();
-        for &e in &ring.edges {
-            let n = next(e) as usize;
-            ring.far.push(tri.p(tri.tri[n]));
-            ring.inside.push(tri.inside[(e / 3) as usize]);
-            ring.outer_fixed.push(tri.is_fixed(n as u32));
+        loop {
+            let cap = ring.edges.len();
+            let mut e = start;
+            let mut closed = None;
+            let records = ring
+                .edges
+                .iter_mut()
+                .zip(&mut ring.far)
+                .zip(ring.inside.iter_mut().zip(&mut ring.outer_fixed));
+            for (k, ((edge, far), (inside, outer_fixed))) in records.enumerate() {
+                let (d, fixed, rotated) = tri.fan_step(e);
+                *edge = e;
+                *far = tri.p(d);
+                *inside = tri.inside[(e / 3) as usize];
+                *outer_fixed = fixed;
+                if rotated == NONE {
+                    return false;
+                }
+                if rotated == start {
+                    closed = Some(k + 1);
+                    break;
+                }
+                e = rotated;
+            }
+            if let Some(n) = closed {
+                ring.len = n;
+                ring.far[n] = ring.far[0];
+                return true;
+            }
+            // A ring longer than the triangle slots means a broken adjacency: give up.
+            if cap > tri.slots() {
+                return false;
+            }
+            ring.grow();
         }
-        ring.far.push(ring.far[0]);
-        true
     }
 
     /// Where eq. (4) would put `v`, and for a sliding boundary node its new curve parameter.
     fn smoothing_target(&self, v: u32, ring: &Ring, on_curve: bool) -> Option<(Point, Option<f64>)> {
         let p = self.tri.p(v);
         let (mut sx, mut sy, mut sa) = (0.0, 0.0, 0.0);
-        for (k, [b, c]) in ring.triangles().enumerate() {
-            if !ring.inside[k] {
+        for (&inside, [b, c]) in ring.inside().iter().zip(ring.triangles()) {
+            if !inside {
                 if on_curve {
                     continue;
                 }
@@ -126,7 +135,7 @@ impl Generator<'_> {
         let curve = self.vcurve[v as usize];
         let t = self.vt[v as usize];
         let mut range = (f64::NAN, f64::NAN);
-        for &e in &ring.edges {
+        for &e in ring.edges() {
             let s = self.tri.seg(e);
             if s == NONE {
                 continue;
@@ -176,39 +185,53 @@ impl Generator<'_> {
 
     /// Moves `v` to `target` when every triangle around it stays valid and the worst quality of
     /// the domain elements around it does not drop (`bound_cos`: cosine of the angle bound).
-    fn try_move(&mut self, v: u32, ring: &Ring, target: Point, bound_cos: f64) -> bool {
+    /// The angle test runs only for a move that passes the others (most refusals are on Q).
+    fn try_move(&mut self, v: u32, ring: &mut Ring, target: Point, bound_cos: f64) -> bool {
         let p = self.tri.p(v);
         let (mut worst, mut new_worst) = (f64::INFINITY, f64::INFINITY);
-        // Cosines of the smallest angles (larger = sharper), before and after the move.
-        let (mut sharpest_cos, mut new_sharpest_cos) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
-        let mut degenerate = false;
+        let n = ring.len;
+        let (far, edges) = (&ring.far[..n + 1], &ring.edges[..n]);
+        let (inside, outer_fixed) = (&ring.inside[..n], &ring.outer_fixed[..n]);
+        let angles = &mut ring.angles[..n];
         // |p b|² and |target b|² of the element's first far corner b, carried from the element
         // before (each far corner is in two elements).
-        let (mut pb, mut tb) = (dist2(p, ring.far[0]), dist2(target, ring.far[0]));
-        for (k, [b, c]) in ring.triangles().enumerate() {
+        let (mut pb, mut tb) = (dist2(p, far[0]), dist2(target, far[0]));
+        for k in 0..n {
+            let (b, c) = (far[k], far[k + 1]);
             if orient(target, b, c) != Orientation::Ccw {
                 return false;
             }
             // Never into the lens between a boundary edge and its curve.
-            if ring.outer_fixed[k] && self.inside_diametral(next(ring.edges[k]), target) {
+            if outer_fixed[k] && self.inside_diametral(next(edges[k]), target) {
                 return false;
             }
             let (pc, tc) = (dist2(p, c), dist2(target, c));
-            if ring.inside[k] {
+            if inside[k] {
                 let bc = dist2(b, c);
-                let (q, before) = shape(area2(p, b, c), bc, pc, pb);
-                let (new_q, after) = shape(area2(target, b, c), bc, tc, tb);
+                let (q, [n_before, p_before]) = shape(area2(p, b, c), bc, pc, pb);
+                let (new_q, [n_after, p_after]) = shape(area2(target, b, c), bc, tc, tb);
                 worst = min(worst, q);
                 new_worst = min(new_worst, new_q);
-                degenerate |= !(before.is_finite() && after.is_finite());
-                sharpest_cos = max(sharpest_cos, before);
-                new_sharpest_cos = max(new_sharpest_cos, after);
+                angles[k] = [n_before, n_after, p_before, p_after];
             }
             (pb, tb) = (pc, tc);
         }
         if new_worst < worst {
             return false;
         }
+        // Cosines of the smallest angles (larger = sharper), before and after the move.
+        let (mut sharpest_cos, mut new_sharpest_cos) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+        // +0 while every cosine is finite (x − x is +0 for a finite x, NaN otherwise).
+        let mut nonfinite = 0.0;
+        for (&[n_before, n_after, p_before, p_after], _) in
+            angles.iter().zip(inside).filter(|&(_, &inside)| inside)
+        {
+            let (before, after) = (n_before / (2.0 * p_before.sqrt()), n_after / (2.0 * p_after.sqrt()));
+            nonfinite += (before - before) + (after - after);
+            sharpest_cos = max(sharpest_cos, before);
+            new_sharpest_cos = max(new_sharpest_cos, after);
+        }
+        let degenerate = nonfinite != 0.0;
         // Neither the angle bound that refinement reached nor the smallest angle around `v` may
         // suffer. Decided on the cosines; when they are too close to call (or degenerate), on
         // the angles themselves, so the decision is the one the angles give.
@@ -217,7 +240,9 @@ impl Generator<'_> {
             margin > 0.0
         } else {
             let (mut sharpest, mut new_sharpest) = (f64::INFINITY, f64::INFINITY);
-            for (_, [b, c]) in ring.triangles().enumerate().filter(|&(k, _)| ring.inside[k]) {
+            for (_, [b, c]) in
+                inside.iter().zip(far.windows(2).map(|w| [w[0], w[1]])).filter(|&(&inside, _)| inside)
+            {
                 sharpest = sharpest.min(min_angle(p, b, c));
                 new_sharpest = new_sharpest.min(min_angle(target, b, c));
             }
@@ -248,9 +273,11 @@ impl Generator<'_> {
     }
 }
 
-/// The elements around a vertex `v`: element k is (v, far[k], far[k + 1]), CCW.
+/// The elements around a vertex `v`: element k is (v, far[k], far[k + 1]), CCW. The buffers
+/// are reused from node to node; the first `len` entries (`len + 1` of `far`) are the ring.
 #[derive(Default)]
 struct Ring {
+    len: usize,
     /// The halfedges leaving `v`, counter-clockwise.
     edges: Vec<u32>,
     /// The far end of each of them, and the first one again at the end.
@@ -259,27 +286,86 @@ struct Ring {
     inside: Vec<bool>,
     /// Per element: its side opposite `v` is a boundary edge.
     outer_fixed: Vec<bool>,
+    /// Per element, scratch of the move test: the law-of-cosines numerators before and after
+    /// the move, then the products under the root.
+    angles: Vec<[f64; 4]>,
 }
 
 impl Ring {
+    fn edges(&self) -> &[u32] {
+        &self.edges[..self.len]
+    }
+
+    fn far(&self) -> &[Point] {
+        &self.far[..self.len + 1]
+    }
+
+    fn inside(&self) -> &[bool] {
+        &self.inside[..self.len]
+    }
+
     /// The two far corners of each element, in ring order.
     fn triangles(&self) -> impl Iterator<Item = [Point; 2]> + '_ {
-        self.far.windows(2).map(|w| [w[0], w[1]])
+        self.far().windows(2).map(|w| [w[0], w[1]])
+    }
+
+    /// Doubles the room (16 elements at first; `far` one more).
+    fn grow(&mut self) {
+        let cap = (2 * self.edges.len()).max(16);
+        self.edges.resize(cap, NONE);
+        self.far.resize(cap + 1, [0.0; 2]);
+        self.inside.resize(cap, false);
+        self.outer_fixed.resize(cap, false);
+        self.angles.resize(cap, [0.0; 4]);
     }
 }
 
-/// The quality index Q ([`crate::triangle_quality`]) and the cosine of the smallest angle (law
-/// of cosines, see [`crate::geometry::sides_shortest_first`]; NaN for a degenerate triangle) of
-/// a triangle abc from twice its signed area and its squared sides `bc`, `ca`, `ab`.
+/// The quality index Q ([`crate::triangle_quality`]) of a triangle abc from twice its signed
+/// area and its squared sides `bc`, `ca`, `ab`, and the cosine of its smallest angle as the
+/// numerator and the product under the root of the law of cosines `(o1 + o2 − s) / (2 √(o1 o2))`
+/// (`s` the shortest squared side, see [`crate::geometry::sides_shortest_first`]; NaN or infinite
+/// for a degenerate triangle).
 #[inline]
-fn shape(area2: f64, bc: f64, ca: f64, ab: f64) -> (f64, f64) {
-    let q = quality_of(area2, max(max(ab, bc), ca));
-    let (s, o1, o2) = shortest_first(bc, ca, ab);
-    (q, (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt()))
+fn shape(area2: f64, bc: f64, ca: f64, ab: f64) -> (f64, [f64; 2]) {
+    // The sides sorted without branches: shortest s, middle m, longest l. The same values as
+    // `shortest_first` gives (the other two in either order: their sum and product commute).
+    let (lo, hi) = (min(bc, ca), max(bc, ca));
+    let (s, m, l) = (min(lo, ab), max(lo, min(hi, ab)), max(hi, ab));
+    (quality_of(area2, l), [m + l - s, m * l])
 }
 
 /// Smallest angle of triangle abc in degrees.
 fn min_angle(a: Point, b: Point, c: Point) -> f64 {
     let [x, y, z] = crate::quality::triangle_angles(a, b, c);
     x.min(y).min(z)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::shortest_first;
+
+    #[test]
+    fn shape_sorts_the_sides_as_shortest_first_does() {
+        // Every order of three squared sides, with ties and a zero side: the same Q and the
+        // same cosine bits as the law of cosines on `shortest_first`'s order.
+        let sides = [
+            [1.0, 2.0, 3.0],
+            [2.0, 2.0, 1.0],
+            [1.0, 1.0, 3.0],
+            [5.0, 5.0, 5.0],
+            [0.0, 1.0, 1.0],
+            [0.3, 0.7, 0.45],
+        ];
+        for [x, y, z] in sides {
+            for [bc, ca, ab] in [[x, y, z], [x, z, y], [y, x, z], [y, z, x], [z, x, y], [z, y, x]] {
+                let (q, [numerator, product]) = shape(0.8, bc, ca, ab);
+                let cos = numerator / (2.0 * product.sqrt());
+                let (s, o1, o2) = shortest_first(bc, ca, ab);
+                let expected = (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt());
+                assert_eq!(q, quality_of(0.8, x.max(y).max(z)));
+                assert_eq!(cos.to_bits(), expected.to_bits(), "{bc} {ca} {ab}");
+            }
+        }
+    }
 }

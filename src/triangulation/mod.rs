@@ -309,6 +309,21 @@ impl Triangulation {
         }
     }
 
+    /// One step of the walk around the origin of `e`: the destination of `e`, whether the side
+    /// opposite the origin (`next(e)`) is fixed, and [`Triangulation::rotate_ccw`]`(e)` (NONE at
+    /// the hull). The triangle's corners and twins are read as one 3-slice each, the positions
+    /// of `next(e)` and `prev(e)` in them chosen without branches (the walk meets all three).
+    #[inline]
+    pub fn fan_step(&self, e: u32) -> (u32, bool, u32) {
+        let i = 3 * (e / 3) as usize;
+        let r = (e % 3) as usize;
+        let r_next = if r == 2 { 0 } else { r + 1 };
+        let r_prev = if r == 0 { 2 } else { r - 1 };
+        let corners = &self.tri[i..i + 3];
+        let twins = &self.twin[i..i + 3];
+        (corners[r_next], tagged_fixed(twins[r_next]), untag(twins[r_prev]))
+    }
+
     /// Flips the edge of halfedge `e` (which must have a twin). The quad `a d b c` (with
     /// `e = a→b`, apexes `c` of `e` and `d` of its twin) gets the diagonal `c d`. Returns the
     /// halfedge `d→c`. The caller checks that the quad is strictly convex.
@@ -359,16 +374,26 @@ impl Triangulation {
         orient(c, d, a) == Orientation::Cw && orient(c, d, b) == Orientation::Ccw
     }
 
-    /// True when the edge of `e` is locally Delaunay (or fixed, or on the hull).
-    pub fn locally_delaunay(&self, e: u32) -> bool {
-        let f = self.twin(e);
-        if f == NONE || self.is_fixed(e) {
-            return true;
+    /// Appends to `out`, in halfedge order, every flip candidate of the domain whose quad holds a
+    /// vertex marked in `marked` (indexed by vertex): each edge between two inside triangles that
+    /// is not fixed, once (by its lower halfedge). The edges whose incircle test a move of the
+    /// marked vertices can have changed, for [`Triangulation::legalize`].
+    pub fn inside_edges_near(&self, marked: &[bool], out: &mut Vec<u32>) {
+        let triangles = self.tri.chunks_exact(3).zip(self.twin.chunks_exact(3)).zip(&self.inside);
+        for (t, ((corners, twins), &inside)) in triangles.enumerate() {
+            if !inside || corners[0] == NONE {
+                continue;
+            }
+            // Each side's quad holds the triangle's three corners and the far apex.
+            let own = marked[corners[0] as usize] | marked[corners[1] as usize] | marked[corners[2] as usize];
+            let e0 = 3 * t as u32;
+            for (e, &raw) in (e0..e0 + 3).zip(twins) {
+                // Clear bit 31: neither the hull (NONE) nor fixed; `raw` is then the twin.
+                if raw & FIXED == 0 && e < raw && (own || marked[self.tri[prev(raw) as usize] as usize]) {
+                    out.push(e);
+                }
+            }
         }
-        let t = e / 3;
-        let [a, b, c] = self.corners(t);
-        let d = self.tri[prev(f) as usize];
-        !in_circle(self.p(a), self.p(b), self.p(c), self.p(d))
     }
 
     /// Lawson's flip algorithm from the given edges: flips every non-Delaunay, flippable edge
@@ -383,7 +408,15 @@ impl Triangulation {
             if steps > limit {
                 break;
             }
-            if !self.alive(e / 3) || self.locally_delaunay(e) || !self.flippable(e) {
+            // Skipped: a dead slot, an edge on the hull or fixed (bit 31 of the stored twin, one
+            // read), a locally Delaunay edge, a non-convex quad.
+            let [a, b, c] = self.corners(e / 3);
+            let raw = self.twin[e as usize];
+            if a == NONE || raw & FIXED != 0 {
+                continue;
+            }
+            let d = self.tri[prev(raw) as usize];
+            if !in_circle(self.p(a), self.p(b), self.p(c), self.p(d)) || !self.flippable(e) {
                 continue;
             }
             let dc = self.flip(e);
