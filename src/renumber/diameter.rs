@@ -20,62 +20,96 @@ pub fn min_degree_node(graph: &Graph, key: &[u32], nodes: &[u32]) -> Option<u32>
     nodes.iter().copied().min_by_key(|&v| (graph.degree(v), key[v as usize]))
 }
 
-/// The ends `(start, end)` of a pseudo-diameter of the component of `nodes` (which must be one
-/// whole component, e.g. from [`Graph::components`]); ties go to the smallest `key` (the
-/// original id, see `super::local`). On return `root` holds the level structure
-/// of `start`. `spare` is scratch. `start == end` for a single node; `None` for no nodes.
-pub fn pseudo_diameter(
-    graph: &Graph,
-    key: &[u32],
-    nodes: &[u32],
-    root: &mut Levels,
-    spare: &mut Levels,
-    candidates: &mut Vec<u32>,
-) -> Option<(u32, u32)> {
-    let start = min_degree_node(graph, key, nodes)?;
-    root.build(graph, start, u32::MAX);
-    Some(pseudo_diameter_from(graph, key, start, root, spare, candidates))
+/// The level structures a pseudo-diameter search works in: the current root's, the first
+/// candidate's (kept apart: it is the end's more often than not, and may be built in
+/// Cuthill–McKee order) and the later candidates'. Reused from component to component.
+pub struct Search {
+    pub root: Levels,
+    first: Levels,
+    spare: Levels,
+    candidates: Vec<u32>,
+    /// Whether the first candidate's structure is built in Cuthill–McKee order.
+    ordered: bool,
 }
 
-/// [`pseudo_diameter`] once `root` holds the level structure of the component's node of
-/// smallest degree, `start`.
-fn pseudo_diameter_from(
-    graph: &Graph,
-    key: &[u32],
-    mut start: u32,
-    root: &mut Levels,
-    spare: &mut Levels,
-    candidates: &mut Vec<u32>,
-) -> (u32, u32) {
-    for _ in 0..=MAX_RESTARTS {
-        shrink(graph, key, root.last(), candidates);
-        let mut best: Option<(u32, u32)> = None; // (width, node)
-        let mut deeper = false;
-        for &c in candidates.iter() {
-            let limit = best.map_or(u32::MAX, |b| b.0);
-            if !spare.build(graph, c, limit) {
-                continue;
-            }
-            if spare.depth() > root.depth() {
-                std::mem::swap(root, spare);
-                start = c;
-                deeper = true;
-                break;
-            }
-            let w = spare.width();
-            if best.map_or(true, |b| w < b.0) {
-                best = Some((w, c));
-            }
-        }
-        if !deeper {
-            // The first candidate is never cut short, so `best` is set unless the list is empty.
-            let end = best.map(|b| b.1).or_else(|| root.last().first().copied()).unwrap_or(start);
-            return (start, end);
+/// Where the level structure of the end of the last search is, if it was kept.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EndLevels {
+    /// In the first candidate's structure (in Cuthill–McKee order if the search is ordered).
+    First,
+    /// Not kept (a later candidate won, or the restart cap was reached).
+    Lost,
+}
+
+impl Search {
+    /// Workspaces for graphs of up to `n` nodes; `ordered`: build each round's first candidate
+    /// in Cuthill–McKee order (what RCM numbers from the end), which costs a degree sort per
+    /// node of it and gives the same levels.
+    pub fn new(n: usize, ordered: bool) -> Search {
+        Search {
+            root: Levels::new(n),
+            first: Levels::new(n),
+            spare: Levels::new(0),
+            candidates: Vec::new(),
+            ordered,
         }
     }
-    // Restart cap reached: the deepest root found, and its smallest-degree last node.
-    let end = min_degree_node(graph, key, root.last()).unwrap_or(start);
-    (start, end)
+
+    /// The ends `(start, end)` of a pseudo-diameter of the component of `nodes` (which must be
+    /// one whole component, e.g. from [`Graph::components`]); ties go to the smallest `key` (the
+    /// original id, see `super::local`). On return `root` holds the level structure of `start`.
+    /// `start == end` for a single node; `None` for no nodes.
+    pub fn pseudo_diameter(
+        &mut self,
+        graph: &Graph,
+        key: &[u32],
+        nodes: &[u32],
+    ) -> Option<(u32, u32, EndLevels)> {
+        let start = min_degree_node(graph, key, nodes)?;
+        self.root.build(graph, start, u32::MAX);
+        Some(self.pseudo_diameter_from(graph, key, start))
+    }
+
+    /// [`Search::pseudo_diameter`] once `root` holds the level structure of the component's
+    /// node of smallest degree, `start`.
+    fn pseudo_diameter_from(&mut self, graph: &Graph, key: &[u32], mut start: u32) -> (u32, u32, EndLevels) {
+        let Search { root, first, spare, candidates, ordered } = self;
+        for _ in 0..=MAX_RESTARTS {
+            shrink(graph, key, root.last(), candidates);
+            let mut best: Option<(u32, u32)> = None; // (width, node)
+            let mut deeper = false;
+            for (i, &c) in candidates.iter().enumerate() {
+                // The first candidate is never cut short (there is no width to beat yet).
+                let levels = if i == 0 { &mut *first } else { &mut *spare };
+                if i == 0 && *ordered {
+                    levels.build_ordered(graph, c, key);
+                } else if !levels.build(graph, c, best.map_or(u32::MAX, |b| b.0)) {
+                    continue;
+                }
+                if levels.depth() > root.depth() {
+                    std::mem::swap(root, levels);
+                    start = c;
+                    deeper = true;
+                    break;
+                }
+                let w = levels.width();
+                if best.map_or(true, |b| w < b.0) {
+                    best = Some((w, c));
+                }
+            }
+            if !deeper {
+                // `best` is set unless the list is empty (it never is: the last level is not).
+                return match best {
+                    Some((_, end)) if Some(&end) == candidates.first() => (start, end, EndLevels::First),
+                    Some((_, end)) => (start, end, EndLevels::Lost),
+                    None => (start, root.last().first().copied().unwrap_or(start), EndLevels::Lost),
+                };
+            }
+        }
+        // Restart cap reached: the deepest root found, and its smallest-degree last node.
+        let end = min_degree_node(graph, key, root.last()).unwrap_or(start);
+        (start, end, EndLevels::Lost)
+    }
 }
 
 /// The components of `graph` and the pseudo-diameter ends of each (`None` only for an empty
@@ -84,6 +118,9 @@ fn pseudo_diameter_from(
 pub struct ComponentEnds {
     pub components: Components,
     pub ends: Vec<Option<(u32, u32)>>,
+    /// With [`ComponentEnds::with_cuthill_mckee`]: each component's forward Cuthill–McKee
+    /// numbering from its end, components in order (empty otherwise).
+    pub cuthill_mckee: Vec<u32>,
 }
 
 impl ComponentEnds {
@@ -92,26 +129,51 @@ impl ComponentEnds {
     /// from, reaches every node, and it is the component (its nodes listed in that order). Only
     /// when it does not are the components searched and each one's ends found in turn.
     pub fn new(graph: &Graph, key: &[u32]) -> ComponentEnds {
+        ComponentEnds::search(graph, key, false)
+    }
+
+    /// [`ComponentEnds::new`] with the forward Cuthill–McKee numbering of every component from
+    /// its end (what RCM reverses). The end is usually the first candidate of the search's
+    /// last round, whose level structure is then built in that order and is the numbering: a
+    /// breadth-first search fewer than numbering afterwards. Otherwise it is numbered once the
+    /// end is known. The ends are those of [`ComponentEnds::new`].
+    pub fn with_cuthill_mckee(graph: &Graph, key: &[u32]) -> ComponentEnds {
+        ComponentEnds::search(graph, key, true)
+    }
+
+    fn search(graph: &Graph, key: &[u32], ordered: bool) -> ComponentEnds {
         let n = graph.node_count();
-        let mut root = Levels::new(n);
-        let mut spare = Levels::new(n);
-        let mut cand = Vec::new();
+        let mut search = Search::new(n, ordered);
+        let mut numbering = Vec::with_capacity(if ordered { n } else { 0 });
+        let mut number = |search: &mut Search, end: u32, kept: EndLevels| {
+            if ordered {
+                if kept == EndLevels::Lost {
+                    search.first.build_ordered(graph, end, key);
+                }
+                numbering.extend_from_slice(search.first.reached_nodes());
+            }
+        };
         // The node of smallest degree (ties: smallest key), as `min_degree_node` of all nodes.
         if let Some(start) = (0..n as u32).min_by_key(|&v| (graph.degree(v), key[v as usize])) {
-            root.build(graph, start, u32::MAX);
-            if root.reached() == n {
+            search.root.build(graph, start, u32::MAX);
+            if search.root.reached() == n {
                 let components =
-                    Components { nodes: root.reached_nodes().to_vec(), starts: vec![0, n as u32] };
-                let pair = pseudo_diameter_from(graph, key, start, &mut root, &mut spare, &mut cand);
-                return ComponentEnds { components, ends: vec![Some(pair)] };
+                    Components { nodes: search.root.reached_nodes().to_vec(), starts: vec![0, n as u32] };
+                let (s, e, kept) = search.pseudo_diameter_from(graph, key, start);
+                number(&mut search, e, kept);
+                return ComponentEnds { components, ends: vec![Some((s, e))], cuthill_mckee: numbering };
             }
         }
         let components = graph.components();
         let ends = components
             .iter()
-            .map(|nodes| pseudo_diameter(graph, key, nodes, &mut root, &mut spare, &mut cand))
+            .map(|nodes| {
+                let (s, e, kept) = search.pseudo_diameter(graph, key, nodes)?;
+                number(&mut search, e, kept);
+                Some((s, e))
+            })
             .collect();
-        ComponentEnds { components, ends }
+        ComponentEnds { components, ends, cuthill_mckee: numbering }
     }
 
     /// Each component's nodes with its ends `(start, end)`, components in order.
@@ -138,12 +200,10 @@ mod tests {
     fn path_ends_are_found() {
         let edges: Vec<[u32; 2]> = (0..9).map(|i| [i, i + 1]).collect();
         let g = Graph::from_edges(10, &edges).unwrap();
-        let mut a = Levels::new(10);
-        let mut b = Levels::new(10);
-        let mut c = Vec::new();
+        let mut search = Search::new(10, false);
         let nodes: Vec<u32> = (0..10).collect();
-        let (s, e) = pseudo_diameter(&g, &nodes, &nodes, &mut a, &mut b, &mut c).unwrap();
-        assert_eq!(a.depth(), 9);
+        let (s, e, _) = search.pseudo_diameter(&g, &nodes, &nodes).unwrap();
+        assert_eq!(search.root.depth(), 9);
         assert!((s == 0 && e == 9) || (s == 9 && e == 0));
     }
 
@@ -164,13 +224,11 @@ mod tests {
             }
         }
         let g = Graph::from_edges((nx * ny) as usize, &edges).unwrap();
-        let mut a = Levels::new(0);
-        let mut b = Levels::new(0);
-        let mut c = Vec::new();
+        let mut search = Search::new(0, false);
         let nodes: Vec<u32> = (0..nx * ny).collect();
-        let (s, e) = pseudo_diameter(&g, &nodes, &nodes, &mut a, &mut b, &mut c).unwrap();
-        assert_eq!(a.depth(), 7);
-        assert_eq!(a.level(0), &[s]);
-        assert_eq!(a.level_of(e), Some(7));
+        let (s, e, _) = search.pseudo_diameter(&g, &nodes, &nodes).unwrap();
+        assert_eq!(search.root.depth(), 7);
+        assert_eq!(search.root.level(0), &[s]);
+        assert_eq!(search.root.level_of(e), Some(7));
     }
 }

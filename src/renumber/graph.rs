@@ -601,6 +601,25 @@ impl Levels {
     /// then only the levels built so far are valid. A root out of range gives an empty
     /// structure.
     pub fn build(&mut self, graph: &Graph, root: u32, width_limit: u32) -> bool {
+        self.build_as::<false>(graph, root, width_limit, &[])
+    }
+
+    /// [`Levels::build`] without a width limit, the nodes reached in Cuthill–McKee order: the
+    /// new neighbours of each node in increasing degree (ties: smallest `key`), so
+    /// [`Levels::reached_nodes`] is the forward Cuthill–McKee numbering of `root`'s component
+    /// (levels are contiguous in it, as in any breadth-first order).
+    pub fn build_ordered(&mut self, graph: &Graph, root: u32, key: &[u32]) {
+        self.build_as::<true>(graph, root, u32::MAX, key);
+    }
+
+    /// [`Levels::build`], with each node's new neighbours put in degree order when `ORDERED`.
+    fn build_as<const ORDERED: bool>(
+        &mut self,
+        graph: &Graph,
+        root: u32,
+        width_limit: u32,
+        key: &[u32],
+    ) -> bool {
         let n = graph.node_count();
         if self.mark.len() < n {
             self.mark.resize(n, 0);
@@ -654,12 +673,26 @@ impl Levels {
                 head += 1;
                 let row = graph.neighbors(u);
                 work += row.len() as u64 + 1;
+                let first = len;
                 for &w in row {
                     let m = &mut mark[w as usize];
                     let new = *m < base;
                     *m = if new { base + k } else { *m };
                     order[len] = w;
                     len += new as usize;
+                }
+                if ORDERED {
+                    // Mostly 0, 1 or 2 new neighbours: the pair is one comparison of packed keys.
+                    match len - first {
+                        0 | 1 => {}
+                        2 => {
+                            if graph.degree_rank(order[first + 1], key) < graph.degree_rank(order[first], key)
+                            {
+                                order.swap(first, first + 1);
+                            }
+                        }
+                        _ => graph.sort_by_degree(&mut order[first..len], key),
+                    }
                 }
             }
             self.work += work;

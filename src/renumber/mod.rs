@@ -120,16 +120,18 @@ fn choose(graph: &Graph, method: Method, boundary: Option<&[bool]>) -> (Method, 
     let local = local::Local::new(graph);
     let flags = boundary.map(|b| local.flags(b));
     let (g, key) = (&*local.graph, &local.key[..]);
-    // Components and pseudo-diameter ends, computed once for Rcm and Sloan (Best runs both).
+    // Components and pseudo-diameter ends, computed once for Rcm and Sloan (Best runs Sloan
+    // first, then Rcm, which takes them over with the Cuthill–McKee numbering they carry).
+    let ends_for = |m: Method| match m {
+        Method::Sloan => diameter::ComponentEnds::new(g, key),
+        _ => diameter::ComponentEnds::with_cuthill_mckee(g, key),
+    };
     let mut ends: Option<diameter::ComponentEnds> = None;
     let mut run = |m: Method| -> Vec<u32> {
-        if m == Method::Paper {
-            return paper::paper_order(g, key, flags.as_deref());
-        }
-        let ends = ends.get_or_insert_with(|| diameter::ComponentEnds::new(g, key));
         match m {
-            Method::Rcm => rcm::rcm_with(g, key, ends),
-            _ => sloan::sloan_order_with(g, key, ends),
+            Method::Paper => paper::paper_order(g, key, flags.as_deref()),
+            Method::Rcm => rcm::rcm_with(g, key, ends.take().unwrap_or_else(|| ends_for(method))),
+            _ => sloan::sloan_order_with(g, key, ends.get_or_insert_with(|| ends_for(method))),
         }
     };
     let (used, order) = match method {

@@ -1,84 +1,48 @@
 //! Reverse Cuthill–McKee (Cuthill & McKee 1969; George 1971; George & Liu 1981).
 //!
 //! Per component: find a pseudo-diameter ([`super::diameter`]), number breadth-first from its
-//! end node (the last candidate, as George & Liu's FNROOT returns it), taking the unnumbered neighbours of each node in increasing degree (ties: smallest
-//! id), then reverse the component's numbers. Reversal never increases the envelope (Liu &
-//! Sherman 1976) and on 2D meshes usually lowers it by a few per cent. Components follow each
-//! other in order of their smallest id. O(n + edges + Σ d log d).
+//! end node (the last candidate, as George & Liu's FNROOT returns it), taking the unnumbered
+//! neighbours of each node in increasing degree (ties: smallest id), then reverse the
+//! component's numbers. The numbering is the end's level structure built in that order, so when
+//! the search built the end's structure that way it is taken as it is (no pass of its own).
+//! Reversal never increases the envelope (Liu & Sherman 1976) and on 2D meshes usually lowers it
+//! by a few per cent. Components follow each other in order of their smallest id.
+//! O(n + edges + Σ d log d).
 
 use super::diameter::ComponentEnds;
-use super::graph::Graph;
-
-/// Numbers `start`'s component in Cuthill–McKee order (forward) into `out[len..]` and returns
-/// the new `len`. `placed` marks numbered nodes (updated); `out` must have a slot more than the
-/// nodes numbered in all: every neighbour is written one slot past the numbered nodes and kept
-/// only if it was not yet placed (no branch on that), then each node's new neighbours are put in
-/// increasing degree (ties: smallest key).
-fn cuthill_mckee_from(
-    graph: &Graph,
-    key: &[u32],
-    start: u32,
-    placed: &mut [bool],
-    out: &mut [u32],
-    len: usize,
-) -> usize {
-    let Some(p) = placed.get_mut(start as usize) else { return len };
-    if *p {
-        return len;
-    }
-    *p = true;
-    let mut head = len;
-    out[len] = start;
-    let mut len = len + 1;
-    while head < len {
-        let u = out[head];
-        head += 1;
-        let first = len;
-        for &w in graph.neighbors(u) {
-            let seen = &mut placed[w as usize];
-            out[len] = w;
-            len += !*seen as usize;
-            *seen = true;
-        }
-        // Mostly 0, 1 or 2 new neighbours: the pair is one comparison of packed keys.
-        match len - first {
-            0 | 1 => {}
-            2 => {
-                if graph.degree_rank(out[first + 1], key) < graph.degree_rank(out[first], key) {
-                    out.swap(first, first + 1);
-                }
-            }
-            _ => graph.sort_by_degree(&mut out[first..len], key),
-        }
-    }
-    len
-}
+use super::graph::{Graph, Levels};
 
 /// The Cuthill–McKee order of every component (forward when `reverse` is false), as
 /// new-to-old: `order[new] = old`. Ties go to the smallest `key`.
 #[cfg(test)]
 pub fn cuthill_mckee(graph: &Graph, key: &[u32], reverse: bool) -> Vec<u32> {
-    cuthill_mckee_with(graph, key, &ComponentEnds::new(graph, key), reverse)
+    cuthill_mckee_with(graph, key, ComponentEnds::with_cuthill_mckee(graph, key), reverse)
 }
 
 /// The Cuthill–McKee order of every component (forward when `reverse` is false), new-to-old,
-/// from the components and pseudo-diameter ends of `graph` with `key`. Ties go to the smallest
-/// `key`.
-pub fn cuthill_mckee_with(graph: &Graph, key: &[u32], ends: &ComponentEnds, reverse: bool) -> Vec<u32> {
+/// from the components and pseudo-diameter ends of `graph` with `key`: the numbering `ends`
+/// carries ([`ComponentEnds::with_cuthill_mckee`]), or else one breadth-first pass per
+/// component from its end in Cuthill–McKee order ([`Levels::build_ordered`]). Ties go to the
+/// smallest `key`.
+pub fn cuthill_mckee_with(graph: &Graph, key: &[u32], ends: ComponentEnds, reverse: bool) -> Vec<u32> {
     let n = graph.node_count();
-    let mut placed = vec![false; n];
-    let mut out = vec![0u32; n + 1];
-    let mut len = 0;
-    for (_, pair) in ends.iter() {
-        let Some((_start, end)) = pair else { continue };
-        let first = len;
-        len = cuthill_mckee_from(graph, key, end, &mut placed, &mut out, len);
-        if reverse {
-            out[first..len].reverse();
+    let mut order = ends.cuthill_mckee;
+    if order.len() != n {
+        order.clear();
+        let mut levels = Levels::new(n);
+        for (_, pair) in ends.components.iter().zip(&ends.ends) {
+            if let Some((_start, end)) = *pair {
+                levels.build_ordered(graph, end, key);
+                order.extend_from_slice(levels.reached_nodes());
+            }
         }
     }
-    out.truncate(len);
-    out
+    if reverse {
+        for c in ends.components.starts.windows(2) {
+            order[c[0] as usize..c[1] as usize].reverse();
+        }
+    }
+    order
 }
 
 /// The reverse Cuthill–McKee order, new-to-old.
@@ -87,8 +51,9 @@ pub fn rcm(graph: &Graph, key: &[u32]) -> Vec<u32> {
     cuthill_mckee(graph, key, true)
 }
 
-/// The reverse Cuthill–McKee order, new-to-old, from precomputed components and ends.
-pub fn rcm_with(graph: &Graph, key: &[u32], ends: &ComponentEnds) -> Vec<u32> {
+/// The reverse Cuthill–McKee order, new-to-old, from the components and ends (and, when it
+/// carries one, the forward numbering) of `ends`.
+pub fn rcm_with(graph: &Graph, key: &[u32], ends: ComponentEnds) -> Vec<u32> {
     cuthill_mckee_with(graph, key, ends, true)
 }
 
@@ -126,6 +91,45 @@ mod tests {
             }
         }
         Graph::from_elements(&elements, 3, n as usize).unwrap()
+    }
+
+    /// Cuthill–McKee from `end`, written plainly: a queue, each node's unnumbered neighbours
+    /// sorted by (degree, id).
+    fn plain_cuthill_mckee(g: &Graph, end: u32, placed: &mut [bool]) -> Vec<u32> {
+        let mut out = vec![end];
+        placed[end as usize] = true;
+        let mut head = 0;
+        while head < out.len() {
+            let mut new: Vec<u32> =
+                g.neighbors(out[head]).iter().copied().filter(|&w| !placed[w as usize]).collect();
+            new.sort_by_key(|&w| (g.degree(w), w));
+            for &w in &new {
+                placed[w as usize] = true;
+            }
+            out.extend(new);
+            head += 1;
+        }
+        out
+    }
+
+    #[test]
+    fn numbering_kept_from_the_search_is_the_numbering_from_the_end() {
+        for seed in 0..40u64 {
+            let g = mesh_like(seed, 3 + (seed % 17) as u32, 2 + (seed % 11) as u32, 2 + seed % 9);
+            let id: Vec<u32> = (0..g.node_count() as u32).collect();
+            let with = ComponentEnds::with_cuthill_mckee(&g, &id);
+            let plain = ComponentEnds::new(&g, &id);
+            assert_eq!(with.ends, plain.ends, "seed {seed}");
+            assert_eq!(with.cuthill_mckee.len(), g.node_count(), "seed {seed}");
+            let mut placed = vec![false; g.node_count()];
+            let mut expected = Vec::new();
+            for (_, pair) in plain.iter() {
+                expected.extend(plain_cuthill_mckee(&g, pair.unwrap().1, &mut placed));
+            }
+            assert_eq!(with.cuthill_mckee, expected, "seed {seed}");
+            // Without the kept numbering, one pass per component gives the same.
+            assert_eq!(cuthill_mckee_with(&g, &id, plain, false), expected, "seed {seed}");
+        }
     }
 
     #[test]
