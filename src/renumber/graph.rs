@@ -96,6 +96,39 @@ fn same_side<const K: usize>(
     (back[j] == e) & (other[j] == b) & (other[NEXT[j]] == a) & (K != 6 || other[3 + j] == ids[3 + i])
 }
 
+/// The row entries `(row, entry)` one `K`-node triangle (3 or 6) with neighbours `nbrs`
+/// contributes in [`Graph::from_sides`]: for side `i` from corner `a` to corner `b` (mid-node
+/// `m`), `(a, b)` and for 6 nodes `(a, m)`, `(m, b)`; the reverse entries too when the side has
+/// no neighbour; for 6 nodes each corner with the opposite mid-node and the mid-nodes with each
+/// other, both ways.
+#[inline(always)]
+fn side_entries<const K: usize>(ids: &[u32], nbrs: &[u32], mut put: impl FnMut(u32, u32)) {
+    for i in 0..3 {
+        let (a, b) = (ids[i], ids[(i + 1) % 3]);
+        put(a, b);
+        if K == 6 {
+            put(a, ids[3 + i]);
+            put(ids[3 + i], b);
+        }
+        if nbrs[i] == crate::mesh::NONE {
+            put(b, a);
+            if K == 6 {
+                put(b, ids[3 + i]);
+                put(ids[3 + i], a);
+            }
+        }
+    }
+    if K == 6 {
+        for i in 0..3 {
+            let opposite = ids[3 + (i + 1) % 3];
+            put(ids[i], opposite);
+            put(opposite, ids[i]);
+            put(ids[3 + i], opposite);
+            put(opposite, ids[3 + i]);
+        }
+    }
+}
+
 impl Graph {
     /// The graph of a mesh: `elements` holds `nodes_per_element` node ids per element, every id
     /// below `n_nodes`. Nodes that no element uses are isolated.
@@ -136,80 +169,48 @@ impl Graph {
         Graph::from_incidence(elements, nodes_per_element, &incidence)
     }
 
-    /// Rows from the sides of `K`-node triangles (3 or 6), each shared side once. An element
-    /// writes every side whose neighbour has a larger id (or none); a side whose neighbour
-    /// `f` has a smaller id is skipped when `f` names it back with the same nodes (then `f` has
-    /// written it), and written otherwise. A 6-node element also writes its six pairs that lie on
-    /// no side. One pass counts the row sizes, one fills the rows (counting sort), then each
-    /// short row is sorted. `None` when the neighbours do not match the elements (a row then
-    /// holds a duplicate or its own node): the caller falls back to the incidence. Ids must be
-    /// below `n_nodes` and `neighbors` hold 3 entries per element, each [`crate::mesh::NONE`] or
-    /// below the element count.
+    /// Rows from the sides of `K`-node triangles (3 or 6), each side read as the half-edge
+    /// from its first corner to its second: an element puts the second corner (and, for 6
+    /// nodes, the side's mid-node) into the row of the first, and the second corner into the
+    /// mid-node's row. The neighbour across the side holds the reverse half-edge and fills the
+    /// other direction, so only a boundary side (no neighbour) is written both ways; a 6-node
+    /// element also writes its six pairs that lie on no side, both ways. Row sizes therefore
+    /// follow from the elements and the boundary flags alone (one counting pass with no
+    /// lookups), one pass fills the rows and checks that every neighbour names the element back
+    /// on the reversed side, then each short row is sorted. `None` when a neighbour does not
+    /// (then a reverse half-edge may be missing) or a row holds a repeat or its own node: the
+    /// caller falls back to the incidence. Ids must be below `n_nodes` and `neighbors` hold 3
+    /// entries per element, each [`crate::mesh::NONE`] or below the element count.
     fn from_sides<const K: usize>(elements: &[u32], neighbors: &[u32], n_nodes: usize) -> Option<Graph> {
         // end[v]: first the size of row v, then one past its last slot, then (moved down while
         // filling) its first slot.
         let mut end = vec![0u32; n_nodes];
-        let mut total = 0u64;
-        let mut sides = Vec::with_capacity(neighbors.len() / 3);
-        for (e, (ids, nbrs)) in elements.chunks_exact(K).zip(neighbors.chunks_exact(3)).enumerate() {
-            // Whether a side is written is a coin flip on interior sides: counted without a
-            // branch (adding 0 or 1), as it is filled below.
-            let mut written = 0u8;
-            for i in 0..3 {
-                let f = nbrs[i] as usize;
-                let write = (f >= e) | !same_side::<K>(elements, neighbors, ids, i, e as u32, f);
-                written |= (write as u8) << i;
-                let per_node = if K == 6 { 2 } else { 1 } * write as u32;
-                end[ids[i] as usize] += per_node;
-                end[ids[(i + 1) % 3] as usize] += per_node;
-                if K == 6 {
-                    end[ids[3 + i] as usize] += 2 * write as u32;
-                }
-            }
-            if K == 6 {
-                // Corner i and the opposite mid-node 3 + (i + 1) % 3; the three mid-node pairs.
-                for i in 0..3 {
-                    end[ids[i] as usize] += 1;
-                    end[ids[3 + i] as usize] += 3;
-                }
-            }
-            sides.push(written);
+        for (ids, nbrs) in elements.chunks_exact(K).zip(neighbors.chunks_exact(3)) {
+            side_entries::<K>(ids, nbrs, |a, _| end[a as usize] += 1);
         }
+        let mut total = 0u64;
         for e in end.iter_mut() {
             total += *e as u64;
             *e = total.min(u32::MAX as u64) as u32;
         }
         check_entries(total).ok()?;
-        // One slot past the rows takes the entries of sides not written (`keep` 0).
-        let spare = total as usize;
-        let mut adjacency = vec![0u32; spare + 1];
-        let mut put = |a: u32, b: u32, keep: u32| {
-            let slot = &mut end[a as usize];
-            *slot -= keep;
-            adjacency[if keep != 0 { *slot as usize } else { spare }] = b;
-            let slot = &mut end[b as usize];
-            *slot -= keep;
-            adjacency[if keep != 0 { *slot as usize } else { spare }] = a;
-        };
-        for (ids, &written) in elements.chunks_exact(K).zip(&sides) {
-            for i in 0..3 {
-                let keep = (written >> i) as u32 & 1;
-                let (a, b) = (ids[i], ids[(i + 1) % 3]);
-                put(a, b, keep);
-                if K == 6 {
-                    put(a, ids[3 + i], keep);
-                    put(b, ids[3 + i], keep);
-                }
+        let mut adjacency = vec![0u32; total as usize];
+        let mut named_back = true;
+        for (e, (ids, nbrs)) in elements.chunks_exact(K).zip(neighbors.chunks_exact(3)).enumerate() {
+            for (i, &f) in nbrs.iter().enumerate() {
+                // `NONE` is past the elements: `same_side` is false there, and is not needed.
+                named_back &= (f == crate::mesh::NONE)
+                    | same_side::<K>(elements, neighbors, ids, i, e as u32, f as usize);
             }
-            if K == 6 {
-                for i in 0..3 {
-                    put(ids[i], ids[3 + (i + 1) % 3], 1);
-                    put(ids[3 + i], ids[3 + (i + 1) % 3], 1);
-                }
-            }
+            side_entries::<K>(ids, nbrs, |a, b| {
+                let slot = &mut end[a as usize];
+                *slot -= 1;
+                adjacency[*slot as usize] = b;
+            });
         }
-        drop(sides);
-        adjacency.truncate(spare);
+        if !named_back {
+            return None;
+        }
         let mut offsets = end;
         offsets.push(total as u32);
         for (v, w) in offsets.windows(2).enumerate() {
