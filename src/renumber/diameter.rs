@@ -6,7 +6,9 @@
 //! level structure is deeper becomes the new root and the search restarts; otherwise the end is
 //! the candidate of narrowest level structure (later candidates stop as soon as a level is as
 //! wide as the best so far). Each round is a handful of breadth-first searches and the number of
-//! restarts is capped at [`MAX_RESTARTS`], so the cost is O(size of the component).
+//! restarts is capped at [`MAX_RESTARTS`], so the cost is O(size of the component). The
+//! narrowest candidate's level structure is kept, so the end's comes with the ends: Sloan's
+//! distances, and for RCM (candidates built in Cuthill–McKee order) the numbering itself.
 
 use super::graph::{Components, Graph, Levels};
 
@@ -20,51 +22,47 @@ pub fn min_degree_node(graph: &Graph, key: &[u32], nodes: &[u32]) -> Option<u32>
     nodes.iter().copied().min_by_key(|&v| (graph.degree(v), key[v as usize]))
 }
 
-/// The level structures a pseudo-diameter search works in: the current root's, the first
-/// candidate's (kept apart: it is the end's more often than not, and may be built in
-/// Cuthill–McKee order) and the later candidates'. Reused from component to component.
+/// The level structures a pseudo-diameter search works in: the current root's, the best
+/// candidate's so far (on return the end's) and the next candidate's. Reused from component to
+/// component.
 pub struct Search {
     pub root: Levels,
-    first: Levels,
+    /// After a search: the level structure of its end (in Cuthill–McKee order if `ordered`).
+    pub end: Levels,
     spare: Levels,
     candidates: Vec<u32>,
-    /// Whether the first candidate's structure is built in Cuthill–McKee order.
+    /// Whether candidates are built in Cuthill–McKee order.
     ordered: bool,
 }
 
-/// Where the level structure of the end of the last search is, if it was kept.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum EndLevels {
-    /// In the first candidate's structure (in Cuthill–McKee order if the search is ordered).
-    First,
-    /// Not kept (a later candidate won, or the restart cap was reached).
-    Lost,
-}
-
 impl Search {
-    /// Workspaces for graphs of up to `n` nodes; `ordered`: build each round's first candidate
-    /// in Cuthill–McKee order (what RCM numbers from the end), which costs a degree sort per
-    /// node of it and gives the same levels.
+    /// Workspaces for graphs of up to `n` nodes; `ordered`: build the candidates in
+    /// Cuthill–McKee order (what RCM numbers from the end), which costs a degree sort per node
+    /// and gives the same levels, so the end's structure is its numbering.
     pub fn new(n: usize, ordered: bool) -> Search {
         Search {
             root: Levels::new(n),
-            first: Levels::new(n),
+            end: Levels::new(n),
             spare: Levels::new(0),
             candidates: Vec::new(),
             ordered,
         }
     }
 
+    /// Builds a candidate's level structure into `levels` (see [`Levels::build`]).
+    fn build(&self, levels: &mut Levels, graph: &Graph, key: &[u32], c: u32, width_limit: u32) -> bool {
+        if self.ordered {
+            levels.build_ordered(graph, c, width_limit, key)
+        } else {
+            levels.build(graph, c, width_limit)
+        }
+    }
+
     /// The ends `(start, end)` of a pseudo-diameter of the component of `nodes` (which must be
     /// one whole component, e.g. from [`Graph::components`]); ties go to the smallest `key` (the
-    /// original id, see `super::local`). On return `root` holds the level structure of `start`.
-    /// `start == end` for a single node; `None` for no nodes.
-    pub fn pseudo_diameter(
-        &mut self,
-        graph: &Graph,
-        key: &[u32],
-        nodes: &[u32],
-    ) -> Option<(u32, u32, EndLevels)> {
+    /// original id, see `super::local`). On return `root` holds the level structure of `start`
+    /// and `end` that of the end. `start == end` for a single node; `None` for no nodes.
+    pub fn pseudo_diameter(&mut self, graph: &Graph, key: &[u32], nodes: &[u32]) -> Option<(u32, u32)> {
         let start = min_degree_node(graph, key, nodes)?;
         self.root.build(graph, start, u32::MAX);
         Some(self.pseudo_diameter_from(graph, key, start))
@@ -72,43 +70,49 @@ impl Search {
 
     /// [`Search::pseudo_diameter`] once `root` holds the level structure of the component's
     /// node of smallest degree, `start`.
-    fn pseudo_diameter_from(&mut self, graph: &Graph, key: &[u32], mut start: u32) -> (u32, u32, EndLevels) {
-        let Search { root, first, spare, candidates, ordered } = self;
+    fn pseudo_diameter_from(&mut self, graph: &Graph, key: &[u32], mut start: u32) -> (u32, u32) {
+        let mut candidates = std::mem::take(&mut self.candidates);
+        let (mut end, mut spare) = (std::mem::take(&mut self.end), std::mem::take(&mut self.spare));
+        let mut found = None;
         for _ in 0..=MAX_RESTARTS {
-            shrink(graph, key, root.last(), candidates);
-            let mut best: Option<(u32, u32)> = None; // (width, node)
+            shrink(graph, key, self.root.last(), &mut candidates);
+            let mut best: Option<(u32, u32)> = None; // (width, node), its structure in `end`
             let mut deeper = false;
-            for (i, &c) in candidates.iter().enumerate() {
+            for &c in candidates.iter() {
                 // The first candidate is never cut short (there is no width to beat yet).
-                let levels = if i == 0 { &mut *first } else { &mut *spare };
-                if i == 0 && *ordered {
-                    levels.build_ordered(graph, c, key);
-                } else if !levels.build(graph, c, best.map_or(u32::MAX, |b| b.0)) {
+                if !self.build(&mut spare, graph, key, c, best.map_or(u32::MAX, |b| b.0)) {
                     continue;
                 }
-                if levels.depth() > root.depth() {
-                    std::mem::swap(root, levels);
+                if spare.depth() > self.root.depth() {
+                    std::mem::swap(&mut self.root, &mut spare);
                     start = c;
                     deeper = true;
                     break;
                 }
-                let w = levels.width();
+                let w = spare.width();
                 if best.map_or(true, |b| w < b.0) {
                     best = Some((w, c));
+                    std::mem::swap(&mut end, &mut spare);
                 }
             }
             if !deeper {
                 // `best` is set unless the list is empty (it never is: the last level is not).
-                return match best {
-                    Some((_, end)) if Some(&end) == candidates.first() => (start, end, EndLevels::First),
-                    Some((_, end)) => (start, end, EndLevels::Lost),
-                    None => (start, root.last().first().copied().unwrap_or(start), EndLevels::Lost),
-                };
+                found = Some(best.map(|b| b.1));
+                break;
             }
         }
-        // Restart cap reached: the deepest root found, and its smallest-degree last node.
-        let end = min_degree_node(graph, key, root.last()).unwrap_or(start);
-        (start, end, EndLevels::Lost)
+        let e = match found {
+            Some(Some(e)) => e,
+            // No candidate (not on a real level structure): the root's first last-level node.
+            Some(None) => self.root.last().first().copied().unwrap_or(start),
+            // Restart cap reached: the deepest root found, and its smallest-degree last node.
+            None => min_degree_node(graph, key, self.root.last()).unwrap_or(start),
+        };
+        if !matches!(found, Some(Some(_))) {
+            self.build(&mut end, graph, key, e, u32::MAX);
+        }
+        (self.candidates, self.end, self.spare) = (candidates, end, spare);
+        (start, e)
     }
 }
 
@@ -121,6 +125,8 @@ pub struct ComponentEnds {
     /// With [`ComponentEnds::with_cuthill_mckee`]: each component's forward Cuthill–McKee
     /// numbering from its end, components in order (empty otherwise).
     pub cuthill_mckee: Vec<u32>,
+    /// For a connected graph, the level structure of the end (what Sloan's distances are).
+    pub end_levels: Option<Levels>,
 }
 
 impl ComponentEnds {
@@ -133,10 +139,9 @@ impl ComponentEnds {
     }
 
     /// [`ComponentEnds::new`] with the forward Cuthill–McKee numbering of every component from
-    /// its end (what RCM reverses). The end is usually the first candidate of the search's
-    /// last round, whose level structure is then built in that order and is the numbering: a
-    /// breadth-first search fewer than numbering afterwards. Otherwise it is numbered once the
-    /// end is known. The ends are those of [`ComponentEnds::new`].
+    /// its end (what RCM reverses): the search builds its candidates in that order, so the
+    /// end's level structure is the numbering, a breadth-first pass fewer than numbering after
+    /// the search. The ends are those of [`ComponentEnds::new`].
     pub fn with_cuthill_mckee(graph: &Graph, key: &[u32]) -> ComponentEnds {
         ComponentEnds::search(graph, key, true)
     }
@@ -145,35 +150,36 @@ impl ComponentEnds {
         let n = graph.node_count();
         let mut search = Search::new(n, ordered);
         let mut numbering = Vec::with_capacity(if ordered { n } else { 0 });
-        let mut number = |search: &mut Search, end: u32, kept: EndLevels| {
-            if ordered {
-                if kept == EndLevels::Lost {
-                    search.first.build_ordered(graph, end, key);
-                }
-                numbering.extend_from_slice(search.first.reached_nodes());
-            }
-        };
         // The node of smallest degree (ties: smallest key), as `min_degree_node` of all nodes.
         if let Some(start) = (0..n as u32).min_by_key(|&v| (graph.degree(v), key[v as usize])) {
             search.root.build(graph, start, u32::MAX);
             if search.root.reached() == n {
                 let components =
                     Components { nodes: search.root.reached_nodes().to_vec(), starts: vec![0, n as u32] };
-                let (s, e, kept) = search.pseudo_diameter_from(graph, key, start);
-                number(&mut search, e, kept);
-                return ComponentEnds { components, ends: vec![Some((s, e))], cuthill_mckee: numbering };
+                let pair = search.pseudo_diameter_from(graph, key, start);
+                if ordered {
+                    numbering.extend_from_slice(search.end.reached_nodes());
+                }
+                return ComponentEnds {
+                    components,
+                    ends: vec![Some(pair)],
+                    cuthill_mckee: numbering,
+                    end_levels: Some(search.end),
+                };
             }
         }
         let components = graph.components();
         let ends = components
             .iter()
             .map(|nodes| {
-                let (s, e, kept) = search.pseudo_diameter(graph, key, nodes)?;
-                number(&mut search, e, kept);
-                Some((s, e))
+                let pair = search.pseudo_diameter(graph, key, nodes)?;
+                if ordered {
+                    numbering.extend_from_slice(search.end.reached_nodes());
+                }
+                Some(pair)
             })
             .collect();
-        ComponentEnds { components, ends, cuthill_mckee: numbering }
+        ComponentEnds { components, ends, cuthill_mckee: numbering, end_levels: None }
     }
 
     /// Each component's nodes with its ends `(start, end)`, components in order.
@@ -202,7 +208,7 @@ mod tests {
         let g = Graph::from_edges(10, &edges).unwrap();
         let mut search = Search::new(10, false);
         let nodes: Vec<u32> = (0..10).collect();
-        let (s, e, _) = search.pseudo_diameter(&g, &nodes, &nodes).unwrap();
+        let (s, e) = search.pseudo_diameter(&g, &nodes, &nodes).unwrap();
         assert_eq!(search.root.depth(), 9);
         assert!((s == 0 && e == 9) || (s == 9 && e == 0));
     }
@@ -226,7 +232,7 @@ mod tests {
         let g = Graph::from_edges((nx * ny) as usize, &edges).unwrap();
         let mut search = Search::new(0, false);
         let nodes: Vec<u32> = (0..nx * ny).collect();
-        let (s, e, _) = search.pseudo_diameter(&g, &nodes, &nodes).unwrap();
+        let (s, e) = search.pseudo_diameter(&g, &nodes, &nodes).unwrap();
         assert_eq!(search.root.depth(), 7);
         assert_eq!(search.root.level(0), &[s]);
         assert_eq!(search.root.level_of(e), Some(7));

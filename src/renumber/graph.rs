@@ -605,12 +605,12 @@ impl Levels {
         self.build_as::<false>(graph, root, width_limit, &[])
     }
 
-    /// [`Levels::build`] without a width limit, the nodes reached in Cuthill–McKee order: the
-    /// new neighbours of each node in increasing degree (ties: smallest `key`), so
+    /// [`Levels::build`] with the nodes reached in Cuthill–McKee order: the new neighbours of
+    /// each node in increasing degree (ties: smallest `key`), so after a full build
     /// [`Levels::reached_nodes`] is the forward Cuthill–McKee numbering of `root`'s component
     /// (levels are contiguous in it, as in any breadth-first order).
-    pub fn build_ordered(&mut self, graph: &Graph, root: u32, key: &[u32]) {
-        self.build_as::<true>(graph, root, u32::MAX, key);
+    pub fn build_ordered(&mut self, graph: &Graph, root: u32, width_limit: u32, key: &[u32]) -> bool {
+        self.build_as::<true>(graph, root, width_limit, key)
     }
 
     /// [`Levels::build`], with each node's new neighbours put in degree order when `ORDERED`.

@@ -37,16 +37,23 @@ pub fn sloan_order(graph: &Graph, key: &[u32]) -> Vec<u32> {
 /// `key`. Ties go to the smallest `key`.
 pub fn sloan_order_with(graph: &Graph, key: &[u32], ends: &ComponentEnds) -> Vec<u32> {
     let n = graph.node_count();
-    let mut root = Levels::new(n);
+    let mut root = Levels::new(0);
     let mut heap =
         Heap { items: Vec::new(), node: vec![NodeState { prio: 0, pos: OUT, status: INACTIVE }; n] };
     let mut out = Vec::with_capacity(n);
     for (nodes, pair) in ends.iter() {
         let Some((s, e)) = pair else { continue };
-        // Distances to e, and the initial priorities.
-        root.build(graph, e, u32::MAX);
+        // Distances to e (the search's level structure of e when the graph is connected), and
+        // the initial priorities.
+        let levels = match &ends.end_levels {
+            Some(levels) => levels,
+            None => {
+                root.build(graph, e, u32::MAX);
+                &root
+            }
+        };
         for &v in nodes {
-            let dist = root.level_of(v).unwrap_or(0) as i64;
+            let dist = levels.level_of(v).unwrap_or(0) as i64;
             heap.node[v as usize].prio = W2 * dist - W1 * (graph.degree(v) as i64 + 1);
         }
         number_component(graph, key, s, &mut heap, &mut out);
