@@ -61,8 +61,40 @@ pub(crate) fn order_by_first_node(
             .inspect(|&p| start[p as usize + 1] += 1)
             .collect(),
     };
-    for i in 0..=positions {
-        start[i + 1] += start[i];
+    stable_bucket_order(&first, start)
+}
+
+/// [`order_by_first_node`] of `K`-node elements (3 or 6) with every node listed (`pos` a
+/// permutation of `0..n_nodes`, every id below `n_nodes`), also returning the elements with
+/// their new node ids (in the old element order): the lookups that find the first positions
+/// map the nodes, so writing the elements in the new order reads them from here instead of
+/// looking each node up again.
+pub(crate) fn order_by_first_node_mapped<const K: usize>(
+    elements: &[u32],
+    pos: &[u32],
+    n_nodes: usize,
+) -> (Vec<u32>, Vec<u32>, Vec<u32>) {
+    let mut start = vec![0u32; n_nodes + 1];
+    let mut mapped = Vec::with_capacity(elements.len());
+    let first: Vec<u32> = elements
+        .chunks_exact(K)
+        .map(|ids| {
+            let ids: [u32; K] = std::array::from_fn(|j| pos[ids[j] as usize]);
+            mapped.extend_from_slice(&ids);
+            let p = ids.iter().fold(u32::MAX, |p, &v| p.min(v));
+            start[p as usize + 1] += 1;
+            p
+        })
+        .collect();
+    let (new_to_old, old_to_new) = stable_bucket_order(&first, start);
+    (new_to_old, old_to_new, mapped)
+}
+
+/// The items sorted stably by their bucket `first[item]`, as new-to-old and old-to-new, from
+/// `start[p + 1]` = the size of bucket `p` (`start` has one entry more than the buckets).
+fn stable_bucket_order(first: &[u32], mut start: Vec<u32>) -> (Vec<u32>, Vec<u32>) {
+    for i in 1..start.len() {
+        start[i] += start[i - 1];
     }
     let mut new_to_old = vec![0u32; first.len()];
     let old_to_new = first

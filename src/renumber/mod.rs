@@ -257,10 +257,11 @@ pub(crate) fn renumber_with_orders(
         inverse_permutation(&node_new_to_old, n).ok_or_else(|| not_permutation(used.as_str()))?;
     let (before, after) = metrics::metrics_before_and_after(&graph, &node_old_to_new);
     drop(graph);
-    let (elem_new_to_old, elem_old_to_new) = if used == Method::None {
-        ((0..ne as u32).collect(), (0..ne as u32).collect())
-    } else {
-        elements::order_by_first_node(&mesh.elements, k, &node_old_to_new, n)
+    // The elements with their new node ids (in the old order) come with the element order.
+    let (elem_new_to_old, elem_old_to_new, mapped) = match (used, k) {
+        (Method::None, _) => ((0..ne as u32).collect(), (0..ne as u32).collect(), mesh.elements.clone()),
+        (_, 6) => elements::order_by_first_node_mapped::<6>(&mesh.elements, &node_old_to_new, n),
+        _ => elements::order_by_first_node_mapped::<3>(&mesh.elements, &node_old_to_new, n),
     };
     let map_node = |v: u32| node_old_to_new[v as usize];
 
@@ -273,26 +274,16 @@ pub(crate) fn renumber_with_orders(
     // The front of the new element order is taken as the elements are written.
     let mut spans = elements::Spans::new(n);
     let elements = match k {
-        3 => gather::<3, u32>(&mesh.elements, &elem_new_to_old, |ids| {
-            let ids = ids.map(map_node);
+        6 => gather::<6, u32>(&mapped, &elem_new_to_old, |ids| {
             spans.add(&ids);
             ids
         }),
-        6 => gather::<6, u32>(&mesh.elements, &elem_new_to_old, |ids| {
-            let ids = ids.map(map_node);
+        _ => gather::<3, u32>(&mapped, &elem_new_to_old, |ids| {
             spans.add(&ids);
             ids
         }),
-        _ => {
-            let elements: Vec<u32> = elem_new_to_old
-                .iter()
-                .flat_map(|&old| &mesh.elements[k * old as usize..k * old as usize + k])
-                .map(|&v| map_node(v))
-                .collect();
-            elements.chunks_exact(k.max(1)).for_each(|ids| spans.add(ids));
-            elements
-        }
     };
+    drop(mapped);
     let neighbors = if mesh.neighbors.is_empty() {
         Vec::new()
     } else {
