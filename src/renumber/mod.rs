@@ -118,7 +118,8 @@ fn choose(graph: &Graph, method: Method, boundary: Option<&[bool]>) -> (Method, 
         return (Method::None, (0..graph.node_count() as u32).collect());
     }
     let local = local::Local::new(graph);
-    let flags = boundary.map(|b| local.flags(b));
+    // In local labels, for the paper's method only.
+    let flags = boundary.filter(|_| matches!(method, Method::Paper | Method::Best)).map(|b| local.flags(b));
     let (g, key) = (&*local.graph, &local.key[..]);
     // Components and pseudo-diameter ends, computed once for Rcm and Sloan (Best runs Sloan
     // first, then Rcm, which takes them over with the Cuthill–McKee numbering they carry).
@@ -239,13 +240,17 @@ pub(crate) fn renumber_with_orders(
     }
     let graph = Graph::of_mesh(&mesh.elements, k, &mesh.neighbors, n)?;
 
-    let mut boundary = vec![false; n];
-    for &v in &mesh.boundary_edges {
-        boundary[v as usize] = true;
-    }
-    if mesh.boundary_edges.is_empty() {
-        for (b, &m) in boundary.iter_mut().zip(&mesh.node_markers) {
-            *b = m != 0;
+    // The paper's start nodes (only its method reads them).
+    let mut boundary = Vec::new();
+    if matches!(method, Method::Paper | Method::Best) {
+        boundary = vec![false; n];
+        for &v in &mesh.boundary_edges {
+            boundary[v as usize] = true;
+        }
+        if mesh.boundary_edges.is_empty() {
+            for (b, &m) in boundary.iter_mut().zip(&mesh.node_markers) {
+                *b = m != 0;
+            }
         }
     }
     let any_boundary = boundary.iter().any(|&b| b);
