@@ -135,7 +135,7 @@ impl ComponentEnds {
     /// from, reaches every node, and it is the component (its nodes listed in that order). Only
     /// when it does not are the components searched and each one's ends found in turn.
     pub fn new(graph: &Graph, key: &[u32]) -> ComponentEnds {
-        ComponentEnds::search(graph, key, false)
+        ComponentEnds::search(graph, key, false, true)
     }
 
     /// [`ComponentEnds::new`] with the forward Cuthill–McKee numbering of every component from
@@ -143,13 +143,18 @@ impl ComponentEnds {
     /// end's level structure is the numbering, a breadth-first pass fewer than numbering after
     /// the search. The ends are those of [`ComponentEnds::new`].
     pub fn with_cuthill_mckee(graph: &Graph, key: &[u32]) -> ComponentEnds {
-        ComponentEnds::search(graph, key, true)
+        ComponentEnds::search(graph, key, true, false)
     }
 
-    fn search(graph: &Graph, key: &[u32], ordered: bool) -> ComponentEnds {
+    /// [`ComponentEnds::with_cuthill_mckee`] that also keeps the end's level structure of a
+    /// connected graph for Sloan ([`super::Method::Best`] runs both).
+    pub fn for_rcm_and_sloan(graph: &Graph, key: &[u32]) -> ComponentEnds {
+        ComponentEnds::search(graph, key, true, true)
+    }
+
+    fn search(graph: &Graph, key: &[u32], ordered: bool, keep_levels: bool) -> ComponentEnds {
         let n = graph.node_count();
         let mut search = Search::new(n, ordered);
-        let mut numbering = Vec::with_capacity(if ordered { n } else { 0 });
         // The node of smallest degree (ties: smallest key), as `min_degree_node` of all nodes.
         if let Some(start) = (0..n as u32).min_by_key(|&v| (graph.degree(v), key[v as usize])) {
             search.root.build(graph, start, u32::MAX);
@@ -157,17 +162,16 @@ impl ComponentEnds {
                 let components =
                     Components { nodes: search.root.reached_nodes().to_vec(), starts: vec![0, n as u32] };
                 let pair = search.pseudo_diameter_from(graph, key, start);
-                if ordered {
-                    numbering.extend_from_slice(search.end.reached_nodes());
-                }
-                return ComponentEnds {
-                    components,
-                    ends: vec![Some(pair)],
-                    cuthill_mckee: numbering,
-                    end_levels: Some(search.end),
+                // The numbering is the end's structure itself, taken over when only RCM needs it.
+                let (cuthill_mckee, end_levels) = match (ordered, keep_levels) {
+                    (true, false) => (search.end.into_reached_nodes(), None),
+                    (true, true) => (search.end.reached_nodes().to_vec(), Some(search.end)),
+                    (false, _) => (Vec::new(), Some(search.end)),
                 };
+                return ComponentEnds { components, ends: vec![Some(pair)], cuthill_mckee, end_levels };
             }
         }
+        let mut numbering = Vec::with_capacity(if ordered { n } else { 0 });
         let components = graph.components();
         let ends = components
             .iter()

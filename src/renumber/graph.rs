@@ -184,7 +184,9 @@ impl Graph {
     fn from_sides<const K: usize>(elements: &[u32], neighbors: &[u32], n_nodes: usize) -> Option<Graph> {
         // end[v]: first the size of row v, then one past its last slot, then (moved down while
         // filling) its first slot.
-        let mut end = vec![0u32; n_nodes];
+        // (With room for the offsets' last entry, so that it becomes them without a copy.)
+        let mut end = Vec::with_capacity(n_nodes + 1);
+        end.resize(n_nodes, 0u32);
         for (ids, nbrs) in elements.chunks_exact(K).zip(neighbors.chunks_exact(3)) {
             side_entries::<K>(ids, nbrs, |a, _| end[a as usize] += 1);
         }
@@ -708,6 +710,13 @@ impl Levels {
     /// The nodes the last build reached, level by level.
     pub fn reached_nodes(&self) -> &[u32] {
         &self.order[..self.reached]
+    }
+
+    /// [`Levels::reached_nodes`], taking the structure's array rather than copying it.
+    pub fn into_reached_nodes(self) -> Vec<u32> {
+        let mut order = self.order;
+        order.truncate(self.reached);
+        order
     }
 
     /// The depth `p`: index of the last level (0 for a lone root).

@@ -125,7 +125,8 @@ fn choose(graph: &Graph, method: Method, boundary: Option<&[bool]>) -> (Method, 
     // first, then Rcm, which takes them over with the Cuthill–McKee numbering they carry).
     let ends_for = |m: Method| match m {
         Method::Sloan => diameter::ComponentEnds::new(g, key),
-        _ => diameter::ComponentEnds::with_cuthill_mckee(g, key),
+        Method::Rcm => diameter::ComponentEnds::with_cuthill_mckee(g, key),
+        _ => diameter::ComponentEnds::for_rcm_and_sloan(g, key),
     };
     let mut ends: Option<diameter::ComponentEnds> = None;
     let mut run = |m: Method| -> Vec<u32> {
