@@ -6,7 +6,9 @@
 //! level structure is deeper becomes the new root and the search restarts; otherwise the end is
 //! the candidate of narrowest level structure (later candidates stop as soon as a level is as
 //! wide as the best so far). Each round is a handful of breadth-first searches and the number of
-//! restarts is capped at [`MAX_RESTARTS`], so the cost is O(size of the component).
+//! restarts is capped at [`MAX_RESTARTS`], so the cost is O(size of the component). The
+//! narrowest candidate's level structure is kept, so the end's comes with the ends: Sloan's
+//! distances, and for RCM (candidates built in Cuthill–McKee order) the numbering itself.
 
 use super::graph::{Components, Graph, Levels};
 
@@ -20,62 +22,98 @@ pub fn min_degree_node(graph: &Graph, key: &[u32], nodes: &[u32]) -> Option<u32>
     nodes.iter().copied().min_by_key(|&v| (graph.degree(v), key[v as usize]))
 }
 
-/// The ends `(start, end)` of a pseudo-diameter of the component of `nodes` (which must be one
-/// whole component, e.g. from [`Graph::components`]); ties go to the smallest `key` (the
-/// original id, see `super::local`). On return `root` holds the level structure
-/// of `start`. `spare` is scratch. `start == end` for a single node; `None` for no nodes.
-pub fn pseudo_diameter(
-    graph: &Graph,
-    key: &[u32],
-    nodes: &[u32],
-    root: &mut Levels,
-    spare: &mut Levels,
-    candidates: &mut Vec<u32>,
-) -> Option<(u32, u32)> {
-    let start = min_degree_node(graph, key, nodes)?;
-    root.build(graph, start, u32::MAX);
-    Some(pseudo_diameter_from(graph, key, start, root, spare, candidates))
+/// The level structures a pseudo-diameter search works in: the current root's, the best
+/// candidate's so far (on return the end's) and the next candidate's. Reused from component to
+/// component.
+pub struct Search {
+    pub root: Levels,
+    /// After a search: the level structure of its end (in Cuthill–McKee order if `ordered`).
+    pub end: Levels,
+    spare: Levels,
+    candidates: Vec<u32>,
+    /// Whether candidates are built in Cuthill–McKee order.
+    ordered: bool,
 }
 
-/// [`pseudo_diameter`] once `root` holds the level structure of the component's node of
-/// smallest degree, `start`.
-fn pseudo_diameter_from(
-    graph: &Graph,
-    key: &[u32],
-    mut start: u32,
-    root: &mut Levels,
-    spare: &mut Levels,
-    candidates: &mut Vec<u32>,
-) -> (u32, u32) {
-    for _ in 0..=MAX_RESTARTS {
-        shrink(graph, key, root.last(), candidates);
-        let mut best: Option<(u32, u32)> = None; // (width, node)
-        let mut deeper = false;
-        for &c in candidates.iter() {
-            let limit = best.map_or(u32::MAX, |b| b.0);
-            if !spare.build(graph, c, limit) {
-                continue;
-            }
-            if spare.depth() > root.depth() {
-                std::mem::swap(root, spare);
-                start = c;
-                deeper = true;
-                break;
-            }
-            let w = spare.width();
-            if best.map_or(true, |b| w < b.0) {
-                best = Some((w, c));
-            }
-        }
-        if !deeper {
-            // The first candidate is never cut short, so `best` is set unless the list is empty.
-            let end = best.map(|b| b.1).or_else(|| root.last().first().copied()).unwrap_or(start);
-            return (start, end);
+impl Search {
+    /// Workspaces for graphs of up to `n` nodes; `ordered`: build the candidates in
+    /// Cuthill–McKee order (what RCM numbers from the end), which costs a degree sort per node
+    /// and gives the same levels, so the end's structure is its numbering.
+    pub fn new(n: usize, ordered: bool) -> Search {
+        Search {
+            root: Levels::new(n),
+            end: Levels::new(n),
+            spare: Levels::new(0),
+            candidates: Vec::new(),
+            ordered,
         }
     }
-    // Restart cap reached: the deepest root found, and its smallest-degree last node.
-    let end = min_degree_node(graph, key, root.last()).unwrap_or(start);
-    (start, end)
+
+    /// Builds a candidate's level structure into `levels` (see [`Levels::build`]).
+    fn build(&self, levels: &mut Levels, graph: &Graph, key: &[u32], c: u32, width_limit: u32) -> bool {
+        if self.ordered {
+            levels.build_ordered(graph, c, width_limit, key)
+        } else {
+            levels.build(graph, c, width_limit)
+        }
+    }
+
+    /// The ends `(start, end)` of a pseudo-diameter of the component of `nodes` (which must be
+    /// one whole component, e.g. from [`Graph::components`]); ties go to the smallest `key` (the
+    /// original id, see `super::local`). On return `root` holds the level structure of `start`
+    /// and `end` that of the end. `start == end` for a single node; `None` for no nodes.
+    pub fn pseudo_diameter(&mut self, graph: &Graph, key: &[u32], nodes: &[u32]) -> Option<(u32, u32)> {
+        let start = min_degree_node(graph, key, nodes)?;
+        self.root.build(graph, start, u32::MAX);
+        Some(self.pseudo_diameter_from(graph, key, start))
+    }
+
+    /// [`Search::pseudo_diameter`] once `root` holds the level structure of the component's
+    /// node of smallest degree, `start`.
+    fn pseudo_diameter_from(&mut self, graph: &Graph, key: &[u32], mut start: u32) -> (u32, u32) {
+        let mut candidates = std::mem::take(&mut self.candidates);
+        let (mut end, mut spare) = (std::mem::take(&mut self.end), std::mem::take(&mut self.spare));
+        let mut found = None;
+        for _ in 0..=MAX_RESTARTS {
+            shrink(graph, key, self.root.last(), &mut candidates);
+            let mut best: Option<(u32, u32)> = None; // (width, node), its structure in `end`
+            let mut deeper = false;
+            for &c in candidates.iter() {
+                // The first candidate is never cut short (there is no width to beat yet).
+                if !self.build(&mut spare, graph, key, c, best.map_or(u32::MAX, |b| b.0)) {
+                    continue;
+                }
+                if spare.depth() > self.root.depth() {
+                    std::mem::swap(&mut self.root, &mut spare);
+                    start = c;
+                    deeper = true;
+                    break;
+                }
+                let w = spare.width();
+                if best.map_or(true, |b| w < b.0) {
+                    best = Some((w, c));
+                    std::mem::swap(&mut end, &mut spare);
+                }
+            }
+            if !deeper {
+                // `best` is set unless the list is empty (it never is: the last level is not).
+                found = Some(best.map(|b| b.1));
+                break;
+            }
+        }
+        let e = match found {
+            Some(Some(e)) => e,
+            // No candidate (not on a real level structure): the root's first last-level node.
+            Some(None) => self.root.last().first().copied().unwrap_or(start),
+            // Restart cap reached: the deepest root found, and its smallest-degree last node.
+            None => min_degree_node(graph, key, self.root.last()).unwrap_or(start),
+        };
+        if !matches!(found, Some(Some(_))) {
+            self.build(&mut end, graph, key, e, u32::MAX);
+        }
+        (self.candidates, self.end, self.spare) = (candidates, end, spare);
+        (start, e)
+    }
 }
 
 /// The components of `graph` and the pseudo-diameter ends of each (`None` only for an empty
@@ -84,6 +122,11 @@ fn pseudo_diameter_from(
 pub struct ComponentEnds {
     pub components: Components,
     pub ends: Vec<Option<(u32, u32)>>,
+    /// With [`ComponentEnds::with_cuthill_mckee`]: each component's forward Cuthill–McKee
+    /// numbering from its end, components in order (empty otherwise).
+    pub cuthill_mckee: Vec<u32>,
+    /// For a connected graph, the level structure of the end (what Sloan's distances are).
+    pub end_levels: Option<Levels>,
 }
 
 impl ComponentEnds {
@@ -92,26 +135,55 @@ impl ComponentEnds {
     /// from, reaches every node, and it is the component (its nodes listed in that order). Only
     /// when it does not are the components searched and each one's ends found in turn.
     pub fn new(graph: &Graph, key: &[u32]) -> ComponentEnds {
+        ComponentEnds::search(graph, key, false, true)
+    }
+
+    /// [`ComponentEnds::new`] with the forward Cuthill–McKee numbering of every component from
+    /// its end (what RCM reverses): the search builds its candidates in that order, so the
+    /// end's level structure is the numbering, a breadth-first pass fewer than numbering after
+    /// the search. The ends are those of [`ComponentEnds::new`].
+    pub fn with_cuthill_mckee(graph: &Graph, key: &[u32]) -> ComponentEnds {
+        ComponentEnds::search(graph, key, true, false)
+    }
+
+    /// [`ComponentEnds::with_cuthill_mckee`] that also keeps the end's level structure of a
+    /// connected graph for Sloan ([`super::Method::Best`] runs both).
+    pub fn for_rcm_and_sloan(graph: &Graph, key: &[u32]) -> ComponentEnds {
+        ComponentEnds::search(graph, key, true, true)
+    }
+
+    fn search(graph: &Graph, key: &[u32], ordered: bool, keep_levels: bool) -> ComponentEnds {
         let n = graph.node_count();
-        let mut root = Levels::new(n);
-        let mut spare = Levels::new(n);
-        let mut cand = Vec::new();
+        let mut search = Search::new(n, ordered);
         // The node of smallest degree (ties: smallest key), as `min_degree_node` of all nodes.
         if let Some(start) = (0..n as u32).min_by_key(|&v| (graph.degree(v), key[v as usize])) {
-            root.build(graph, start, u32::MAX);
-            if root.reached() == n {
+            search.root.build(graph, start, u32::MAX);
+            if search.root.reached() == n {
                 let components =
-                    Components { nodes: root.reached_nodes().to_vec(), starts: vec![0, n as u32] };
-                let pair = pseudo_diameter_from(graph, key, start, &mut root, &mut spare, &mut cand);
-                return ComponentEnds { components, ends: vec![Some(pair)] };
+                    Components { nodes: search.root.reached_nodes().to_vec(), starts: vec![0, n as u32] };
+                let pair = search.pseudo_diameter_from(graph, key, start);
+                // The numbering is the end's structure itself, taken over when only RCM needs it.
+                let (cuthill_mckee, end_levels) = match (ordered, keep_levels) {
+                    (true, false) => (search.end.into_reached_nodes(), None),
+                    (true, true) => (search.end.reached_nodes().to_vec(), Some(search.end)),
+                    (false, _) => (Vec::new(), Some(search.end)),
+                };
+                return ComponentEnds { components, ends: vec![Some(pair)], cuthill_mckee, end_levels };
             }
         }
+        let mut numbering = Vec::with_capacity(if ordered { n } else { 0 });
         let components = graph.components();
         let ends = components
             .iter()
-            .map(|nodes| pseudo_diameter(graph, key, nodes, &mut root, &mut spare, &mut cand))
+            .map(|nodes| {
+                let pair = search.pseudo_diameter(graph, key, nodes)?;
+                if ordered {
+                    numbering.extend_from_slice(search.end.reached_nodes());
+                }
+                Some(pair)
+            })
             .collect();
-        ComponentEnds { components, ends }
+        ComponentEnds { components, ends, cuthill_mckee: numbering, end_levels: None }
     }
 
     /// Each component's nodes with its ends `(start, end)`, components in order.
@@ -138,12 +210,10 @@ mod tests {
     fn path_ends_are_found() {
         let edges: Vec<[u32; 2]> = (0..9).map(|i| [i, i + 1]).collect();
         let g = Graph::from_edges(10, &edges).unwrap();
-        let mut a = Levels::new(10);
-        let mut b = Levels::new(10);
-        let mut c = Vec::new();
+        let mut search = Search::new(10, false);
         let nodes: Vec<u32> = (0..10).collect();
-        let (s, e) = pseudo_diameter(&g, &nodes, &nodes, &mut a, &mut b, &mut c).unwrap();
-        assert_eq!(a.depth(), 9);
+        let (s, e) = search.pseudo_diameter(&g, &nodes, &nodes).unwrap();
+        assert_eq!(search.root.depth(), 9);
         assert!((s == 0 && e == 9) || (s == 9 && e == 0));
     }
 
@@ -164,13 +234,11 @@ mod tests {
             }
         }
         let g = Graph::from_edges((nx * ny) as usize, &edges).unwrap();
-        let mut a = Levels::new(0);
-        let mut b = Levels::new(0);
-        let mut c = Vec::new();
+        let mut search = Search::new(0, false);
         let nodes: Vec<u32> = (0..nx * ny).collect();
-        let (s, e) = pseudo_diameter(&g, &nodes, &nodes, &mut a, &mut b, &mut c).unwrap();
-        assert_eq!(a.depth(), 7);
-        assert_eq!(a.level(0), &[s]);
-        assert_eq!(a.level_of(e), Some(7));
+        let (s, e) = search.pseudo_diameter(&g, &nodes, &nodes).unwrap();
+        assert_eq!(search.root.depth(), 7);
+        assert_eq!(search.root.level(0), &[s]);
+        assert_eq!(search.root.level_of(e), Some(7));
     }
 }

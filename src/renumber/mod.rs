@@ -118,18 +118,22 @@ fn choose(graph: &Graph, method: Method, boundary: Option<&[bool]>) -> (Method, 
         return (Method::None, (0..graph.node_count() as u32).collect());
     }
     let local = local::Local::new(graph);
-    let flags = boundary.map(|b| local.flags(b));
+    // In local labels, for the paper's method only.
+    let flags = boundary.filter(|_| matches!(method, Method::Paper | Method::Best)).map(|b| local.flags(b));
     let (g, key) = (&*local.graph, &local.key[..]);
-    // Components and pseudo-diameter ends, computed once for Rcm and Sloan (Best runs both).
+    // Components and pseudo-diameter ends, computed once for Rcm and Sloan (Best runs Sloan
+    // first, then Rcm, which takes them over with the Cuthill–McKee numbering they carry).
+    let ends_for = |m: Method| match m {
+        Method::Sloan => diameter::ComponentEnds::new(g, key),
+        Method::Rcm => diameter::ComponentEnds::with_cuthill_mckee(g, key),
+        _ => diameter::ComponentEnds::for_rcm_and_sloan(g, key),
+    };
     let mut ends: Option<diameter::ComponentEnds> = None;
     let mut run = |m: Method| -> Vec<u32> {
-        if m == Method::Paper {
-            return paper::paper_order(g, key, flags.as_deref());
-        }
-        let ends = ends.get_or_insert_with(|| diameter::ComponentEnds::new(g, key));
         match m {
-            Method::Rcm => rcm::rcm_with(g, key, ends),
-            _ => sloan::sloan_order_with(g, key, ends),
+            Method::Paper => paper::paper_order(g, key, flags.as_deref()),
+            Method::Rcm => rcm::rcm_with(g, key, ends.take().unwrap_or_else(|| ends_for(method))),
+            _ => sloan::sloan_order_with(g, key, ends.get_or_insert_with(|| ends_for(method))),
         }
     };
     let (used, order) = match method {
@@ -237,13 +241,17 @@ pub(crate) fn renumber_with_orders(
     }
     let graph = Graph::of_mesh(&mesh.elements, k, &mesh.neighbors, n)?;
 
-    let mut boundary = vec![false; n];
-    for &v in &mesh.boundary_edges {
-        boundary[v as usize] = true;
-    }
-    if mesh.boundary_edges.is_empty() {
-        for (b, &m) in boundary.iter_mut().zip(&mesh.node_markers) {
-            *b = m != 0;
+    // The paper's start nodes (only its method reads them).
+    let mut boundary = Vec::new();
+    if matches!(method, Method::Paper | Method::Best) {
+        boundary = vec![false; n];
+        for &v in &mesh.boundary_edges {
+            boundary[v as usize] = true;
+        }
+        if mesh.boundary_edges.is_empty() {
+            for (b, &m) in boundary.iter_mut().zip(&mesh.node_markers) {
+                *b = m != 0;
+            }
         }
     }
     let any_boundary = boundary.iter().any(|&b| b);
@@ -255,10 +263,11 @@ pub(crate) fn renumber_with_orders(
         inverse_permutation(&node_new_to_old, n).ok_or_else(|| not_permutation(used.as_str()))?;
     let (before, after) = metrics::metrics_before_and_after(&graph, &node_old_to_new);
     drop(graph);
-    let (elem_new_to_old, elem_old_to_new) = if used == Method::None {
-        ((0..ne as u32).collect(), (0..ne as u32).collect())
-    } else {
-        elements::order_by_first_node(&mesh.elements, k, &node_old_to_new, n)
+    // The elements with their new node ids (in the old order) come with the element order.
+    let (elem_new_to_old, elem_old_to_new, mapped) = match (used, k) {
+        (Method::None, _) => ((0..ne as u32).collect(), (0..ne as u32).collect(), mesh.elements.clone()),
+        (_, 6) => elements::order_by_first_node_mapped::<6>(&mesh.elements, &node_old_to_new, n),
+        _ => elements::order_by_first_node_mapped::<3>(&mesh.elements, &node_old_to_new, n),
     };
     let map_node = |v: u32| node_old_to_new[v as usize];
 
@@ -271,26 +280,16 @@ pub(crate) fn renumber_with_orders(
     // The front of the new element order is taken as the elements are written.
     let mut spans = elements::Spans::new(n);
     let elements = match k {
-        3 => gather::<3, u32>(&mesh.elements, &elem_new_to_old, |ids| {
-            let ids = ids.map(map_node);
+        6 => gather::<6, u32>(&mapped, &elem_new_to_old, |ids| {
             spans.add(&ids);
             ids
         }),
-        6 => gather::<6, u32>(&mesh.elements, &elem_new_to_old, |ids| {
-            let ids = ids.map(map_node);
+        _ => gather::<3, u32>(&mapped, &elem_new_to_old, |ids| {
             spans.add(&ids);
             ids
         }),
-        _ => {
-            let elements: Vec<u32> = elem_new_to_old
-                .iter()
-                .flat_map(|&old| &mesh.elements[k * old as usize..k * old as usize + k])
-                .map(|&v| map_node(v))
-                .collect();
-            elements.chunks_exact(k.max(1)).for_each(|ids| spans.add(ids));
-            elements
-        }
     };
+    drop(mapped);
     let neighbors = if mesh.neighbors.is_empty() {
         Vec::new()
     } else {
