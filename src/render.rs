@@ -450,7 +450,6 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
         pb.close();
     };
     let ne = mesh.element_count();
-    let elements = || mesh.elements.chunks_exact(k);
     // A straight triangle of image points, started as `element_path` starts an element.
     let triangle_path = |pb: &mut PathBuilder, p: [(f32, f32); 3]| {
         let top = (0..3).fold(0, |t, i| if p[i].1 < p[t].1 { i } else { t });
@@ -462,13 +461,20 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
         }
         pb.close();
     };
+    let elements = || mesh.elements.chunks_exact(k);
 
     // Element sides, each shared side once (the element with the smaller id draws it), as
     // `3 e + i` for side i of element e; anti-aliased only when there are few (ANTI_ALIASED_SIDES).
+    // When every node is in the (grown) image nothing can be culled, and `seen` is skipped.
+    let all_seen = pixels.iter().all(|&(x, y)| x >= -margin && y >= -margin && x <= wf + margin && y <= hf + margin);
     let min_side2 = style.min_side_pixels * style.min_side_pixels;
     let long_enough = |a: (f32, f32), b: (f32, f32)| (a.0 - b.0).powi(2) + (a.1 - b.1).powi(2) >= min_side2;
-    let mut sides: Vec<u32> = Vec::new();
-    if style.edge_width > 0.0 {
+    // The visible sides, stopping after `limit + 1` of them.
+    let collect_sides = |limit: usize| {
+        let mut sides: Vec<u32> = Vec::new();
+        if style.edge_width <= 0.0 {
+            return sides;
+        }
         let consistent = mesh.neighbors.len() == 3 * ne;
         for (e, v) in elements().enumerate() {
             for i in 0..3 {
@@ -477,55 +483,53 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
                     continue;
                 }
                 let pts = side_points(v, i);
-                if !long_enough(pts[0], pts[2]) || !seen(&pts) {
+                if !long_enough(pts[0], pts[2]) || !(all_seen || seen(&pts)) {
                     continue;
                 }
                 sides.push((3 * e + i) as u32);
+                if sides.len() > limit {
+                    return sides;
+                }
             }
         }
-    }
+        sides
+    };
     let width = style.edge_width * style.pixel_ratio;
     // Many straight sides over an opaque fill are drawn as the gaps between the fills: the domain
     // is first filled in the side colour, then every element inset by half the side width along
     // each side long enough to draw, so that tiny-skia writes the sides as parts of the fills'
     // spans (the non-anti-aliased stroke of that width, butt caps) instead of a hairline pixel by
-    // pixel. It needs the boundary loops to enclose exactly the elements (`underlay`).
+    // pixel. It needs the boundary loops to enclose exactly the elements (`underlay`). Then only
+    // the number of sides matters: the count stops past ANTI_ALIASED_SIDES.
     let opaque_fill = match style.fill {
         FillMode::None => false,
         FillMode::Quality => true,
         FillMode::Solid | FillMode::Marker => style.fill_color.0[3] == 255,
     };
+    let gaps_possible = !curved && opaque_fill && style.edge_color.0[3] == 255;
+    let mut sides = collect_sides(if gaps_possible { ANTI_ALIASED_SIDES } else { usize::MAX });
     let gaps = sides.len() > ANTI_ALIASED_SIDES
-        && !curved
-        && opaque_fill
-        && style.edge_color.0[3] == 255
+        && gaps_possible
         && underlay(mesh, &mut pixmap, &to_px, style.edge_color);
+    if !gaps && gaps_possible && sides.len() > ANTI_ALIASED_SIDES {
+        sides = collect_sides(usize::MAX); // the count stopped early, but the sides are stroked
+    }
 
     // Fills: the elements of one colour together, in colour order (fills without anti-aliasing,
-    // so that neighbours tile exactly and no background shows along shared sides).
-    let mut fills: BTreeMap<[u8; 4], Vec<u32>> = BTreeMap::new();
-    // First every visible element with its colour and the image row of its top corner.
-    let mut visible: Vec<([u8; 4], u32, u32)> = Vec::new();
-    let mut add_fill = |c: Rgba, e: usize| {
-        let v = mesh.element(e);
-        if element_seen(v) {
-            let top = (0..3).map(|i| to_px(v[i]).1).fold(f32::INFINITY, f32::min);
-            // Rows above the image count as row 0 (a saturating cast), below as the last.
-            let row = (top.max(0.0) as u32).min(height);
-            visible.push((c.0, e as u32, row));
-        }
-    };
-    match style.fill {
-        FillMode::None => {}
-        FillMode::Solid => (0..ne).for_each(|e| add_fill(style.fill_color, e)),
+    // so that neighbours tile exactly and no background shows along shared sides). Each element
+    // takes a colour of `palette`; `rank` orders the palette by colour value, equal colours
+    // sharing a rank (one fill).
+    let (palette, colour_of): (Vec<Rgba>, Vec<u32>) = match style.fill {
+        FillMode::None => (Vec::new(), Vec::new()),
+        FillMode::Solid => (vec![style.fill_color], vec![0; ne]),
         FillMode::Quality => {
             // The colours of the QUALITY_LEVELS + 1 steps, once.
             let steps: Vec<Rgba> =
                 (0..=QUALITY_LEVELS).map(|i| quality_color(i as f64 / QUALITY_LEVELS as f64)).collect();
-            for (e, v) in elements().enumerate() {
-                let q = triangle_quality(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]));
-                add_fill(steps[quality_step(q)], e);
-            }
+            let of = elements()
+                .map(|v| quality_step(triangle_quality(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]))) as u32)
+                .collect();
+            (steps, of)
         }
         FillMode::Marker => {
             let mut color = vec![style.fill_color; ne];
@@ -542,34 +546,86 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
                     }
                 }
             }
-            for (e, &c) in color.iter().enumerate() {
-                add_fill(c, e);
-            }
+            let mut index: BTreeMap<[u8; 4], u32> = BTreeMap::new();
+            let mut palette = Vec::new();
+            let of = color
+                .iter()
+                .map(|c| {
+                    *index.entry(c.0).or_insert_with(|| {
+                        palette.push(*c);
+                        palette.len() as u32 - 1
+                    })
+                })
+                .collect();
+            (palette, of)
         }
-    }
-    // Then each colour's elements from the top of the image down (a counting sort by row), and
-    // FILL_BATCH per path: tiny-skia sorts a path's edges by insertion up to 20 edges (linear on
-    // this nearly sorted order) and by a stable quicksort above, which was half of the fill cost
-    // at one path per colour.
+    };
+    let rank: Vec<u32> = {
+        let mut by_colour: Vec<u32> = (0..palette.len() as u32).collect();
+        by_colour.sort_by_key(|&i| palette[i as usize].0);
+        let mut rank = vec![0u32; palette.len()];
+        let mut r = 0;
+        for (k, &i) in by_colour.iter().enumerate() {
+            if k > 0 && palette[i as usize] != palette[by_colour[k - 1] as usize] {
+                r += 1;
+            }
+            rank[i as usize] = r;
+        }
+        rank
+    };
+    // Then each colour's visible elements from the top of the image down (a counting sort on the
+    // image row of the top corner, then a stable one on the colour rank), FILL_BATCH per path:
+    // tiny-skia sorts a path's edges by insertion up to 20 edges (linear on this nearly sorted
+    // order) and by a stable quicksort above, which was half of the fill cost at one path per
+    // colour.
+    let mut row_of = vec![0u32; colour_of.len()];
     let mut first = vec![0u32; height as usize + 2];
-    for &(_, _, row) in &visible {
+    for (e, v) in elements().enumerate().take(colour_of.len()) {
+        if !(all_seen || element_seen(v)) {
+            row_of[e] = u32::MAX;
+            continue;
+        }
+        let top = to_px(v[0]).1.min(to_px(v[1]).1).min(to_px(v[2]).1);
+        // Rows above the image count as row 0 (a saturating cast), below as the last.
+        let row = (top.max(0.0) as u32).min(height);
+        row_of[e] = row;
         first[row as usize + 1] += 1;
     }
     for r in 1..first.len() {
         first[r] += first[r - 1];
     }
-    let mut by_row = vec![0u32; visible.len()];
-    for (i, &(_, _, row)) in visible.iter().enumerate() {
-        by_row[first[row as usize] as usize] = i as u32;
-        first[row as usize] += 1;
+    let visible = first[first.len() - 1] as usize;
+    let mut by_row = vec![0u32; visible];
+    for (e, &row) in row_of.iter().enumerate() {
+        if row != u32::MAX {
+            by_row[first[row as usize] as usize] = e as u32;
+            first[row as usize] += 1;
+        }
     }
-    for &i in &by_row {
-        let (c, e, _) = visible[i as usize];
-        fills.entry(c).or_default().push(e);
+    let ranks = rank.iter().max().map_or(0, |&r| r as usize + 1);
+    let mut start = vec![0u32; ranks + 1];
+    for &e in &by_row {
+        start[rank[colour_of[e as usize] as usize] as usize + 1] += 1;
+    }
+    for r in 1..start.len() {
+        start[r] += start[r - 1];
+    }
+    let mut by_colour = vec![0u32; visible];
+    let mut next = start.clone();
+    for &e in &by_row {
+        let r = rank[colour_of[e as usize] as usize] as usize;
+        by_colour[next[r] as usize] = e;
+        next[r] += 1;
+    }
+    // The colour of each rank.
+    let mut colour_of_rank = vec![Rgba([0; 4]); ranks];
+    for (i, &r) in rank.iter().enumerate() {
+        colour_of_rank[r as usize] = palette[i];
     }
     let batch = if curved { FILL_BATCH / 2 } else { FILL_BATCH };
     let mut pb = PathBuilder::new();
-    for (c, list) in &fills {
+    for (r, &c) in colour_of_rank.iter().enumerate() {
+        let list = &by_colour[start[r] as usize..start[r + 1] as usize];
         for chunk in list.chunks(batch) {
             for &e in chunk {
                 let v = mesh.element(e as usize);
@@ -583,7 +639,7 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
                     element_path(&mut pb, v);
                 }
             }
-            pb = fill(&mut pixmap, pb, Rgba(*c), false);
+            pb = fill(&mut pixmap, pb, c, false);
         }
     }
 
@@ -659,7 +715,9 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
         }
     }
 
-    Ok(unpremultiply(pixmap))
+    // Source-over onto an opaque background leaves every pixel opaque, and opaque pixels are the
+    // same premultiplied or not: only a translucent background needs the conversion.
+    Ok(if bg[3] == 255 { pixmap.take() } else { unpremultiply(pixmap) })
 }
 
 /// The triangle `p` with side i (from corner i to i+1) moved inwards by `d[i]` image pixels, or
