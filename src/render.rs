@@ -31,8 +31,8 @@ use tiny_skia::{
 /// of edges can pass 2 GiB in wasm32) at no cost in speed.
 const BATCH: usize = 20_000;
 
-/// Elements per fill path (half of it for curved elements, whose sides can split in two): at most
-/// 20 edges, which tiny-skia sorts by insertion.
+/// Elements per fill path where they are not drawn as slabs (half of it for curved elements,
+/// whose sides can split in two): at most 20 edges, which tiny-skia sorts by insertion.
 const FILL_BATCH: usize = 6;
 
 /// Largest image side accepted by [`render_rgba`] and [`render_sparsity`] (so at most 8192² pixels).
@@ -450,23 +450,13 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
         pb.close();
     };
     let ne = mesh.element_count();
-    // A straight triangle of image points, started as `element_path` starts an element.
-    let triangle_path = |pb: &mut PathBuilder, p: [(f32, f32); 3]| {
-        let top = (0..3).fold(0, |t, i| if p[i].1 < p[t].1 { i } else { t });
-        let start = (top + 2) % 3;
-        pb.move_to(p[start].0, p[start].1);
-        for i in 1..3 {
-            let q = p[(start + i) % 3];
-            pb.line_to(q.0, q.1);
-        }
-        pb.close();
-    };
     let elements = || mesh.elements.chunks_exact(k);
 
     // Element sides, each shared side once (the element with the smaller id draws it), as
     // `3 e + i` for side i of element e; anti-aliased only when there are few (ANTI_ALIASED_SIDES).
     // When every node is in the (grown) image nothing can be culled, and `seen` is skipped.
-    let all_seen = pixels.iter().all(|&(x, y)| x >= -margin && y >= -margin && x <= wf + margin && y <= hf + margin);
+    let all_seen =
+        pixels.iter().all(|&(x, y)| x >= -margin && y >= -margin && x <= wf + margin && y <= hf + margin);
     let min_side2 = style.min_side_pixels * style.min_side_pixels;
     let long_enough = |a: (f32, f32), b: (f32, f32)| (a.0 - b.0).powi(2) + (a.1 - b.1).powi(2) >= min_side2;
     // The visible sides, stopping after `limit + 1` of them.
@@ -527,7 +517,10 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
             let steps: Vec<Rgba> =
                 (0..=QUALITY_LEVELS).map(|i| quality_color(i as f64 / QUALITY_LEVELS as f64)).collect();
             let of = elements()
-                .map(|v| quality_step(triangle_quality(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]))) as u32)
+                .map(|v| {
+                    quality_step(triangle_quality(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2])))
+                        as u32
+                })
                 .collect();
             (steps, of)
         }
@@ -574,10 +567,12 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
         rank
     };
     // Then each colour's visible elements from the top of the image down (a counting sort on the
-    // image row of the top corner, then a stable one on the colour rank), FILL_BATCH per path:
-    // tiny-skia sorts a path's edges by insertion up to 20 edges (linear on this nearly sorted
-    // order) and by a stable quicksort above, which was half of the fill cost at one path per
-    // colour.
+    // image row of the top corner, then a stable one on the colour rank). tiny-skia sorts each
+    // path's edges (by first row, then x) before it scans them: by insertion up to 20 edges,
+    // linear on this nearly sorted order, and by driftsort above (a stable sort), which was half of the
+    // fill cost at one path per colour. So elements go FILL_BATCH per path, or, for the gaps, as
+    // slabs (`push_slabs`) whose edges come in tiny-skia's own order: one path per colour, no
+    // sorting work, no per-path setup (3 353 fills → 38 on the demo plate).
     let mut row_of = vec![0u32; colour_of.len()];
     let mut first = vec![0u32; height as usize + 2];
     for (e, v) in elements().enumerate().take(colour_of.len()) {
@@ -622,24 +617,43 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
     for (i, &r) in rank.iter().enumerate() {
         colour_of_rank[r as usize] = palette[i];
     }
-    let batch = if curved { FILL_BATCH / 2 } else { FILL_BATCH };
     let mut pb = PathBuilder::new();
-    for (r, &c) in colour_of_rank.iter().enumerate() {
-        let list = &by_colour[start[r] as usize..start[r + 1] as usize];
-        for chunk in list.chunks(batch) {
-            for &e in chunk {
+    if gaps {
+        // The inset elements as slabs (each split at its middle corner's height), all of one
+        // colour in one path, ordered so that tiny-skia's edge sort finds them sorted.
+        let mut slabs = Vec::with_capacity(2 * visible);
+        for (r, range) in start.windows(2).enumerate() {
+            for &e in &by_colour[range[0] as usize..range[1] as usize] {
                 let v = mesh.element(e as usize);
-                if gaps {
-                    let p = [to_px(v[0]), to_px(v[1]), to_px(v[2])];
-                    let d = |i: usize| if long_enough(p[i], p[(i + 1) % 3]) { 0.5 * width } else { 0.0 };
-                    if let Some(q) = inset(p, [d(0), d(1), d(2)]) {
-                        triangle_path(&mut pb, q);
-                    }
-                } else {
-                    element_path(&mut pb, v);
+                let p = [to_px(v[0]), to_px(v[1]), to_px(v[2])];
+                let d = |i: usize| if long_enough(p[i], p[(i + 1) % 3]) { 0.5 * width } else { 0.0 };
+                if let Some(q) = inset(p, [d(0), d(1), d(2)]) {
+                    push_slabs(q, r as u32, height, &mut slabs);
                 }
             }
-            pb = fill(&mut pixmap, pb, c, false);
+        }
+        for (r, list) in slabs_by_colour(&slabs, height, ranks).iter().enumerate() {
+            for chunk in list.chunks(BATCH) {
+                for &i in chunk {
+                    let p = slabs[i as usize].points;
+                    pb.move_to(p[0].0, p[0].1);
+                    pb.line_to(p[1].0, p[1].1);
+                    pb.line_to(p[2].0, p[2].1);
+                    pb.close();
+                }
+                pb = fill(&mut pixmap, pb, colour_of_rank[r], false);
+            }
+        }
+    } else {
+        let batch = if curved { FILL_BATCH / 2 } else { FILL_BATCH };
+        for (r, &c) in colour_of_rank.iter().enumerate() {
+            let list = &by_colour[start[r] as usize..start[r + 1] as usize];
+            for chunk in list.chunks(batch) {
+                for &e in chunk {
+                    element_path(&mut pb, mesh.element(e as usize));
+                }
+                pb = fill(&mut pixmap, pb, c, false);
+            }
         }
     }
 
@@ -718,6 +732,95 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
     // Source-over onto an opaque background leaves every pixel opaque, and opaque pixels are the
     // same premultiplied or not: only a translucent background needs the conversion.
     Ok(if bg[3] == 255 { pixmap.take() } else { unpremultiply(pixmap) })
+}
+
+/// A horizontal slab of a straight fill: a triangle with a horizontal side, as a contour whose
+/// two other sides both start on its first pixel row (`row`, as tiny-skia rounds), the left one
+/// first; `x` is the left side's x on that row. A colour's slabs in (row, x) order give tiny-skia
+/// its edge list already in its own sort order (first row, then x), which its sort passes over in
+/// linear time, so that one path can hold every element of the colour.
+#[derive(Clone, Copy)]
+struct Slab {
+    rank: u32,
+    row: u32,
+    x: f32,
+    points: [(f32, f32); 3],
+}
+
+/// The pixel row at which tiny-skia starts (or ends) an edge whose end is at image `y` (26.6
+/// fixed point, rounded to the nearest row centre): an edge whose ends give the same row is
+/// dropped.
+fn edge_row(y: f32) -> i32 {
+    (((y * 64.0) as i32) + 32) >> 6
+}
+
+/// Appends triangle `q` as up to two slabs of colour `rank`, cut at its middle corner's height
+/// (the cut point on the long side at exactly that height); slabs that cover no pixel row (which
+/// tiny-skia would drop) are left out.
+fn push_slabs(q: [(f32, f32); 3], rank: u32, height: u32, out: &mut Vec<Slab>) {
+    let mut s = q;
+    if s[1].1 < s[0].1 {
+        s.swap(0, 1);
+    }
+    if s[2].1 < s[1].1 {
+        s.swap(1, 2);
+    }
+    if s[1].1 < s[0].1 {
+        s.swap(0, 1);
+    }
+    let [a, b, c] = s;
+    if !(c.1 > a.1) {
+        return;
+    }
+    let t = (b.1 - a.1) / (c.1 - a.1);
+    let cut = (a.0 + t * (c.0 - a.0), b.1);
+    let (l, r) = if b.0 <= cut.0 { (b, cut) } else { (cut, b) };
+    let last = height as i32 + 1;
+    let mut push = |from: (f32, f32), to: (f32, f32), row: i32, points: [(f32, f32); 3]| {
+        let y = row as f32 + 0.5;
+        let x = from.0 + (to.0 - from.0) * ((y - from.1) / (to.1 - from.1));
+        out.push(Slab { rank, row: row.clamp(0, last) as u32, x, points });
+    };
+    let (ra, rb, rc) = (edge_row(a.1), edge_row(b.1), edge_row(c.1));
+    if ra != rb {
+        push(a, l, ra, [a, l, r]);
+    }
+    if rb != rc {
+        push(l, c, rb, [l, c, r]);
+    }
+}
+
+/// The slab ids of each colour rank, each list in (row, x) order: stable counting sorts on the
+/// row and then the rank, then insertion by x within a row (a row holds few slabs of a colour).
+fn slabs_by_colour(slabs: &[Slab], height: u32, ranks: usize) -> Vec<Vec<u32>> {
+    let mut first = vec![0u32; height as usize + 3];
+    for s in slabs {
+        first[s.row as usize + 1] += 1;
+    }
+    for r in 1..first.len() {
+        first[r] += first[r - 1];
+    }
+    let mut by_row = vec![0u32; slabs.len()];
+    for (i, s) in slabs.iter().enumerate() {
+        by_row[first[s.row as usize] as usize] = i as u32;
+        first[s.row as usize] += 1;
+    }
+    let mut lists: Vec<Vec<u32>> = vec![Vec::new(); ranks];
+    for &i in &by_row {
+        let s = &slabs[i as usize];
+        let list = &mut lists[s.rank as usize];
+        list.push(i);
+        let mut k = list.len() - 1;
+        while k > 0 {
+            let prev = &slabs[list[k - 1] as usize];
+            if prev.row != s.row || prev.x <= s.x {
+                break;
+            }
+            list.swap(k - 1, k);
+            k -= 1;
+        }
+    }
+    lists
 }
 
 /// The triangle `p` with side i (from corner i to i+1) moved inwards by `d[i]` image pixels, or
@@ -1162,6 +1265,115 @@ mod tests {
         assert_eq!(at(40.0, 50.5), q);
         assert_eq!(at(40.5, 50.5), black.0);
         assert!(img.chunks_exact(4).all(|p| p == q || p == black.0 || p == [255; 4]));
+    }
+
+    /// Fills `paths` (each a closed straight contour of image points) one tiny-skia fill each.
+    fn fill_each(pixmap: &mut Pixmap, paths: &[(Vec<(f32, f32)>, Rgba)]) {
+        for (points, colour) in paths {
+            let mut pb = PathBuilder::new();
+            pb.move_to(points[0].0, points[0].1);
+            points[1..].iter().for_each(|p| pb.line_to(p.0, p.1));
+            pb.close();
+            fill(pixmap, pb, *colour, false);
+        }
+    }
+
+    #[test]
+    fn slabs_cover_their_triangle() {
+        // Triangles of every shape and orientation (a fixed pseudo-random sequence), 2 to 60 px:
+        // the slabs' areas add up to the triangle's, each has its other two sides starting on one
+        // pixel row, and tiny-skia fills the same pixels, but for pixel centres within rounding of
+        // the cut long side.
+        let mut seed = 12345u32;
+        let mut next = |scale: f32| {
+            seed = seed.wrapping_mul(1_103_515_245).wrapping_add(12_345);
+            (seed >> 8) as f32 / (1u32 << 24) as f32 * scale
+        };
+        let area = |p: [(f32, f32); 3]| {
+            0.5 * ((p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[1].1 - p[0].1) * (p[2].0 - p[0].0)).abs()
+        };
+        let (mut covered, mut differ) = (0, 0);
+        for k in 0..400 {
+            let size = if k % 2 == 0 { 60.0 } else { 2.0 + next(10.0) };
+            let o = (2.0 + next(30.0), 2.0 + next(30.0));
+            let q = [o, (o.0 + next(size), o.1 + next(size)), (o.0 + next(size), o.1 + next(size))];
+            let mut slabs = Vec::new();
+            push_slabs(q, 0, 100, &mut slabs);
+            let total: f32 = slabs.iter().map(|s| area(s.points)).sum();
+            // Slabs cover whole rows only: what is left out is thinner than a row.
+            assert!(total <= area(q) * 1.0001 + 1e-3, "{total} of {}", area(q));
+            if area(q) > 40.0 && slabs.len() == 2 {
+                assert!(total > area(q) * 0.5, "{total} of {}", area(q));
+            }
+            for s in &slabs {
+                let [a, b, c] = s.points;
+                let rows = [edge_row(a.1), edge_row(b.1), edge_row(c.1)];
+                assert!(a.1 == c.1 || b.1 == c.1 || a.1 == b.1, "no horizontal side: {:?}", s.points);
+                assert_eq!(s.row as i32, rows.into_iter().min().unwrap());
+            }
+            let mut whole = Pixmap::new(100, 100).unwrap();
+            let mut cut = Pixmap::new(100, 100).unwrap();
+            let red = Rgba([255, 0, 0, 255]);
+            fill_each(&mut whole, &[(q.to_vec(), red)]);
+            let pieces: Vec<_> = slabs.iter().map(|s| (s.points.to_vec(), red)).collect();
+            fill_each(&mut cut, &pieces);
+            covered += whole.data().chunks_exact(4).filter(|p| p[3] != 0).count();
+            differ +=
+                whole.data().chunks_exact(4).zip(cut.data().chunks_exact(4)).filter(|(a, b)| a != b).count();
+        }
+        assert!(covered > 50_000, "{covered}");
+        assert!(differ * 200 < covered, "{differ} of {covered} pixels differ");
+    }
+
+    #[test]
+    fn slab_fills_draw_what_a_fill_per_element_draws() {
+        // A grid with its interior nodes moved (a fixed pseudo-random sequence), so that its
+        // elements take many quality colours: the gaps drawn with slabs (one path per colour)
+        // against the domain filled in the side colour and every inset element filled alone.
+        let n = 60;
+        let mut m = grid_with_boundary(n);
+        let mut seed = 7u32;
+        for j in 1..n {
+            for i in 1..n {
+                let v = (j * (n + 1) + i) as usize;
+                for c in 0..2 {
+                    seed = seed.wrapping_mul(1_103_515_245).wrapping_add(12_345);
+                    m.coords[2 * v + c] += ((seed >> 8) as f64 / (1u64 << 24) as f64 - 0.5) * 0.4 / n as f64;
+                }
+            }
+        }
+        let black = Rgba([0, 0, 0, 255]);
+        let style = RenderStyle { fill: FillMode::Quality, edge_color: black, edge_width: 1.5, ..plain() };
+        let img = render_rgba(&m, 600, 600, &style).unwrap();
+        let colours: std::collections::BTreeSet<&[u8]> = img.chunks_exact(4).collect();
+        assert!(colours.len() > 12, "{} colours", colours.len());
+
+        let [s, sx, sy] = view_transform(&m, 600, 600, &style).unwrap();
+        let to_px = |i: u32| {
+            let p = m.point(i);
+            ((sx + s * p[0]) as f32, (sy - s * p[1]) as f32)
+        };
+        let mut reference = Pixmap::new(600, 600).unwrap();
+        reference.fill(Color::WHITE);
+        assert!(underlay(&m, &mut reference, &to_px, black));
+        let steps: Vec<Rgba> =
+            (0..=QUALITY_LEVELS).map(|i| quality_color(i as f64 / QUALITY_LEVELS as f64)).collect();
+        let elements: Vec<_> = m
+            .elements
+            .chunks_exact(3)
+            .filter_map(|v| {
+                let q = triangle_quality(m.point(v[0]), m.point(v[1]), m.point(v[2]));
+                let p = inset([to_px(v[0]), to_px(v[1]), to_px(v[2])], [0.75; 3])?;
+                Some((p.to_vec(), steps[quality_step(q)]))
+            })
+            .collect();
+        fill_each(&mut reference, &elements);
+        let differ =
+            img.chunks_exact(4).zip(reference.data().chunks_exact(4)).filter(|(a, b)| a != b).count();
+        // 7 200 elements of about 50 pixels each.
+        assert!(differ < 1_500, "{differ} pixels differ");
+        let dark = img.chunks_exact(4).filter(|p| p[0] == 0).count();
+        assert!(dark > 60_000, "{dark} side pixels");
     }
 
     #[test]
