@@ -569,10 +569,10 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
     // Then each colour's visible elements from the top of the image down (a counting sort on the
     // image row of the top corner, then a stable one on the colour rank). tiny-skia sorts each
     // path's edges (by first row, then x) before it scans them: by insertion up to 20 edges,
-    // linear on this nearly sorted order, and by driftsort above (a stable sort), which was half of the
-    // fill cost at one path per colour. So elements go FILL_BATCH per path, or, for the gaps, as
-    // slabs (`push_slabs`) whose edges come in tiny-skia's own order: one path per colour, no
-    // sorting work, no per-path setup (3 353 fills → 38 on the demo plate).
+    // linear on this nearly sorted order, and by a stable sort above, which was half of the fill
+    // cost at one path per colour. So elements go FILL_BATCH per path, or, for the gaps, as slabs
+    // (`push_slabs`) whose edges come in tiny-skia's own order: one path per colour, no sorting
+    // work, no per-path setup (3 353 fills → 38 on the demo plate).
     let mut row_of = vec![0u32; colour_of.len()];
     let mut first = vec![0u32; height as usize + 2];
     for (e, v) in elements().enumerate().take(colour_of.len()) {
