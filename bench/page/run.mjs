@@ -1,7 +1,7 @@
 // The interactive-demo benchmark: mesh + render of a ~20 000-element domain in headless
 // Chromium, through the demo's worker, cold (the first step in a fresh page once its worker is
 // ready: first calls, memory growth; the worker's warm-up run at load, timed apart, unless the
-// config turns it off) and warm (the median of later steps). Writes JSON records.
+// config turns it off) and warm (the median of the steps after SETTLE more). Writes JSON records.
 //
 //   node bench/page/run.mjs OUT.json        (after scripts/build.sh; run by scripts/bench.sh)
 import { chromium } from "playwright-core";
@@ -24,6 +24,10 @@ const CONFIGS = [
   { name: "one sweep, no renumbering", options: { order: 1, minAngle: 25, smooth: 1, alpha: Math.SQRT2, renumber: "none" } },
 ];
 const WIDTH = 800, HEIGHT = 600, PAGES = 3, WARM = 9;
+// Steps after the cold one that are not counted as warm: the engine is still finishing the
+// optimising compiles the first steps started (one page's totals, load ~2: 221, 158, 67, 54, 48,
+// then 40–46 ms; bench/PROFILE.md, demo step, fifth round).
+const SETTLE = 4;
 
 const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
 const server = await startServer({ root });
@@ -42,6 +46,7 @@ try {
       if (!features.render) throw new Error("this build has no Mesh.render(): build the package with the renderer");
       const run = () => page.evaluate(([d, o, w, h]) => window.step(d, o, w, h), [DOMAIN, cfg.options, WIDTH, HEIGHT]);
       cold.push(await run());
+      for (let k = 0; k < SETTLE; k++) await run();
       for (let k = 0; k < (p === 0 ? WARM : 3); k++) warm.push(await run());
       if (errors.length) throw new Error(errors.join("\n"));
       await page.close();
