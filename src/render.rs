@@ -31,8 +31,8 @@ use tiny_skia::{
 /// of edges can pass 2 GiB in wasm32) at no cost in speed.
 const BATCH: usize = 20_000;
 
-/// Elements per fill path (half of it for curved elements, whose sides can split in two): at most
-/// 20 edges, which tiny-skia sorts by insertion.
+/// Elements per fill path where they are not drawn as slabs (half of it for curved elements,
+/// whose sides can split in two): at most 20 edges, which tiny-skia sorts by insertion.
 const FILL_BATCH: usize = 6;
 
 /// Largest image side accepted by [`render_rgba`] and [`render_sparsity`] (so at most 8192² pixels).
@@ -451,24 +451,20 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
     };
     let ne = mesh.element_count();
     let elements = || mesh.elements.chunks_exact(k);
-    // A straight triangle of image points, started as `element_path` starts an element.
-    let triangle_path = |pb: &mut PathBuilder, p: [(f32, f32); 3]| {
-        let top = (0..3).fold(0, |t, i| if p[i].1 < p[t].1 { i } else { t });
-        let start = (top + 2) % 3;
-        pb.move_to(p[start].0, p[start].1);
-        for i in 1..3 {
-            let q = p[(start + i) % 3];
-            pb.line_to(q.0, q.1);
-        }
-        pb.close();
-    };
 
     // Element sides, each shared side once (the element with the smaller id draws it), as
     // `3 e + i` for side i of element e; anti-aliased only when there are few (ANTI_ALIASED_SIDES).
+    // When every node is in the (grown) image nothing can be culled, and `seen` is skipped.
+    let all_seen =
+        pixels.iter().all(|&(x, y)| x >= -margin && y >= -margin && x <= wf + margin && y <= hf + margin);
     let min_side2 = style.min_side_pixels * style.min_side_pixels;
     let long_enough = |a: (f32, f32), b: (f32, f32)| (a.0 - b.0).powi(2) + (a.1 - b.1).powi(2) >= min_side2;
-    let mut sides: Vec<u32> = Vec::new();
-    if style.edge_width > 0.0 {
+    // The visible sides, stopping after `limit + 1` of them.
+    let collect_sides = |limit: usize| {
+        let mut sides: Vec<u32> = Vec::new();
+        if style.edge_width <= 0.0 {
+            return sides;
+        }
         let consistent = mesh.neighbors.len() == 3 * ne;
         for (e, v) in elements().enumerate() {
             for i in 0..3 {
@@ -477,55 +473,56 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
                     continue;
                 }
                 let pts = side_points(v, i);
-                if !long_enough(pts[0], pts[2]) || !seen(&pts) {
+                if !long_enough(pts[0], pts[2]) || !(all_seen || seen(&pts)) {
                     continue;
                 }
                 sides.push((3 * e + i) as u32);
+                if sides.len() > limit {
+                    return sides;
+                }
             }
         }
-    }
+        sides
+    };
     let width = style.edge_width * style.pixel_ratio;
     // Many straight sides over an opaque fill are drawn as the gaps between the fills: the domain
     // is first filled in the side colour, then every element inset by half the side width along
     // each side long enough to draw, so that tiny-skia writes the sides as parts of the fills'
     // spans (the non-anti-aliased stroke of that width, butt caps) instead of a hairline pixel by
-    // pixel. It needs the boundary loops to enclose exactly the elements (`underlay`).
+    // pixel. It needs the boundary loops to enclose exactly the elements (`underlay`). Then only
+    // the number of sides matters: the count stops past ANTI_ALIASED_SIDES.
     let opaque_fill = match style.fill {
         FillMode::None => false,
         FillMode::Quality => true,
         FillMode::Solid | FillMode::Marker => style.fill_color.0[3] == 255,
     };
+    let gaps_possible = !curved && opaque_fill && style.edge_color.0[3] == 255;
+    let mut sides = collect_sides(if gaps_possible { ANTI_ALIASED_SIDES } else { usize::MAX });
     let gaps = sides.len() > ANTI_ALIASED_SIDES
-        && !curved
-        && opaque_fill
-        && style.edge_color.0[3] == 255
+        && gaps_possible
         && underlay(mesh, &mut pixmap, &to_px, style.edge_color);
+    if !gaps && gaps_possible && sides.len() > ANTI_ALIASED_SIDES {
+        sides = collect_sides(usize::MAX); // the count stopped early, but the sides are stroked
+    }
 
     // Fills: the elements of one colour together, in colour order (fills without anti-aliasing,
-    // so that neighbours tile exactly and no background shows along shared sides).
-    let mut fills: BTreeMap<[u8; 4], Vec<u32>> = BTreeMap::new();
-    // First every visible element with its colour and the image row of its top corner.
-    let mut visible: Vec<([u8; 4], u32, u32)> = Vec::new();
-    let mut add_fill = |c: Rgba, e: usize| {
-        let v = mesh.element(e);
-        if element_seen(v) {
-            let top = (0..3).map(|i| to_px(v[i]).1).fold(f32::INFINITY, f32::min);
-            // Rows above the image count as row 0 (a saturating cast), below as the last.
-            let row = (top.max(0.0) as u32).min(height);
-            visible.push((c.0, e as u32, row));
-        }
-    };
-    match style.fill {
-        FillMode::None => {}
-        FillMode::Solid => (0..ne).for_each(|e| add_fill(style.fill_color, e)),
+    // so that neighbours tile exactly and no background shows along shared sides). Each element
+    // takes a colour of `palette`; `rank` orders the palette by colour value, equal colours
+    // sharing a rank (one fill).
+    let (palette, colour_of): (Vec<Rgba>, Vec<u32>) = match style.fill {
+        FillMode::None => (Vec::new(), Vec::new()),
+        FillMode::Solid => (vec![style.fill_color], vec![0; ne]),
         FillMode::Quality => {
             // The colours of the QUALITY_LEVELS + 1 steps, once.
             let steps: Vec<Rgba> =
                 (0..=QUALITY_LEVELS).map(|i| quality_color(i as f64 / QUALITY_LEVELS as f64)).collect();
-            for (e, v) in elements().enumerate() {
-                let q = triangle_quality(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]));
-                add_fill(steps[quality_step(q)], e);
-            }
+            let of = elements()
+                .map(|v| {
+                    quality_step(triangle_quality(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2])))
+                        as u32
+                })
+                .collect();
+            (steps, of)
         }
         FillMode::Marker => {
             let mut color = vec![style.fill_color; ne];
@@ -542,48 +539,121 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
                     }
                 }
             }
-            for (e, &c) in color.iter().enumerate() {
-                add_fill(c, e);
-            }
+            let mut index: BTreeMap<[u8; 4], u32> = BTreeMap::new();
+            let mut palette = Vec::new();
+            let of = color
+                .iter()
+                .map(|c| {
+                    *index.entry(c.0).or_insert_with(|| {
+                        palette.push(*c);
+                        palette.len() as u32 - 1
+                    })
+                })
+                .collect();
+            (palette, of)
         }
-    }
-    // Then each colour's elements from the top of the image down (a counting sort by row), and
-    // FILL_BATCH per path: tiny-skia sorts a path's edges by insertion up to 20 edges (linear on
-    // this nearly sorted order) and by a stable quicksort above, which was half of the fill cost
-    // at one path per colour.
+    };
+    let rank: Vec<u32> = {
+        let mut by_colour: Vec<u32> = (0..palette.len() as u32).collect();
+        by_colour.sort_by_key(|&i| palette[i as usize].0);
+        let mut rank = vec![0u32; palette.len()];
+        let mut r = 0;
+        for (k, &i) in by_colour.iter().enumerate() {
+            if k > 0 && palette[i as usize] != palette[by_colour[k - 1] as usize] {
+                r += 1;
+            }
+            rank[i as usize] = r;
+        }
+        rank
+    };
+    // Then each colour's visible elements from the top of the image down (a counting sort on the
+    // image row of the top corner, then a stable one on the colour rank). tiny-skia sorts each
+    // path's edges (by first row, then x) before it scans them: by insertion up to 20 edges,
+    // linear on this nearly sorted order, and by a stable sort above, which was half of the fill
+    // cost at one path per colour. So elements go FILL_BATCH per path, or, for the gaps, as slabs
+    // (`push_slabs`) whose edges come in tiny-skia's own order: one path per colour, no sorting
+    // work, no per-path setup (3 353 fills → 38 on the demo plate).
+    let mut row_of = vec![0u32; colour_of.len()];
     let mut first = vec![0u32; height as usize + 2];
-    for &(_, _, row) in &visible {
+    for (e, v) in elements().enumerate().take(colour_of.len()) {
+        if !(all_seen || element_seen(v)) {
+            row_of[e] = u32::MAX;
+            continue;
+        }
+        let top = to_px(v[0]).1.min(to_px(v[1]).1).min(to_px(v[2]).1);
+        // Rows above the image count as row 0 (a saturating cast), below as the last.
+        let row = (top.max(0.0) as u32).min(height);
+        row_of[e] = row;
         first[row as usize + 1] += 1;
     }
     for r in 1..first.len() {
         first[r] += first[r - 1];
     }
-    let mut by_row = vec![0u32; visible.len()];
-    for (i, &(_, _, row)) in visible.iter().enumerate() {
-        by_row[first[row as usize] as usize] = i as u32;
-        first[row as usize] += 1;
+    let visible = first[first.len() - 1] as usize;
+    let mut by_row = vec![0u32; visible];
+    for (e, &row) in row_of.iter().enumerate() {
+        if row != u32::MAX {
+            by_row[first[row as usize] as usize] = e as u32;
+            first[row as usize] += 1;
+        }
     }
-    for &i in &by_row {
-        let (c, e, _) = visible[i as usize];
-        fills.entry(c).or_default().push(e);
+    let ranks = rank.iter().max().map_or(0, |&r| r as usize + 1);
+    let mut start = vec![0u32; ranks + 1];
+    for &e in &by_row {
+        start[rank[colour_of[e as usize] as usize] as usize + 1] += 1;
     }
-    let batch = if curved { FILL_BATCH / 2 } else { FILL_BATCH };
+    for r in 1..start.len() {
+        start[r] += start[r - 1];
+    }
+    let mut by_colour = vec![0u32; visible];
+    let mut next = start.clone();
+    for &e in &by_row {
+        let r = rank[colour_of[e as usize] as usize] as usize;
+        by_colour[next[r] as usize] = e;
+        next[r] += 1;
+    }
+    // The colour of each rank.
+    let mut colour_of_rank = vec![Rgba([0; 4]); ranks];
+    for (i, &r) in rank.iter().enumerate() {
+        colour_of_rank[r as usize] = palette[i];
+    }
     let mut pb = PathBuilder::new();
-    for (c, list) in &fills {
-        for chunk in list.chunks(batch) {
-            for &e in chunk {
+    if gaps {
+        // The inset elements as slabs (each split at its middle corner's height), all of one
+        // colour in one path, ordered so that tiny-skia's edge sort finds them sorted.
+        let mut slabs = Vec::with_capacity(2 * visible);
+        for (r, range) in start.windows(2).enumerate() {
+            for &e in &by_colour[range[0] as usize..range[1] as usize] {
                 let v = mesh.element(e as usize);
-                if gaps {
-                    let p = [to_px(v[0]), to_px(v[1]), to_px(v[2])];
-                    let d = |i: usize| if long_enough(p[i], p[(i + 1) % 3]) { 0.5 * width } else { 0.0 };
-                    if let Some(q) = inset(p, [d(0), d(1), d(2)]) {
-                        triangle_path(&mut pb, q);
-                    }
-                } else {
-                    element_path(&mut pb, v);
+                let p = [to_px(v[0]), to_px(v[1]), to_px(v[2])];
+                let d = |i: usize| if long_enough(p[i], p[(i + 1) % 3]) { 0.5 * width } else { 0.0 };
+                if let Some(q) = inset(p, [d(0), d(1), d(2)]) {
+                    push_slabs(q, r as u32, height, &mut slabs);
                 }
             }
-            pb = fill(&mut pixmap, pb, Rgba(*c), false);
+        }
+        for (r, list) in slabs_by_colour(&slabs, height, ranks).iter().enumerate() {
+            for chunk in list.chunks(BATCH) {
+                for &i in chunk {
+                    let p = slabs[i as usize].points;
+                    pb.move_to(p[0].0, p[0].1);
+                    pb.line_to(p[1].0, p[1].1);
+                    pb.line_to(p[2].0, p[2].1);
+                    pb.close();
+                }
+                pb = fill(&mut pixmap, pb, colour_of_rank[r], false);
+            }
+        }
+    } else {
+        let batch = if curved { FILL_BATCH / 2 } else { FILL_BATCH };
+        for (r, &c) in colour_of_rank.iter().enumerate() {
+            let list = &by_colour[start[r] as usize..start[r + 1] as usize];
+            for chunk in list.chunks(batch) {
+                for &e in chunk {
+                    element_path(&mut pb, mesh.element(e as usize));
+                }
+                pb = fill(&mut pixmap, pb, c, false);
+            }
         }
     }
 
@@ -659,7 +729,98 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
         }
     }
 
-    Ok(unpremultiply(pixmap))
+    // Source-over onto an opaque background leaves every pixel opaque, and opaque pixels are the
+    // same premultiplied or not: only a translucent background needs the conversion.
+    Ok(if bg[3] == 255 { pixmap.take() } else { unpremultiply(pixmap) })
+}
+
+/// A horizontal slab of a straight fill: a triangle with a horizontal side, as a contour whose
+/// two other sides both start on its first pixel row (`row`, as tiny-skia rounds), the left one
+/// first; `x` is the left side's x on that row. A colour's slabs in (row, x) order give tiny-skia
+/// its edge list already in its own sort order (first row, then x), which its sort passes over in
+/// linear time, so that one path can hold every element of the colour.
+#[derive(Clone, Copy)]
+struct Slab {
+    rank: u32,
+    row: u32,
+    x: f32,
+    points: [(f32, f32); 3],
+}
+
+/// The pixel row at which tiny-skia starts (or ends) an edge whose end is at image `y` (26.6
+/// fixed point, rounded to the nearest row centre): an edge whose ends give the same row is
+/// dropped.
+fn edge_row(y: f32) -> i32 {
+    (((y * 64.0) as i32) + 32) >> 6
+}
+
+/// Appends triangle `q` as up to two slabs of colour `rank`, cut at its middle corner's height
+/// (the cut point on the long side at exactly that height); slabs that cover no pixel row (which
+/// tiny-skia would drop) are left out.
+fn push_slabs(q: [(f32, f32); 3], rank: u32, height: u32, out: &mut Vec<Slab>) {
+    let mut s = q;
+    if s[1].1 < s[0].1 {
+        s.swap(0, 1);
+    }
+    if s[2].1 < s[1].1 {
+        s.swap(1, 2);
+    }
+    if s[1].1 < s[0].1 {
+        s.swap(0, 1);
+    }
+    let [a, b, c] = s;
+    if !(c.1 > a.1) {
+        return;
+    }
+    let t = (b.1 - a.1) / (c.1 - a.1);
+    let cut = (a.0 + t * (c.0 - a.0), b.1);
+    let (l, r) = if b.0 <= cut.0 { (b, cut) } else { (cut, b) };
+    let last = height as i32 + 1;
+    let mut push = |from: (f32, f32), to: (f32, f32), row: i32, points: [(f32, f32); 3]| {
+        let y = row as f32 + 0.5;
+        let x = from.0 + (to.0 - from.0) * ((y - from.1) / (to.1 - from.1));
+        out.push(Slab { rank, row: row.clamp(0, last) as u32, x, points });
+    };
+    let (ra, rb, rc) = (edge_row(a.1), edge_row(b.1), edge_row(c.1));
+    if ra != rb {
+        push(a, l, ra, [a, l, r]);
+    }
+    if rb != rc {
+        push(l, c, rb, [l, c, r]);
+    }
+}
+
+/// The slab ids of each colour rank, each list in (row, x) order: stable counting sorts on the
+/// row and then the rank, then insertion by x within a row (a row holds few slabs of a colour).
+fn slabs_by_colour(slabs: &[Slab], height: u32, ranks: usize) -> Vec<Vec<u32>> {
+    let mut first = vec![0u32; height as usize + 3];
+    for s in slabs {
+        first[s.row as usize + 1] += 1;
+    }
+    for r in 1..first.len() {
+        first[r] += first[r - 1];
+    }
+    let mut by_row = vec![0u32; slabs.len()];
+    for (i, s) in slabs.iter().enumerate() {
+        by_row[first[s.row as usize] as usize] = i as u32;
+        first[s.row as usize] += 1;
+    }
+    let mut lists: Vec<Vec<u32>> = vec![Vec::new(); ranks];
+    for &i in &by_row {
+        let s = &slabs[i as usize];
+        let list = &mut lists[s.rank as usize];
+        list.push(i);
+        let mut k = list.len() - 1;
+        while k > 0 {
+            let prev = &slabs[list[k - 1] as usize];
+            if prev.row != s.row || prev.x <= s.x {
+                break;
+            }
+            list.swap(k - 1, k);
+            k -= 1;
+        }
+    }
+    lists
 }
 
 /// The triangle `p` with side i (from corner i to i+1) moved inwards by `d[i]` image pixels, or
@@ -1104,6 +1265,115 @@ mod tests {
         assert_eq!(at(40.0, 50.5), q);
         assert_eq!(at(40.5, 50.5), black.0);
         assert!(img.chunks_exact(4).all(|p| p == q || p == black.0 || p == [255; 4]));
+    }
+
+    /// Fills `paths` (each a closed straight contour of image points) one tiny-skia fill each.
+    fn fill_each(pixmap: &mut Pixmap, paths: &[(Vec<(f32, f32)>, Rgba)]) {
+        for (points, colour) in paths {
+            let mut pb = PathBuilder::new();
+            pb.move_to(points[0].0, points[0].1);
+            points[1..].iter().for_each(|p| pb.line_to(p.0, p.1));
+            pb.close();
+            fill(pixmap, pb, *colour, false);
+        }
+    }
+
+    #[test]
+    fn slabs_cover_their_triangle() {
+        // Triangles of every shape and orientation (a fixed pseudo-random sequence), 2 to 60 px:
+        // the slabs' areas add up to the triangle's, each has its other two sides starting on one
+        // pixel row, and tiny-skia fills the same pixels, but for pixel centres within rounding of
+        // the cut long side.
+        let mut seed = 12345u32;
+        let mut next = |scale: f32| {
+            seed = seed.wrapping_mul(1_103_515_245).wrapping_add(12_345);
+            (seed >> 8) as f32 / (1u32 << 24) as f32 * scale
+        };
+        let area = |p: [(f32, f32); 3]| {
+            0.5 * ((p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[1].1 - p[0].1) * (p[2].0 - p[0].0)).abs()
+        };
+        let (mut covered, mut differ) = (0, 0);
+        for k in 0..400 {
+            let size = if k % 2 == 0 { 60.0 } else { 2.0 + next(10.0) };
+            let o = (2.0 + next(30.0), 2.0 + next(30.0));
+            let q = [o, (o.0 + next(size), o.1 + next(size)), (o.0 + next(size), o.1 + next(size))];
+            let mut slabs = Vec::new();
+            push_slabs(q, 0, 100, &mut slabs);
+            let total: f32 = slabs.iter().map(|s| area(s.points)).sum();
+            // Slabs cover whole rows only: what is left out is thinner than a row.
+            assert!(total <= area(q) * 1.0001 + 1e-3, "{total} of {}", area(q));
+            if area(q) > 40.0 && slabs.len() == 2 {
+                assert!(total > area(q) * 0.5, "{total} of {}", area(q));
+            }
+            for s in &slabs {
+                let [a, b, c] = s.points;
+                let rows = [edge_row(a.1), edge_row(b.1), edge_row(c.1)];
+                assert!(a.1 == c.1 || b.1 == c.1 || a.1 == b.1, "no horizontal side: {:?}", s.points);
+                assert_eq!(s.row as i32, rows.into_iter().min().unwrap());
+            }
+            let mut whole = Pixmap::new(100, 100).unwrap();
+            let mut cut = Pixmap::new(100, 100).unwrap();
+            let red = Rgba([255, 0, 0, 255]);
+            fill_each(&mut whole, &[(q.to_vec(), red)]);
+            let pieces: Vec<_> = slabs.iter().map(|s| (s.points.to_vec(), red)).collect();
+            fill_each(&mut cut, &pieces);
+            covered += whole.data().chunks_exact(4).filter(|p| p[3] != 0).count();
+            differ +=
+                whole.data().chunks_exact(4).zip(cut.data().chunks_exact(4)).filter(|(a, b)| a != b).count();
+        }
+        assert!(covered > 50_000, "{covered}");
+        assert!(differ * 200 < covered, "{differ} of {covered} pixels differ");
+    }
+
+    #[test]
+    fn slab_fills_draw_what_a_fill_per_element_draws() {
+        // A grid with its interior nodes moved (a fixed pseudo-random sequence), so that its
+        // elements take many quality colours: the gaps drawn with slabs (one path per colour)
+        // against the domain filled in the side colour and every inset element filled alone.
+        let n = 60;
+        let mut m = grid_with_boundary(n);
+        let mut seed = 7u32;
+        for j in 1..n {
+            for i in 1..n {
+                let v = (j * (n + 1) + i) as usize;
+                for c in 0..2 {
+                    seed = seed.wrapping_mul(1_103_515_245).wrapping_add(12_345);
+                    m.coords[2 * v + c] += ((seed >> 8) as f64 / (1u64 << 24) as f64 - 0.5) * 0.4 / n as f64;
+                }
+            }
+        }
+        let black = Rgba([0, 0, 0, 255]);
+        let style = RenderStyle { fill: FillMode::Quality, edge_color: black, edge_width: 1.5, ..plain() };
+        let img = render_rgba(&m, 600, 600, &style).unwrap();
+        let colours: std::collections::BTreeSet<&[u8]> = img.chunks_exact(4).collect();
+        assert!(colours.len() > 12, "{} colours", colours.len());
+
+        let [s, sx, sy] = view_transform(&m, 600, 600, &style).unwrap();
+        let to_px = |i: u32| {
+            let p = m.point(i);
+            ((sx + s * p[0]) as f32, (sy - s * p[1]) as f32)
+        };
+        let mut reference = Pixmap::new(600, 600).unwrap();
+        reference.fill(Color::WHITE);
+        assert!(underlay(&m, &mut reference, &to_px, black));
+        let steps: Vec<Rgba> =
+            (0..=QUALITY_LEVELS).map(|i| quality_color(i as f64 / QUALITY_LEVELS as f64)).collect();
+        let elements: Vec<_> = m
+            .elements
+            .chunks_exact(3)
+            .filter_map(|v| {
+                let q = triangle_quality(m.point(v[0]), m.point(v[1]), m.point(v[2]));
+                let p = inset([to_px(v[0]), to_px(v[1]), to_px(v[2])], [0.75; 3])?;
+                Some((p.to_vec(), steps[quality_step(q)]))
+            })
+            .collect();
+        fill_each(&mut reference, &elements);
+        let differ =
+            img.chunks_exact(4).zip(reference.data().chunks_exact(4)).filter(|(a, b)| a != b).count();
+        // 7 200 elements of about 50 pixels each.
+        assert!(differ < 1_500, "{differ} pixels differ");
+        let dark = img.chunks_exact(4).filter(|p| p[0] == 0).count();
+        assert!(dark > 60_000, "{dark} side pixels");
     }
 
     #[test]
