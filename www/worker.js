@@ -35,10 +35,10 @@ const ready = import(pkgUrl)
     postMessage({ type: "fatal", error: { code: "LOAD", message: `the p2mesh WebAssembly module did not load: ${e && e.message ? e.message : e}` } });
   });
 
-// One small run of what a slider step does (mesh with the demo's defaults, picture, renumbering,
-// analysis) before the worker reports ready, while the page loads: V8 compiles wasm functions on
-// first call with its baseline compiler and optimises the hot ones only after they have run a
-// while, so the user's first step would otherwise run on slow code (2–4× the later steps). About
+// One small run of what a slider step does (mesh with the demo's defaults, picture, renumbering
+// by each method, analysis) before the worker reports ready, while the page loads: V8 compiles
+// wasm functions on first call with its baseline compiler and optimises the hot ones only after
+// they have run a while, so the user's first step would otherwise run on slow code (2–4× the later steps). About
 // 3 000 elements; `?warmup=0` on the worker's URL skips it. Returns its duration in ms.
 function warmUp() {
   const t0 = performance.now();
@@ -48,7 +48,8 @@ function warmUp() {
     m = lib.mesh(domain, { order: 1, minAngle: 25, smooth: 3, alpha: Math.SQRT2, renumber: "none" });
     if (typeof m.render === "function") m.render(400, 300, { minSidePixels: 3 });
     analyse(m, 0);
-    lib.renumber(m, "paper").free?.();
+    // Every method the page offers: each has its own code, compiled on its first call.
+    for (const method of features().methods) if (method !== "none") lib.renumber(m, method).free?.();
   } catch (e) {
     // A build without some of these still works; the first request then runs cold.
   } finally {
