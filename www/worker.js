@@ -39,7 +39,8 @@ const ready = import(pkgUrl)
 // by each method, analysis) before the worker reports ready, while the page loads: V8 compiles
 // wasm functions on first call with its baseline compiler and optimises the hot ones only after
 // they have run a while, so the user's first step would otherwise run on slow code (2–4× the
-// later steps). About 3 000 elements; `?warmup=0` on the worker's URL skips it. Returns its duration in ms.
+// later steps). About 3 000 elements; `?warmup=0` on the worker's URL skips it. Returns its
+// duration in ms.
 function warmUp() {
   const t0 = performance.now();
   const domain = { boundary: ["M0 0 H4 V4 H0 Z", "M3 2 A1 1 0 1 0 1 2 A1 1 0 1 0 3 2 Z"], h: 0.1 };
