@@ -198,6 +198,21 @@ impl Spans {
         self.positions += 1;
     }
 
+    /// For each node `v` in id order, the first column of row `v` when the `k`-node
+    /// `elements` (the ones added, in the order added) are in increasing order of their
+    /// smallest id, as the §5.2 order puts them: the graph's neighbours of `v` are the other
+    /// nodes of its elements, and the first of those elements has the smallest id of them all.
+    pub(crate) fn first_columns<'a>(
+        &'a self,
+        elements: &'a [u32],
+        k: usize,
+    ) -> impl Iterator<Item = u32> + 'a {
+        self.span.iter().zip(0u32..).map(move |(&[first, _], v)| match first {
+            Spans::UNSEEN => v,
+            p => elements[k * p as usize..][..k].iter().fold(v, |f, &u| f.min(u)),
+        })
+    }
+
     /// The front over the positions added.
     pub(crate) fn front(self) -> Front {
         let positions = self.positions as usize;

@@ -123,21 +123,24 @@ fn row_sums(graph: &Graph, pos: &[u32], g: impl Fn(u32) -> f64) -> RowSums {
     reach.sums(g)
 }
 
-/// [`metrics`] of the current numbering and of the one with old-to-new positions `pos` (a
-/// permutation of the nodes), from one pass over the graph (in the current numbering the first
-/// column is the first entry of the sorted row, no lookups).
-pub(crate) fn metrics_before_and_after(graph: &Graph, pos: &[u32]) -> (Metrics, Metrics) {
+/// [`metrics`] of the current numbering, from the first entry of each (sorted) row: no
+/// lookups.
+pub(crate) fn metrics_in_place(graph: &Graph) -> Metrics {
     let n = graph.node_count();
+    metrics_of_first_columns(n, (0..n).map(|v| first_column_in_place(graph, v)))
+}
+
+/// [`metrics`] of the `n` rows whose first columns `f_i ≤ i` come in row order (taken by the
+/// caller from wherever it has them, e.g. the elements written in the new numbering).
+pub(crate) fn metrics_of_first_columns(n: usize, first: impl Iterator<Item = u32>) -> Metrics {
     if n == 0 {
-        return (Metrics::default(), Metrics::default());
+        return Metrics::default();
     }
-    let (mut before, mut after) = (Reach::new(n), Reach::new(n));
-    for v in 0..n {
-        before.add(v as u32, first_column_in_place(graph, v));
-        after.add(pos[v], first_column(graph, pos, v));
+    let mut reach = Reach::new(n);
+    for (i, f) in (0..n as u32).zip(first) {
+        reach.add(i, f);
     }
-    let g = dof_weight(1);
-    (from_row_sums(n, 1, before.sums(&g)), from_row_sums(n, 1, after.sums(&g)))
+    from_row_sums(n, 1, reach.sums(dof_weight(1)))
 }
 
 /// The profile measures of `graph` numbered by `new_to_old` (`order[new] = old`; an invalid

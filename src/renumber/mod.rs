@@ -261,7 +261,7 @@ pub(crate) fn renumber_with_orders(
         |what: &str| Error::Internal { message: format!("{what} order is not a permutation") };
     let node_old_to_new =
         inverse_permutation(&node_new_to_old, n).ok_or_else(|| not_permutation(used.as_str()))?;
-    let (before, after) = metrics::metrics_before_and_after(&graph, &node_old_to_new);
+    let before = metrics::metrics_in_place(&graph);
     drop(graph);
     // The elements with their new node ids (in the old order) come with the element order.
     let (elem_new_to_old, elem_old_to_new, mapped) = match (used, k) {
@@ -290,6 +290,13 @@ pub(crate) fn renumber_with_orders(
         }),
     };
     drop(mapped);
+    // The rows' first columns in the new numbering from the elements written in §5.2 order
+    // (no pass over the graph); with None nothing moved.
+    let after = match used {
+        Method::None => before,
+        _ => metrics::metrics_of_first_columns(n, spans.first_columns(&elements, k)),
+    };
+    let front = spans.front();
     let neighbors = if mesh.neighbors.is_empty() {
         Vec::new()
     } else {
@@ -309,7 +316,6 @@ pub(crate) fn renumber_with_orders(
         report: mesh.report.clone(),
     };
 
-    let front = spans.front();
     let report = Renumbering { method: used, before, after, max_front: front.max, rms_front: front.rms };
     Ok((out, report, node_old_to_new, elem_new_to_old))
 }
@@ -353,6 +359,49 @@ mod tests {
         assert_eq!(node_order(&g, Method::Rcm, None), rcm::rcm(&g, &key));
         assert_eq!(node_order(&g, Method::Sloan, None), sloan::sloan_order(&g, &key));
         assert_eq!(node_order(&g, Method::Paper, Some(&flags)), paper::paper_order(&g, &key, Some(&flags)));
+    }
+
+    /// The metrics after (taken from the elements as they are written) are those of a pass over
+    /// the renumbered mesh's graph, also with isolated nodes, two components and an element that
+    /// repeats a node.
+    #[test]
+    fn metrics_after_are_those_of_the_renumbered_graph() {
+        // Two strips of triangles (nodes 0..8 and 9..15, labels mixed), nodes 16 and 17 unused.
+        let tri: Vec<u32> = vec![
+            4, 0, 7, 7, 0, 2, 2, 7, 5, 5, 2, 1, 1, 5, 8, 8, 1, 3, //
+            12, 9, 15, 15, 9, 10, 10, 15, 11, 11, 14, 13, 6, 6, 3, //
+        ];
+        let n = 18;
+        for k in [3usize, 6] {
+            let elements: Vec<u32> = if k == 3 {
+                tri.clone()
+            } else {
+                // Mid-nodes numbered after the corners, one per element side, some unused too.
+                let mut next = n as u32;
+                tri.chunks(3)
+                    .flat_map(|c| {
+                        let mids = [next, next + 1, next + 2];
+                        next += 3;
+                        [c[0], c[1], c[2], mids[0], mids[1], mids[2]]
+                    })
+                    .collect()
+            };
+            let nodes = if k == 3 { n } else { n + tri.len() + 2 };
+            let mesh = Mesh {
+                coords: (0..2 * nodes).map(|i| i as f64).collect(),
+                order: if k == 3 { 1 } else { 2 },
+                elements,
+                ..Default::default()
+            };
+            for m in [Method::None, Method::Paper, Method::Rcm, Method::Sloan, Method::Best] {
+                let (out, r) = renumber(&mesh, m).unwrap();
+                let g = Graph::from_elements(&out.elements, k, nodes).unwrap();
+                let identity: Vec<u32> = (0..nodes as u32).collect();
+                assert_eq!(r.after, metrics(&g, &identity), "{m}, {k}-node");
+                let g0 = Graph::from_elements(&mesh.elements, k, nodes).unwrap();
+                assert_eq!(r.before, metrics(&g0, &identity), "{m}, {k}-node");
+            }
+        }
     }
 
     #[test]
