@@ -16,8 +16,6 @@ mod learn;
 
 pub use learn::render_step;
 
-use std::collections::BTreeMap;
-
 use serde::{Deserialize, Deserializer};
 
 use crate::error::{Error, Result};
@@ -539,23 +537,23 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
                     }
                 }
             }
-            let mut index: BTreeMap<[u8; 4], u32> = BTreeMap::new();
-            let mut palette = Vec::new();
-            let of = color
-                .iter()
-                .map(|c| {
-                    *index.entry(c.0).or_insert_with(|| {
-                        palette.push(*c);
-                        palette.len() as u32 - 1
-                    })
-                })
-                .collect();
+            // The distinct colours, in colour order (only the rank below is used).
+            let order = crate::sort::order_by_key(ne as u32, |e| colour_key(color[e as usize]));
+            let mut palette: Vec<Rgba> = Vec::new();
+            let mut of = vec![0u32; ne];
+            for &e in &order {
+                let c = color[e as usize];
+                if palette.last() != Some(&c) {
+                    palette.push(c);
+                }
+                of[e as usize] = palette.len() as u32 - 1;
+            }
             (palette, of)
         }
     };
     let rank: Vec<u32> = {
         let mut by_colour: Vec<u32> = (0..palette.len() as u32).collect();
-        by_colour.sort_by_key(|&i| palette[i as usize].0);
+        crate::sort::sort_by_u64_key(&mut by_colour, |&i| colour_key(palette[i as usize]));
         let mut rank = vec![0u32; palette.len()];
         let mut r = 0;
         for (k, &i) in by_colour.iter().enumerate() {
@@ -983,6 +981,11 @@ fn boundary_side_lookup(mesh: &Mesh) -> Vec<(u32, u32, usize)> {
         .collect();
     crate::sort::sort_by_u64_key(&mut sides, |s| crate::sort::pair_key(s.0, s.1));
     sides
+}
+
+/// A key whose order is the colours' byte order (red, green, blue, alpha).
+fn colour_key(c: Rgba) -> u64 {
+    u64::from(u32::from_be_bytes(c.0))
 }
 
 /// `c` mixed 30 % over `bg`, opaque.
