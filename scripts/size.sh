@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Size of the package's wasm file, built as scripts/build.sh builds it (cargo release for
-# wasm32, wasm-bindgen --target web, wasm-opt -O3), with and without the renderer (cargo feature
-# `render`), at the release opt-level (2) and, for comparison, at opt-level 3, "s" and "z", with the
-# speed of each build under Node (bench/node/opt-speed.mjs: mesher and renderer). Prints a table
-# and writes the sizes (raw and gzip -9) and speeds as JSON records for bench/node/report.mjs.
+# wasm32, wasm-bindgen --target web, wasm-opt with Cargo.toml's flags), with and without the
+# renderer (cargo feature `render`), at the release opt-level (2) and, for comparison, at
+# opt-level 3, "s" and "z", with the speed of each build under Node (bench/node/opt-speed.mjs:
+# mesher and renderer). Prints a table and writes the sizes (raw and gzip -9) and speeds as JSON
+# records for bench/node/report.mjs.
 #
 #   bash scripts/size.sh [OUT.json]
 set -euo pipefail
@@ -13,6 +14,8 @@ export PATH="$root/node_modules/.bin:$PATH"
 out=${1:-$root/target/bench/results/size.json}
 mkdir -p "$(dirname "$out")"
 records=()
+# wasm-opt's flags as Cargo.toml gives them to wasm-pack (scripts/build.sh).
+read -r -a wasm_opt < <(sed -n 's/^wasm-opt = \[\(.*\)\]$/\1/p' Cargo.toml | tr -d '",')
 for opt in 2 3 s z; do
   for variant in render no-render; do
     flags=()
@@ -24,7 +27,7 @@ for opt in 2 3 s z; do
     bound="$dir/bound-$variant"
     rm -rf "$bound"
     wasm-bindgen --target web --out-dir "$bound" --out-name p2mesh "$dir/wasm32-unknown-unknown/release/p2mesh.wasm"
-    wasm-opt -O3 "$bound/p2mesh_bg.wasm" -o "$bound/p2mesh_bg.wasm"
+    wasm-opt "${wasm_opt[@]}" "$bound/p2mesh_bg.wasm" -o "$bound/p2mesh_bg.wasm"
     raw=$(wc -c < "$bound/p2mesh_bg.wasm")
     gz=$(gzip -9 -c "$bound/p2mesh_bg.wasm" | wc -c)
     speed=$(node bench/node/opt-speed.mjs "$bound")
