@@ -572,44 +572,21 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
     // (`push_slabs`) whose edges come in tiny-skia's own order: one path per colour, no sorting
     // work, no per-path setup (3 353 fills → 38 on the demo plate).
     let mut row_of = vec![0u32; colour_of.len()];
-    let mut first = vec![0u32; height as usize + 2];
+    let mut in_view = Vec::with_capacity(colour_of.len());
     for (e, v) in elements().enumerate().take(colour_of.len()) {
-        if !(all_seen || element_seen(v)) {
-            row_of[e] = u32::MAX;
-            continue;
-        }
-        let top = to_px(v[0]).1.min(to_px(v[1]).1).min(to_px(v[2]).1);
-        // Rows above the image count as row 0 (a saturating cast), below as the last.
-        let row = (top.max(0.0) as u32).min(height);
-        row_of[e] = row;
-        first[row as usize + 1] += 1;
-    }
-    for r in 1..first.len() {
-        first[r] += first[r - 1];
-    }
-    let visible = first[first.len() - 1] as usize;
-    let mut by_row = vec![0u32; visible];
-    for (e, &row) in row_of.iter().enumerate() {
-        if row != u32::MAX {
-            by_row[first[row as usize] as usize] = e as u32;
-            first[row as usize] += 1;
+        if all_seen || element_seen(v) {
+            let top = to_px(v[0]).1.min(to_px(v[1]).1).min(to_px(v[2]).1);
+            // Rows above the image count as row 0 (a saturating cast), below as the last.
+            row_of[e] = (top.max(0.0) as u32).min(height);
+            in_view.push(e as u32);
         }
     }
+    let (by_row, _) =
+        crate::sort::counting_sort(&in_view, height as usize + 1, |e| row_of[e as usize] as usize);
+    let visible = by_row.len();
     let ranks = rank.iter().max().map_or(0, |&r| r as usize + 1);
-    let mut start = vec![0u32; ranks + 1];
-    for &e in &by_row {
-        start[rank[colour_of[e as usize] as usize] as usize + 1] += 1;
-    }
-    for r in 1..start.len() {
-        start[r] += start[r - 1];
-    }
-    let mut by_colour = vec![0u32; visible];
-    let mut next = start.clone();
-    for &e in &by_row {
-        let r = rank[colour_of[e as usize] as usize] as usize;
-        by_colour[next[r] as usize] = e;
-        next[r] += 1;
-    }
+    let (by_colour, start) =
+        crate::sort::counting_sort(&by_row, ranks, |e| rank[colour_of[e as usize] as usize] as usize);
     // The colour of each rank.
     let mut colour_of_rank = vec![Rgba([0; 4]); ranks];
     for (i, &r) in rank.iter().enumerate() {
@@ -791,18 +768,9 @@ fn push_slabs(q: [(f32, f32); 3], rank: u32, height: u32, out: &mut Vec<Slab>) {
 /// The slab ids of each colour rank, each list in (row, x) order: stable counting sorts on the
 /// row and then the rank, then insertion by x within a row (a row holds few slabs of a colour).
 fn slabs_by_colour(slabs: &[Slab], height: u32, ranks: usize) -> Vec<Vec<u32>> {
-    let mut first = vec![0u32; height as usize + 3];
-    for s in slabs {
-        first[s.row as usize + 1] += 1;
-    }
-    for r in 1..first.len() {
-        first[r] += first[r - 1];
-    }
-    let mut by_row = vec![0u32; slabs.len()];
-    for (i, s) in slabs.iter().enumerate() {
-        by_row[first[s.row as usize] as usize] = i as u32;
-        first[s.row as usize] += 1;
-    }
+    let ids: Vec<u32> = (0..slabs.len() as u32).collect();
+    let (by_row, _) =
+        crate::sort::counting_sort(&ids, height as usize + 2, |i| slabs[i as usize].row as usize);
     let mut lists: Vec<Vec<u32>> = vec![Vec::new(); ranks];
     for &i in &by_row {
         let s = &slabs[i as usize];

@@ -77,6 +77,26 @@ pub(crate) fn order_by_key(n: u32, key: impl Fn(u32) -> u64) -> Vec<u32> {
     pairs.into_iter().map(|(_, i)| i).collect()
 }
 
+/// `ids` ordered by `key(id)`, which must be below `buckets`, ties in their given order (a stable
+/// counting sort), and where each key's run starts (`buckets + 1` offsets, the last the length).
+pub(crate) fn counting_sort(ids: &[u32], buckets: usize, key: impl Fn(u32) -> usize) -> (Vec<u32>, Vec<u32>) {
+    let mut start = vec![0u32; buckets + 1];
+    for &i in ids {
+        start[key(i) + 1] += 1;
+    }
+    for b in 1..start.len() {
+        start[b] += start[b - 1];
+    }
+    let mut next = start.clone();
+    let mut sorted = vec![0u32; ids.len()];
+    for &i in ids {
+        let k = key(i);
+        sorted[next[k] as usize] = i;
+        next[k] += 1;
+    }
+    (sorted, start)
+}
+
 /// Sorts ids by `rank(id)`, which must differ for different ids (then the order is unique, and
 /// the same as any other sort's). Short slices by insertion, as the standard sort does them;
 /// longer ones through [`sort_keyed`].
@@ -126,6 +146,25 @@ mod tests {
     fn lcg(seed: &mut u64) -> u64 {
         *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
         *seed >> 33
+    }
+
+    #[test]
+    fn counting_sort_is_the_stable_sort_and_gives_the_runs() {
+        let mut seed = 7;
+        let buckets = 13;
+        let keys: Vec<usize> = (0..500).map(|_| (lcg(&mut seed) % buckets as u64) as usize).collect();
+        // A subset of the ids, in a scrambled given order: ties must keep that order.
+        let ids: Vec<u32> = (0..500u32).rev().filter(|i| i % 3 != 0).collect();
+        let (sorted, start) = counting_sort(&ids, buckets, |i| keys[i as usize]);
+        let mut expected = ids.clone();
+        expected.sort_by_key(|&i| keys[i as usize]);
+        assert_eq!(sorted, expected);
+        assert_eq!(start.len(), buckets + 1);
+        assert_eq!(start[buckets] as usize, ids.len());
+        for b in 0..buckets {
+            let run = &sorted[start[b] as usize..start[b + 1] as usize];
+            assert!(run.iter().all(|&i| keys[i as usize] == b), "run {b}");
+        }
     }
 
     #[test]
