@@ -22,7 +22,7 @@
 //! the boundary spacings and the density points as the mesh fills in.
 
 use super::Generator;
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::geometry::{circumcenter, dist2, min, Point};
 use crate::mesh::NONE;
 use crate::triangulation::Located;
@@ -54,7 +54,14 @@ impl Generator<'_> {
         // corners and spacings do not change during density insertion), so the many queue
         // entries whose slot was reused by a non-candidate element are skipped without a second
         // look and a candidate's circumcentre is not computed twice. [`UNKNOWN`] at the start.
-        let mut centre = vec![UNKNOWN; self.tri.slots()];
+        // (Room for every slot the reservation made: in wasm, growing it would copy it.)
+        let mut centre = Vec::new();
+        centre.try_reserve(self.tri.slot_capacity().max(self.tri.slots())).map_err(|_| Error::TooLarge {
+            requested: self.tri.slot_capacity() as u64,
+            limit: self.tri.slots() as u64,
+            what: "memory for the density candidates (triangles)",
+        })?;
+        centre.resize(self.tri.slots(), UNKNOWN);
         let mut head = 0usize;
         // The queue is processed in generations (the elements pending when the previous one
         // ended), each sorted along a Hilbert curve of the elements' first corners: consecutive

@@ -267,7 +267,13 @@ impl Generator<'_> {
         }
         // Reserve the arrays up front: running out of memory is an error, not a trap.
         let extra = (1.2 * estimate) as usize + 64;
-        self.tri.try_reserve(extra).map_err(|_| Error::TooLarge {
+        self.tri
+            .try_reserve(extra)
+            .and_then(|()| self.h.try_reserve(extra))
+            .and_then(|()| self.vcurve.try_reserve(extra))
+            .and_then(|()| self.vt.try_reserve(extra))
+            .and_then(|()| self.sharp.try_reserve(extra))
+            .map_err(|_| Error::TooLarge {
             requested: extra as u64,
             limit: self.node_count() as u64,
             what: "memory for the triangulation (nodes)",

@@ -47,11 +47,13 @@ impl Generator<'_> {
         let n = tri.pts.len();
         let mut keys: Vec<u64> = (first..n).map(|v| key(tri.pts[v]) | v as u64).collect();
         radix_sort_high32(&mut keys, 2 * bits)?;
-        let mut new_vertex: Vec<u32> = (0..n as u32).collect();
-        for (i, &k) in keys.iter().enumerate() {
-            new_vertex[k as u32 as usize] = (first + i) as u32;
-        }
+        // Both ways: new-to-old for the gathers, old-to-new for the ids they map.
+        let old_vertex: Vec<u32> = (0..first as u32).chain(keys.iter().map(|&k| k as u32)).collect();
         drop(keys);
+        let mut new_vertex = vec![0u32; n];
+        for (new, &old) in old_vertex.iter().enumerate() {
+            new_vertex[old as usize] = new as u32;
+        }
 
         // Triangles by the new id of their lowest corner (ties by slot), a counting sort: the
         // fans follow the nodes' order. Each live slot's key is found once (NONE: a free slot).
@@ -74,11 +76,11 @@ impl Generator<'_> {
         drop(lows);
         drop(start);
 
-        self.tri.permute(&new_vertex, &old_slot);
-        by_vertex(&mut self.h, &new_vertex, |x| x);
-        by_vertex(&mut self.vcurve, &new_vertex, |x| x);
-        by_vertex(&mut self.vt, &new_vertex, |x| x);
-        by_vertex(&mut self.sharp, &new_vertex, |x| x);
+        self.tri.permute(&new_vertex, &old_vertex, &old_slot);
+        by_vertex(&mut self.h, &old_vertex, |x| x);
+        by_vertex(&mut self.vcurve, &old_vertex, |x| x);
+        by_vertex(&mut self.vt, &old_vertex, |x| x);
+        by_vertex(&mut self.sharp, &old_vertex, |x| x);
         Ok(())
     }
 }

@@ -143,6 +143,11 @@ impl Triangulation {
         (self.pts.len() - 1) as u32
     }
 
+    /// Number of triangle slots the arrays hold without growing.
+    pub fn slot_capacity(&self) -> usize {
+        self.tri.capacity() / 3
+    }
+
     /// Number of triangle slots (live or free).
     #[inline]
     pub fn slots(&self) -> usize {

@@ -8,18 +8,19 @@ impl Triangulation {
     /// Renumbers the vertices (`new_vertex[old]` is the new id of vertex `old`, a permutation
     /// that keeps the enclosing vertices 0, 1, 2) and the triangles (`old_slot[new]` is the old
     /// slot of the triangle that gets slot `new`; every live triangle exactly once). Free slots
-    /// are dropped. The arrays are rebuilt one at a time, so the extra memory stays at about
-    /// one of them.
-    pub fn permute(&mut self, new_vertex: &[u32], old_slot: &[u32]) {
+    /// are dropped. `old_vertex` is the inverse of `new_vertex` (`old_vertex[new]` = old id).
+    /// The arrays are rebuilt one at a time, so the extra memory stays at about one of them.
+    pub fn permute(&mut self, new_vertex: &[u32], old_vertex: &[u32], old_slot: &[u32]) {
         debug_assert_eq!(new_vertex.len(), self.pts.len());
+        debug_assert_eq!(old_vertex.len(), self.pts.len());
         let mut new_slot = vec![NONE; self.slots()];
         for (n, &o) in old_slot.iter().enumerate() {
             new_slot[o as usize] = n as u32;
         }
         let halfedge = |e: u32| if e == NONE { NONE } else { 3 * new_slot[(e / 3) as usize] + e % 3 };
 
-        by_vertex(&mut self.pts, new_vertex, |p| p);
-        by_vertex(&mut self.vert_edge, new_vertex, halfedge);
+        by_vertex(&mut self.pts, old_vertex, |p| p);
+        by_vertex(&mut self.vert_edge, old_vertex, halfedge);
         // The cavity scratch is not carried over: a fan slot is written before it is read in
         // every commit (and `fan_edge_to` checks what it finds), and every stamp is older than
         // the next cavity search's generation, whichever vertex or slot it ends up on.
@@ -36,7 +37,16 @@ impl Triangulation {
                 halfedge(raw & !FIXED) | raw & FIXED
             }
         });
-        per_halfedge(&mut self.seg, old_slot, |s| s);
+        // `seg` is read only for fixed halfedges, and they are few (the boundary's): moved in
+        // place through a list, the other entries left stale.
+        let fixed: Vec<(u32, u32)> = (0..self.twin.len() as u32)
+            .filter(|&e| self.twin[e as usize] & FIXED != 0 && self.twin[e as usize] != NONE)
+            .map(|e| (e, self.seg[(3 * old_slot[(e / 3) as usize] + e % 3) as usize]))
+            .collect();
+        self.seg.truncate(self.twin.len());
+        for (e, s) in fixed {
+            self.seg[e as usize] = s;
+        }
         per_triangle(&mut self.inside, old_slot);
         self.stamp.truncate(old_slot.len());
         self.free.clear();
@@ -56,13 +66,11 @@ impl Triangulation {
     }
 }
 
-/// `values[v]` moved to `new_vertex[v]` (mapped), keeping the capacity.
-pub(crate) fn by_vertex<T: Copy>(values: &mut Vec<T>, new_vertex: &[u32], map: impl Fn(T) -> T) {
+/// `values[old_vertex[v]]` moved to `v` (mapped), keeping the capacity: a gather in the new
+/// order (`old_vertex` is new-to-old).
+pub(crate) fn by_vertex<T: Copy>(values: &mut Vec<T>, old_vertex: &[u32], map: impl Fn(T) -> T) {
     let mut out = Vec::with_capacity(values.capacity());
-    out.extend_from_slice(values);
-    for (v, &x) in values.iter().enumerate() {
-        out[new_vertex[v] as usize] = map(x);
-    }
+    out.extend(old_vertex.iter().map(|&o| map(values[o as usize])));
     *values = out;
 }
 
