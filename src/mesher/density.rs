@@ -34,10 +34,11 @@ use crate::triangulation::Located;
 /// the interpolated field is already smooth.
 pub const GRADING: f64 = 0.3;
 
-/// A slot's entry in the density loop's candidate list: not decided yet (the elements of the
-/// boundary triangulation), and not a candidate (a circumcentre is always finite).
-const UNKNOWN: Point = [f64::INFINITY; 2];
-const NOT_CANDIDATE: Point = [f64::NAN; 2];
+/// A slot's state in the density loop: its element not decided yet (the elements of the
+/// boundary triangulation), a candidate, or not one.
+const UNKNOWN: u8 = 0;
+const CANDIDATE: u8 = 1;
+const NOT_CANDIDATE: u8 = 2;
 
 /// Generations of the density queue at least this long are processed in Hilbert order (shorter
 /// ones fit the caches as they are, and sorting them costs more than it saves).
@@ -49,19 +50,20 @@ impl Generator<'_> {
         let mut queue: Vec<u32> = (0..self.tri.slots() as u32)
             .filter(|&t| self.tri.alive(t) && self.tri.inside[t as usize])
             .collect();
-        // Per slot: the candidate of the element in it ([`NOT_CANDIDATE`] when it has none),
-        // decided when the element is created (the decision depends on the element alone, and
-        // corners and spacings do not change during density insertion), so the many queue
-        // entries whose slot was reused by a non-candidate element are skipped without a second
-        // look and a candidate's circumcentre is not computed twice. [`UNKNOWN`] at the start.
+        // Per slot: whether the element in it is a candidate, decided when the element is
+        // created (the decision depends on the element alone, and corners and spacings do not
+        // change during density insertion), so the many queue entries whose slot was reused by
+        // a non-candidate element are skipped with one byte read. [`UNKNOWN`] at the start.
+        // Most candidates are destroyed before they are popped, so the circumcentre is found
+        // only at the pop (the same bits as at creation).
         // (Room for every slot the reservation made: in wasm, growing it would copy it.)
-        let mut centre = Vec::new();
-        centre.try_reserve(self.tri.slot_capacity().max(self.tri.slots())).map_err(|_| Error::TooLarge {
+        let mut state: Vec<u8> = Vec::new();
+        state.try_reserve(self.tri.slot_capacity().max(self.tri.slots())).map_err(|_| Error::TooLarge {
             requested: self.tri.slot_capacity() as u64,
             limit: self.tri.slots() as u64,
             what: "memory for the density candidates (triangles)",
         })?;
-        centre.resize(self.tri.slots(), UNKNOWN);
+        state.resize(self.tri.slots(), UNKNOWN);
         let mut head = 0usize;
         // The queue is processed in generations (the elements pending when the previous one
         // ended), each sorted along a Hilbert curve of the elements' first corners: consecutive
@@ -126,24 +128,20 @@ impl Generator<'_> {
             }
             let t = queue[head];
             head += 1;
-            // The slot's entry first: most popped slots hold a non-candidate by now, and this
-            // skips them with one scattered read. An element with a known candidate was created
-            // inside the domain (its slot's region and entry are only rewritten together).
-            let known = centre[t as usize];
-            if known[0].is_nan() || !self.tri.alive(t) {
+            // The slot's state first: most popped slots hold a non-candidate by now, and this
+            // skips them with one scattered read. A known candidate was created inside the
+            // domain (a slot's region and state are only rewritten together).
+            let known = state[t as usize];
+            if known == NOT_CANDIDATE || !self.tri.alive(t) {
                 continue;
             }
-            let cc = if known[0] == f64::INFINITY {
-                if !self.tri.inside[t as usize] {
-                    continue;
-                }
-                let Some(cc) = self.candidate(t, alpha) else { continue };
-                cc
-            } else {
-                known
-            };
+            if known == UNKNOWN && !self.tri.inside[t as usize] {
+                continue;
+            }
             let [a, b, c] = self.tri.corners(t);
             let (pa, pb, pc) = (self.tri.p(a), self.tri.p(b), self.tri.p(c));
+            let cc = if known == UNKNOWN { self.candidate(t, alpha) } else { circumcenter(pa, pb, pc) };
+            let Some(cc) = cc else { continue };
             // Location test: the circumcentre when it lies in the domain, else the centroid
             // (elements of the boundary triangulation are often slivers whose circumcentres fall
             // far outside).
@@ -181,11 +179,11 @@ impl Generator<'_> {
             self.report.density_nodes += 1;
             // New elements too small for a node are refused now, while they are in the cache
             // (the decision depends on the element alone, so it would be the same later).
-            centre.resize(self.tri.slots(), NOT_CANDIDATE);
+            state.resize(self.tri.slots(), NOT_CANDIDATE);
             for &t in &self.cav.created {
-                let cc = if self.tri.inside[t as usize] { self.candidate(t, alpha) } else { None };
-                centre[t as usize] = cc.unwrap_or(NOT_CANDIDATE);
-                if cc.is_some() {
+                let candidate = self.tri.inside[t as usize] && self.is_candidate(t, alpha);
+                state[t as usize] = if candidate { CANDIDATE } else { NOT_CANDIDATE };
+                if candidate {
                     queue.push(t);
                 }
             }
@@ -217,6 +215,18 @@ impl Generator<'_> {
         (!small).then_some(cc)
     }
 
+    /// Whether element `t` is a candidate, as [`Generator::candidate`] decides it, mostly
+    /// without the circumcentre (see [`circumradius_test`]).
+    fn is_candidate(&self, t: u32, alpha: f64) -> bool {
+        let [a, b, c] = self.tri.corners(t);
+        let h_here = min(min(self.h[a as usize], self.h[b as usize]), self.h[c as usize]);
+        let strict = self.size_field.is_none();
+        match circumradius_test(self.tri.p(a), self.tri.p(b), self.tri.p(c), alpha, h_here, strict) {
+            Some(candidate) => candidate,
+            None => self.candidate(t, alpha).is_some(),
+        }
+    }
+
     /// Applies the gradation limit to a spacing `h` wanted at `q` in element `t`.
     pub(super) fn graded(&self, t: u32, q: Point, h: f64) -> f64 {
         self.tri
@@ -228,5 +238,102 @@ impl Generator<'_> {
     /// True when `q` lies inside the diametral circle of a fixed edge of the opened cavity.
     pub(super) fn encroaches_cavity_boundary(&self, q: Point) -> bool {
         self.cav.boundary.iter().any(|&e| self.tri.is_fixed(e) && self.inside_diametral(e, q))
+    }
+}
+
+/// [`Generator::candidate`]'s decision for triangle abc from the circumcentre's numerators and
+/// denominator alone (no division, no root), when the floating-point error cannot change it:
+/// `Some(true)` when α·r ≥ 0.999·`h_here` by a margin (a candidate whatever the size field
+/// says), `Some(false)` when α·r < 0.999·(1 − 10⁻¹²)·`h_here` by a margin and there is no size
+/// field (`strict`), `None` (undecided: compute it) otherwise.
+///
+/// With u = (n_x, n_y) / d the circumcentre's offset from a, as [`circumcenter`] computes n and
+/// d (the same float values), its r = |cc − a| differs from |u| by at most ~7ε·|u| +
+/// 2ε·(|a_x| + |a_y|) (the division, the addition to a, the subtraction back, the root); the
+/// squared comparison α²|n|² against L²d² adds ~10ε. The margin
+/// `slack` = 64ε·(1 + α(|a_x| + |a_y|)/L) covers both with room; it is only used while below ½
+/// and with every product far from underflow and overflow.
+#[inline]
+fn circumradius_test(pa: Point, pb: Point, pc: Point, alpha: f64, h_here: f64, strict: bool) -> Option<bool> {
+    let (bx, by) = (pb[0] - pa[0], pb[1] - pa[1]);
+    let (cx, cy) = (pc[0] - pa[0], pc[1] - pa[1]);
+    let d = 2.0 * (bx * cy - by * cx);
+    let (b2, c2) = (bx * bx + by * by, cx * cx + cy * cy);
+    let (nx, ny) = (cy * b2 - by * c2, bx * c2 - cx * b2);
+    let n2 = alpha * alpha * (nx * nx + ny * ny);
+    let d2 = d * d;
+    // The two thresholds of `candidate` (the strict one is the smaller).
+    let (limit, strict_limit) = (h_here * 0.999, h_here * (0.999 * (1.0 - 1e-12)));
+    let slack = 64.0 * f64::EPSILON * (1.0 + alpha * (pa[0].abs() + pa[1].abs()) / strict_limit);
+    let scale = strict_limit * strict_limit * d2;
+    // (Every comparison below is false for a NaN, which leaves the decision to the caller.)
+    if !(slack < 0.5 && d2 >= 1e-290 && scale >= 1e-290 && n2 < d2 * 1e300) {
+        return None;
+    }
+    if n2 > limit * limit * d2 * (1.0 + slack) {
+        return Some(true);
+    }
+    if strict && n2 < scale * (1.0 - slack) {
+        return Some(false);
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::dist;
+
+    /// `candidate`'s rule without a size field: a candidate when the circumcentre exists and
+    /// α·r is not below both thresholds.
+    fn reference(pa: Point, pb: Point, pc: Point, alpha: f64, h: f64) -> (bool, bool) {
+        let Some(cc) = circumcenter(pa, pb, pc) else { return (false, false) };
+        let size = alpha * dist(cc, pa);
+        let first = size < h * 0.999;
+        (!(first && size < h * (0.999 * (1.0 - 1e-12))), !first)
+    }
+
+    #[test]
+    fn the_circumradius_test_decides_as_the_circumcentre_does() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut uniform = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut decided, mut total) = (0u32, 0u32);
+        for round in 0..200_000 {
+            // Triangles of sizes from 1e-9 to 1, at offsets up to 1e3 from the origin, some of
+            // them slivers; h_here at, just beside and well beside the threshold.
+            let size = 10f64.powf(-9.0 * uniform());
+            let offset = if round % 3 == 0 { 0.0 } else { 1e3 * uniform() };
+            let pa = [offset + uniform(), offset * 0.5 - uniform()];
+            let flat = if round % 5 == 0 { 1e-6 } else { 1.0 };
+            let pb = [pa[0] + size * (uniform() + 0.1), pa[1] + size * flat * (uniform() - 0.5)];
+            let pc = [pa[0] + size * (uniform() - 0.5), pa[1] + size * (uniform() + 0.1)];
+            let alpha = if round % 2 == 0 { std::f64::consts::SQRT_2 } else { 1.0 + uniform() };
+            let Some(cc) = circumcenter(pa, pb, pc) else { continue };
+            let at = alpha * dist(cc, pa) / 0.999;
+            let nudge = [0.0, 1e-15, -1e-15, 1e-13, -1e-13, 1e-12, -1e-12, 2e-12, 1e-9, -1e-9, 1e-3, -1e-3];
+            for k in nudge {
+                let h = at * (1.0 + k);
+                let (candidate, not_small) = reference(pa, pb, pc, alpha, h);
+                if let Some(x) = circumradius_test(pa, pb, pc, alpha, h, true) {
+                    assert_eq!(x, candidate, "{pa:?} {pb:?} {pc:?} alpha {alpha} h {h}");
+                }
+                // With a size field only "not small by the first threshold" may be decided.
+                if let Some(x) = circumradius_test(pa, pb, pc, alpha, h, false) {
+                    assert!(x && not_small, "{pa:?} {pb:?} {pc:?} alpha {alpha} h {h}");
+                }
+                // (Unless the offset is ~10^9 times the triangle: then the margin is wider.)
+                if k.abs() >= 1e-3 && (pa[0].abs() + pa[1].abs()) < 1e9 * size {
+                    total += 1;
+                    decided += circumradius_test(pa, pb, pc, alpha, h, true).is_some() as u32;
+                }
+            }
+        }
+        // Away from the threshold nearly everything is decided without the circumcentre.
+        assert!(decided as f64 > 0.99 * total as f64, "{decided} of {total}");
     }
 }
