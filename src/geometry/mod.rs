@@ -37,6 +37,32 @@ pub fn max(a: f64, b: f64) -> f64 {
     }
 }
 
+/// [`min`] for lengths: `a` and `b` are `+0`, positive or `+∞` (squared distances of finite
+/// points are; never NaN or `−0`), so the result is the same bits on every target. In
+/// WebAssembly it compares the values' bits as integers, which order like the values for these
+/// inputs: V8 compiles a float `select` into a branch, which mispredicts about every other
+/// time when unrelated lengths are compared, and an integer one into a conditional move.
+#[inline(always)]
+pub fn min_length(a: f64, b: f64) -> f64 {
+    debug_assert!(a.is_sign_positive() && b.is_sign_positive() && !a.is_nan() && !b.is_nan());
+    if cfg!(target_arch = "wasm32") {
+        f64::from_bits(a.to_bits().min(b.to_bits()))
+    } else {
+        min(a, b)
+    }
+}
+
+/// [`max`] for lengths, as [`min_length`].
+#[inline(always)]
+pub fn max_length(a: f64, b: f64) -> f64 {
+    debug_assert!(a.is_sign_positive() && b.is_sign_positive() && !a.is_nan() && !b.is_nan());
+    if cfg!(target_arch = "wasm32") {
+        f64::from_bits(a.to_bits().max(b.to_bits()))
+    } else {
+        max(a, b)
+    }
+}
+
 /// Squared distance.
 #[inline]
 pub fn dist2(a: Point, b: Point) -> f64 {

@@ -23,7 +23,7 @@
 
 use super::Generator;
 use crate::error::{Error, Result};
-use crate::geometry::{circumcenter, dist2, min, Point};
+use crate::geometry::{circumcenter, dist2, min, min_length, Point};
 use crate::mesh::NONE;
 use crate::triangulation::Located;
 
@@ -154,7 +154,7 @@ impl Generator<'_> {
             // cavity of q, so q nearer to one of them than dd/α fails the space test whatever
             // the cavity (checked before opening it, which costs far more).
             let near =
-                self.tri.corners(home).iter().map(|&v| dist2(self.tri.p(v), q)).fold(f64::INFINITY, min);
+                self.tri.corners(home).iter().map(|&v| dist2(self.tri.p(v), q)).fold(f64::INFINITY, min_length);
             if alpha * near.sqrt() < dd {
                 self.report.space_rejections += 1;
                 continue;

@@ -10,7 +10,7 @@
 //! the barycentre between its two boundary neighbours.
 
 use super::Generator;
-use crate::geometry::{area2, dist2, math, max, min, orient, Orientation, Point};
+use crate::geometry::{area2, dist2, math, max, max_length, min, min_length, orient, Orientation, Point};
 use crate::mesh::NONE;
 use crate::quality::quality_of;
 use crate::triangulation::next;
@@ -329,8 +329,8 @@ impl Ring {
 fn shape(area2: f64, bc: f64, ca: f64, ab: f64) -> (f64, [f64; 2]) {
     // The sides sorted without branches: shortest s, middle m, longest l. The same values as
     // `shortest_first` gives (the other two in either order: their sum and product commute).
-    let (lo, hi) = (min(bc, ca), max(bc, ca));
-    let (s, m, l) = (min(lo, ab), max(lo, min(hi, ab)), max(hi, ab));
+    let (lo, hi) = (min_length(bc, ca), max_length(bc, ca));
+    let (s, m, l) = (min_length(lo, ab), max_length(lo, min_length(hi, ab)), max_length(hi, ab));
     (quality_of(area2, l), [m + l - s, m * l])
 }
 

@@ -223,7 +223,7 @@ impl Triangulation {
         cav.boundary
             .iter()
             .map(|&e| dist2(self.p(self.tri[e as usize]), p))
-            .fold(f64::INFINITY, crate::geometry::min)
+            .fold(f64::INFINITY, crate::geometry::min_length)
             .sqrt()
     }
 
