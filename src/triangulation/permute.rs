@@ -29,20 +29,26 @@ impl Triangulation {
             *s = Subsegment { a: new_vertex[s.a as usize], b: new_vertex[s.b as usize], ..*s };
         }
         per_halfedge(&mut self.tri, old_slot, |v| new_vertex[v as usize]);
-        // (The fixed flag stays with its halfedge.)
-        per_halfedge(&mut self.twin, old_slot, |raw| {
-            if raw == NONE {
-                NONE
-            } else {
-                halfedge(raw & !FIXED) | raw & FIXED
+        // (The fixed flag stays with its halfedge.) `seg` is read only for fixed halfedges, and
+        // they are few (the boundary's): their entries are listed during this pass and moved in
+        // place after it, the other entries left stale.
+        let mut fixed: Vec<(u32, u32)> = Vec::new();
+        let mut twin = Vec::with_capacity(self.twin.capacity());
+        for (n, &o) in old_slot.iter().enumerate() {
+            for k in 0..3 {
+                let (old, new) = (3 * o + k, 3 * n as u32 + k);
+                let raw = self.twin[old as usize];
+                twin.push(if raw == NONE {
+                    NONE
+                } else {
+                    if raw & FIXED != 0 {
+                        fixed.push((new, self.seg[old as usize]));
+                    }
+                    halfedge(raw & !FIXED) | raw & FIXED
+                });
             }
-        });
-        // `seg` is read only for fixed halfedges, and they are few (the boundary's): moved in
-        // place through a list, the other entries left stale.
-        let fixed: Vec<(u32, u32)> = (0..self.twin.len() as u32)
-            .filter(|&e| self.twin[e as usize] & FIXED != 0 && self.twin[e as usize] != NONE)
-            .map(|e| (e, self.seg[(3 * old_slot[(e / 3) as usize] + e % 3) as usize]))
-            .collect();
+        }
+        self.twin = twin;
         self.seg.truncate(self.twin.len());
         for (e, s) in fixed {
             self.seg[e as usize] = s;
