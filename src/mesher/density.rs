@@ -251,8 +251,9 @@ impl Generator<'_> {
 /// d (the same float values), its r = |cc − a| differs from |u| by at most ~7ε·|u| +
 /// 2ε·(|a_x| + |a_y|) (the division, the addition to a, the subtraction back, the root); the
 /// squared comparison α²|n|² against L²d² adds ~10ε. The margin
-/// `slack` = 64ε·(1 + α(|a_x| + |a_y|)/L) covers both with room; it is only used while below ½
-/// and with every product far from underflow and overflow.
+/// `slack` = 64ε·(1 + α(|a_x| + |a_y|)/L) covers both with room (taken as `margin` = slack·L,
+/// so without a division); it is only used while below ½ and with every product far from
+/// underflow and overflow.
 #[inline]
 fn circumradius_test(pa: Point, pb: Point, pc: Point, alpha: f64, h_here: f64, strict: bool) -> Option<bool> {
     let (bx, by) = (pb[0] - pa[0], pb[1] - pa[1]);
@@ -264,16 +265,16 @@ fn circumradius_test(pa: Point, pb: Point, pc: Point, alpha: f64, h_here: f64, s
     let d2 = d * d;
     // The two thresholds of `candidate` (the strict one is the smaller).
     let (limit, strict_limit) = (h_here * 0.999, h_here * (0.999 * (1.0 - 1e-12)));
-    let slack = 64.0 * f64::EPSILON * (1.0 + alpha * (pa[0].abs() + pa[1].abs()) / strict_limit);
+    let margin = 64.0 * f64::EPSILON * (strict_limit + alpha * (pa[0].abs() + pa[1].abs()));
     let scale = strict_limit * strict_limit * d2;
     // (Every comparison below is false for a NaN, which leaves the decision to the caller.)
-    if !(slack < 0.5 && d2 >= 1e-290 && scale >= 1e-290 && n2 < d2 * 1e300) {
+    if !(margin < 0.5 * strict_limit && d2 >= 1e-290 && scale >= 1e-290 && n2 < d2 * 1e300) {
         return None;
     }
-    if n2 > limit * limit * d2 * (1.0 + slack) {
+    if n2 > limit * (limit + margin) * d2 {
         return Some(true);
     }
-    if strict && n2 < scale * (1.0 - slack) {
+    if strict && n2 < strict_limit * (strict_limit - margin) * d2 {
         return Some(false);
     }
     None
