@@ -3,14 +3,27 @@
 //! Two nodes are adjacent when some element uses both (the paper's "neighbor", §5.1): the nodes of
 //! one element are all mutually adjacent, so for 6-node elements the mid-nodes are graph nodes
 //! with the same standing as the corners, exactly as they are rows of the stiffness matrix.
-//! Rows are sorted by id and hold no duplicates and no self-loops. The degree of a node is the
-//! size of its row (the paper's `dgr`).
+//! Rows hold no duplicates and no self-loops and are sorted by id, except in the graph
+//! [`super::renumber`] builds for itself ([`RowOrder::AsBuilt`]): every method reads a row as
+//! a set (new neighbours are ordered by degree and key, first columns are minima), so the order
+//! of its entries changes no result, and that graph never leaves the call. The degree of a
+//! node is the size of its row (the paper's `dgr`).
 //!
 //! [`Levels`] is a reusable breadth-first level structure (the paper's neighbor levels `N_k`,
 //! GPS's rooted level structure): building one costs O(size of the component) and allocates
 //! nothing after the first build.
 
 use crate::error::{Error, Result};
+
+/// Whether a graph's rows must come sorted by id.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum RowOrder {
+    /// Sorted by id (every public constructor).
+    Sorted,
+    /// In whichever order the build wrote them (checked for repeats and self-loops all the
+    /// same): for a graph only the renumbering methods read.
+    AsBuilt,
+}
 
 /// Symmetric adjacency of `n` nodes, no self-loops, rows sorted.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -137,19 +150,21 @@ impl Graph {
     /// ([`Error::InvalidMesh`]), or more nodes or adjacency entries than `u32` ids can address
     /// ([`Error::TooLarge`]).
     pub fn from_elements(elements: &[u32], nodes_per_element: usize, n_nodes: usize) -> Result<Graph> {
-        Graph::of_mesh(elements, nodes_per_element, &[], n_nodes)
+        Graph::of_mesh(elements, nodes_per_element, &[], n_nodes, RowOrder::Sorted)
     }
 
     /// The graph of a mesh whose `neighbors` (3 per element, [`crate::mesh::NONE`] or an element
     /// id; empty if unknown) say which elements share a side: for 3- and 6-node triangles the
     /// rows come straight from the sides ([`Graph::from_sides`]), otherwise, or when the
     /// neighbours do not describe the elements, through the node → element incidence. The graph
-    /// is the same either way. Errors as for [`Graph::from_elements`].
+    /// is the same either way (with [`RowOrder::AsBuilt`], up to the order within rows).
+    /// Errors as for [`Graph::from_elements`].
     pub(crate) fn of_mesh(
         elements: &[u32],
         nodes_per_element: usize,
         neighbors: &[u32],
         n_nodes: usize,
+        rows: RowOrder,
     ) -> Result<Graph> {
         check_elements(elements, nodes_per_element, n_nodes)?;
         if nodes_per_element == 0 {
@@ -157,8 +172,8 @@ impl Graph {
         }
         if neighbors.len() == 3 * (elements.len() / nodes_per_element) {
             let from_sides = match nodes_per_element {
-                3 => Graph::from_sides::<3>(elements, neighbors, n_nodes),
-                6 => Graph::from_sides::<6>(elements, neighbors, n_nodes),
+                3 => Graph::from_sides::<3>(elements, neighbors, n_nodes, rows),
+                6 => Graph::from_sides::<6>(elements, neighbors, n_nodes, rows),
                 _ => None,
             };
             if let Some(graph) = from_sides {
@@ -177,11 +192,17 @@ impl Graph {
     /// element also writes its six pairs that lie on no side, both ways. Row sizes therefore
     /// follow from the elements and the boundary flags alone (one counting pass with no
     /// lookups), one pass fills the rows and checks that every neighbour names the element back
-    /// on the reversed side, then each short row is sorted. `None` when a neighbour does not
-    /// (then a reverse half-edge may be missing) or a row holds a repeat or its own node: the
-    /// caller falls back to the incidence. Ids must be below `n_nodes` and `neighbors` hold 3
-    /// entries per element, each [`crate::mesh::NONE`] or below the element count.
-    fn from_sides<const K: usize>(elements: &[u32], neighbors: &[u32], n_nodes: usize) -> Option<Graph> {
+    /// on the reversed side, then each row is sorted ([`RowOrder::Sorted`]) or only checked.
+    /// `None` when a neighbour does not (then a reverse half-edge may be missing) or a row holds
+    /// a repeat or its own node: the caller falls back to the incidence. Ids must be below
+    /// `n_nodes` and `neighbors` hold 3 entries per element, each [`crate::mesh::NONE`] or below
+    /// the element count.
+    fn from_sides<const K: usize>(
+        elements: &[u32],
+        neighbors: &[u32],
+        n_nodes: usize,
+        rows: RowOrder,
+    ) -> Option<Graph> {
         // end[v]: first the size of row v, then one past its last slot, then (moved down while
         // filling) its first slot.
         // (With room for the offsets' last entry, so that it becomes them without a copy.)
@@ -215,12 +236,14 @@ impl Graph {
         }
         let mut offsets = end;
         offsets.push(total as u32);
-        for (v, w) in offsets.windows(2).enumerate() {
-            if !sort_row_checked(&mut adjacency[w[0] as usize..w[1] as usize], v as u32) {
-                return None;
-            }
-        }
-        Some(Graph { offsets, adjacency })
+        let simple = match rows {
+            RowOrder::Sorted => offsets
+                .windows(2)
+                .enumerate()
+                .all(|(v, w)| sort_row_checked(&mut adjacency[w[0] as usize..w[1] as usize], v as u32)),
+            RowOrder::AsBuilt => rows_are_simple(&offsets, &adjacency),
+        };
+        simple.then_some(Graph { offsets, adjacency })
     }
 
     /// Rows from the node → element incidence: the other nodes of the incident elements,
@@ -345,6 +368,12 @@ impl Graph {
             (Some(&a), Some(&b)) => &self.adjacency[a as usize..b as usize],
             _ => &[],
         }
+    }
+
+    /// Every row in node order (what [`Graph::neighbors`] gives for `0..node_count()`).
+    #[inline]
+    pub(crate) fn all_rows(&self) -> impl Iterator<Item = &[u32]> + '_ {
+        self.offsets.windows(2).map(|w| &self.adjacency[w[0] as usize..w[1] as usize])
     }
 
     /// `(degree(v) << 32) | key[v]`: the order of [`Graph::sort_by_degree`] as one number.
@@ -490,6 +519,26 @@ fn sort_row_checked(row: &mut [u32], own: u32) -> bool {
         return row.windows(2).all(|p| p[0] < p[1]) && row.binary_search(&own).is_err();
     }
     !has_own && 2 * rank_sum as usize == len * len.saturating_sub(1)
+}
+
+/// Whether no row of `adjacency` (row `v` from `offsets[v]` to `offsets[v + 1]`, ids below
+/// the row count) holds an id twice or its own node, in any order: row `v` stamps `v` on each
+/// of its ids (its own first), so a repeat or the own node finds the stamp already there. No
+/// branch on the data, and no clearing between rows.
+fn rows_are_simple(offsets: &[u32], adjacency: &[u32]) -> bool {
+    let n = offsets.len().saturating_sub(1);
+    let mut stamp = vec![u32::MAX; n];
+    let mut clash = false;
+    for (v, w) in offsets.windows(2).enumerate() {
+        let own = v as u32;
+        stamp[v] = own;
+        for &u in &adjacency[w[0] as usize..w[1] as usize] {
+            let s = &mut stamp[u as usize];
+            clash |= *s == own;
+            *s = own;
+        }
+    }
+    !clash
 }
 
 /// Node → element incidence in compressed rows: the elements using node `v`, in increasing id,
@@ -759,7 +808,7 @@ impl Levels {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     #[test]
@@ -847,11 +896,11 @@ mod tests {
             let (elements, neighbors, n) = grid_mesh(5, 4, six);
             let by_incidence = Graph::from_incidence(&elements, k, &Incidence::new(&elements, k, n)).unwrap();
             let by_sides = match six {
-                false => Graph::from_sides::<3>(&elements, &neighbors, n),
-                true => Graph::from_sides::<6>(&elements, &neighbors, n),
+                false => Graph::from_sides::<3>(&elements, &neighbors, n, RowOrder::Sorted),
+                true => Graph::from_sides::<6>(&elements, &neighbors, n, RowOrder::Sorted),
             };
             assert_eq!(by_sides.as_ref(), Some(&by_incidence), "{k} nodes");
-            assert_eq!(Graph::of_mesh(&elements, k, &neighbors, n).unwrap(), by_incidence);
+            assert_eq!(Graph::of_mesh(&elements, k, &neighbors, n, RowOrder::Sorted).unwrap(), by_incidence);
             // Interior corners of the alternating grid have 4 or 8 corner neighbours.
             assert!(by_incidence.degree(7) >= 4);
         }
@@ -864,13 +913,13 @@ mod tests {
             let (elements, neighbors, n) = grid_mesh(4, 3, six);
             let truth = Graph::from_elements(&elements, k, n).unwrap();
             let from_sides = |nb: &[u32]| match six {
-                false => Graph::from_sides::<3>(&elements, nb, n),
-                true => Graph::from_sides::<6>(&elements, nb, n),
+                false => Graph::from_sides::<3>(&elements, nb, n, RowOrder::Sorted),
+                true => Graph::from_sides::<6>(&elements, nb, n, RowOrder::Sorted),
             };
             // No neighbours at all: every shared side is written twice.
             let none = vec![crate::mesh::NONE; neighbors.len()];
             assert_eq!(from_sides(&none), None);
-            assert_eq!(Graph::of_mesh(&elements, k, &none, n).unwrap(), truth);
+            assert_eq!(Graph::of_mesh(&elements, k, &none, n, RowOrder::Sorted).unwrap(), truth);
             // Wrong, one-sided and rotated neighbours, and a degenerate element: the graph is
             // the elements' whichever way it is built.
             let ne = neighbors.len() / 3;
@@ -888,7 +937,7 @@ mod tests {
             cases.push((degenerate, neighbors.clone()));
             for (els, nb) in cases {
                 let expected = Graph::from_elements(&els, k, n).unwrap();
-                assert_eq!(Graph::of_mesh(&els, k, &nb, n).unwrap(), expected);
+                assert_eq!(Graph::of_mesh(&els, k, &nb, n, RowOrder::Sorted).unwrap(), expected);
             }
         }
     }
@@ -914,6 +963,98 @@ mod tests {
                 assert!(!sort_row_checked(&mut repeated, u32::MAX - 1), "length {len}");
                 let mut own = row.clone();
                 assert!(!sort_row_checked(&mut own, row[len / 2]), "length {len}");
+            }
+        }
+    }
+
+    /// `graph` with the entries of every row in a scrambled order (a seeded shuffle).
+    pub(crate) fn shuffle_rows(graph: &Graph, seed: u64) -> Graph {
+        let mut g = graph.clone();
+        let mut state = seed;
+        for w in graph.offsets.windows(2) {
+            let row = &mut g.adjacency[w[0] as usize..w[1] as usize];
+            for i in (1..row.len()).rev() {
+                state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                row.swap(i, ((state >> 33) % (i as u64 + 1)) as usize);
+            }
+        }
+        g
+    }
+
+    /// `graph` with every row sorted.
+    fn sorted_rows(graph: &Graph) -> Graph {
+        let mut g = graph.clone();
+        for w in graph.offsets.windows(2) {
+            g.adjacency[w[0] as usize..w[1] as usize].sort_unstable();
+        }
+        g
+    }
+
+    #[test]
+    fn rows_as_built_hold_the_sorted_rows_and_lying_neighbours_still_fall_back() {
+        for six in [false, true] {
+            let k = if six { 6 } else { 3 };
+            let (elements, neighbors, n) = grid_mesh(6, 5, six);
+            let truth = Graph::from_elements(&elements, k, n).unwrap();
+            let as_built = Graph::of_mesh(&elements, k, &neighbors, n, RowOrder::AsBuilt).unwrap();
+            // Built from the sides, so not simply the sorted rows.
+            assert_ne!(as_built, truth, "{k} nodes");
+            assert_eq!(sorted_rows(&as_built), truth, "{k} nodes");
+            // Neighbours that name each other back, but a shared side that both elements call a
+            // boundary (its entries written twice: repeats), or an element that repeats a node
+            // (its own node in a row): the row check turns the sides down, and the graph is the
+            // elements' all the same.
+            let mut both_boundary = neighbors.clone();
+            let e = both_boundary.iter().position(|&f| f != crate::mesh::NONE).unwrap();
+            let f = both_boundary[e] as usize;
+            both_boundary[e] = crate::mesh::NONE;
+            let back = (0..3).find(|&j| both_boundary[3 * f + j] == (e / 3) as u32).unwrap();
+            both_boundary[3 * f + back] = crate::mesh::NONE;
+            let mut degenerate = elements.clone();
+            degenerate[k + 1] = degenerate[k];
+            let mut nb_degenerate = neighbors.clone();
+            // The degenerate element's sides name no neighbour, nor do its neighbours name it.
+            for j in 0..3 {
+                let g = std::mem::replace(&mut nb_degenerate[3 + j], crate::mesh::NONE);
+                for s in (0..3).filter(|_| g != crate::mesh::NONE) {
+                    if nb_degenerate[3 * g as usize + s] == 1 {
+                        nb_degenerate[3 * g as usize + s] = crate::mesh::NONE;
+                    }
+                }
+            }
+            for (els, nb) in [(elements.clone(), both_boundary), (degenerate, nb_degenerate)] {
+                let sides = match six {
+                    false => Graph::from_sides::<3>(&els, &nb, n, RowOrder::AsBuilt),
+                    true => Graph::from_sides::<6>(&els, &nb, n, RowOrder::AsBuilt),
+                };
+                assert_eq!(sides, None, "{k} nodes");
+                let expected = Graph::from_elements(&els, k, n).unwrap();
+                let built = Graph::of_mesh(&els, k, &nb, n, RowOrder::AsBuilt).unwrap();
+                assert_eq!(sorted_rows(&built), expected, "{k} nodes");
+            }
+        }
+    }
+
+    #[test]
+    fn repeats_and_own_nodes_are_caught_in_rows_of_any_order() {
+        let g = Graph::from_elements(&[0, 1, 2, 2, 1, 3, 3, 4, 2], 3, 6).unwrap();
+        for seed in 0..8 {
+            let shuffled = shuffle_rows(&g, seed);
+            assert!(rows_are_simple(&shuffled.offsets, &shuffled.adjacency));
+            for e in 0..g.adjacency.len() {
+                // Entry `e` replaced by another entry of its row, or by the row's own node.
+                let v =
+                    g.offsets.windows(2).position(|w| (w[0] as usize..w[1] as usize).contains(&e)).unwrap();
+                let (a, b) = (g.offsets[v] as usize, g.offsets[v + 1] as usize);
+                let mut own = shuffled.clone();
+                own.adjacency[e] = v as u32;
+                assert!(!rows_are_simple(&own.offsets, &own.adjacency), "entry {e}");
+                if b - a >= 2 {
+                    let mut repeated = shuffled.clone();
+                    let other = if e == a { a + 1 } else { a };
+                    repeated.adjacency[e] = repeated.adjacency[other];
+                    assert!(!rows_are_simple(&repeated.offsets, &repeated.adjacency), "entry {e}");
+                }
             }
         }
     }

@@ -106,13 +106,6 @@ fn first_column(graph: &Graph, pos: &[u32], v: usize) -> u32 {
     graph.neighbors(v as u32).iter().fold(pos[v], |f, &u| f.min(pos[u as usize]))
 }
 
-/// Row `v`'s first column in the identity numbering: the first entry of the sorted row, if
-/// smaller.
-#[inline]
-fn first_column_in_place(graph: &Graph, v: usize) -> u32 {
-    graph.neighbors(v as u32).first().map_or(v as u32, |&u| u.min(v as u32))
-}
-
 /// One pass over the graph, one over the rows. `pos` is old-to-new, a permutation of the nodes.
 fn row_sums(graph: &Graph, pos: &[u32], g: impl Fn(u32) -> f64) -> RowSums {
     let n = graph.node_count();
@@ -123,11 +116,11 @@ fn row_sums(graph: &Graph, pos: &[u32], g: impl Fn(u32) -> f64) -> RowSums {
     reach.sums(g)
 }
 
-/// [`metrics`] of the current numbering, from the first entry of each (sorted) row: no
-/// lookups.
+/// [`metrics`] of the current numbering, from the smallest entry of each row: no lookups.
 pub(crate) fn metrics_in_place(graph: &Graph) -> Metrics {
-    let n = graph.node_count();
-    metrics_of_first_columns(n, (0..n).map(|v| first_column_in_place(graph, v)))
+    // Row `v`'s first column: the smallest of `v` and its neighbours (rows in any order).
+    let first = graph.all_rows().enumerate().map(|(v, row)| row.iter().fold(v as u32, |f, &u| f.min(u)));
+    metrics_of_first_columns(graph.node_count(), first)
 }
 
 /// [`metrics`] of the `n` rows whose first columns `f_i ≤ i` come in row order (taken by the

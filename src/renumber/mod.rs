@@ -239,7 +239,8 @@ pub(crate) fn renumber_with_orders(
     if let Some(&bad) = mesh.boundary_edges.iter().find(|&&v| v as usize >= n) {
         return Err(invalid(format!("boundary edge node {bad} out of range ({n} nodes)")));
     }
-    let graph = Graph::of_mesh(&mesh.elements, k, &mesh.neighbors, n)?;
+    // Rows as built: no method depends on the order within a row (see `graph`).
+    let graph = Graph::of_mesh(&mesh.elements, k, &mesh.neighbors, n, graph::RowOrder::AsBuilt)?;
 
     // The paper's start nodes (only its method reads them).
     let mut boundary = Vec::new();
@@ -400,6 +401,32 @@ mod tests {
                 assert_eq!(r.after, metrics(&g, &identity), "{m}, {k}-node");
                 let g0 = Graph::from_elements(&mesh.elements, k, nodes).unwrap();
                 assert_eq!(r.before, metrics(&g0, &identity), "{m}, {k}-node");
+            }
+        }
+    }
+
+    /// What `renumber` relies on to skip the row sort: no method, nor the metrics, depends on
+    /// the order of the entries within rows (small and relabelled large graphs, the paper's
+    /// method with and without start flags).
+    #[test]
+    fn orders_do_not_depend_on_the_order_within_rows() {
+        for (side, shuffled) in [(23, true), (40, false), (190, true)] {
+            let g = grid(side, shuffled);
+            let n = g.node_count();
+            let flags: Vec<bool> = (0..n).map(|v| v % 5 == 0).collect();
+            let methods = [Method::Paper, Method::Rcm, Method::Sloan, Method::Best];
+            let orders = |g: &Graph| -> Vec<Vec<u32>> {
+                let mut all: Vec<Vec<u32>> = methods.iter().map(|&m| node_order(g, m, None)).collect();
+                all.push(node_order(g, Method::Paper, Some(&flags)));
+                all
+            };
+            let sorted = orders(&g);
+            for seed in [1, 2] {
+                let scrambled = graph::tests::shuffle_rows(&g, seed);
+                assert_ne!(scrambled, g);
+                assert_eq!(orders(&scrambled), sorted, "side {side}, seed {seed}");
+                assert_eq!(metrics::metrics_in_place(&scrambled), metrics::metrics_in_place(&g));
+                assert_eq!(metrics(&scrambled, &sorted[1]), metrics(&g, &sorted[1]));
             }
         }
     }
