@@ -150,25 +150,50 @@ impl Graph {
     /// ([`Error::InvalidMesh`]), or more nodes or adjacency entries than `u32` ids can address
     /// ([`Error::TooLarge`]).
     pub fn from_elements(elements: &[u32], nodes_per_element: usize, n_nodes: usize) -> Result<Graph> {
-        Graph::of_mesh(elements, nodes_per_element, &[], n_nodes, RowOrder::Sorted)
+        Graph::of_mesh(elements, nodes_per_element, &[], n_nodes)
     }
 
     /// The graph of a mesh whose `neighbors` (3 per element, [`crate::mesh::NONE`] or an element
     /// id; empty if unknown) say which elements share a side: for 3- and 6-node triangles the
     /// rows come straight from the sides ([`Graph::from_sides`]), otherwise, or when the
     /// neighbours do not describe the elements, through the node → element incidence. The graph
-    /// is the same either way (with [`RowOrder::AsBuilt`], up to the order within rows).
-    /// Errors as for [`Graph::from_elements`].
+    /// is the same either way. Errors as for [`Graph::from_elements`].
     pub(crate) fn of_mesh(
         elements: &[u32],
         nodes_per_element: usize,
         neighbors: &[u32],
         n_nodes: usize,
-        rows: RowOrder,
     ) -> Result<Graph> {
+        Graph::build(elements, nodes_per_element, neighbors, n_nodes, RowOrder::Sorted).map(|(g, _)| g)
+    }
+
+    /// [`Graph::of_mesh`] with the rows in the order they were written ([`RowOrder::AsBuilt`]),
+    /// and each node's first column in the current numbering (the smallest of the node and its
+    /// neighbours), which the row check leaves behind.
+    pub(crate) fn of_mesh_as_built(
+        elements: &[u32],
+        nodes_per_element: usize,
+        neighbors: &[u32],
+        n_nodes: usize,
+    ) -> Result<(Graph, Vec<u32>)> {
+        let (graph, first) =
+            Graph::build(elements, nodes_per_element, neighbors, n_nodes, RowOrder::AsBuilt)?;
+        let first = first.unwrap_or_else(|| graph.first_columns());
+        Ok((graph, first))
+    }
+
+    /// [`Graph::of_mesh`] with rows in `rows` order, and the first columns when the row check
+    /// gave them (from the sides, as built).
+    fn build(
+        elements: &[u32],
+        nodes_per_element: usize,
+        neighbors: &[u32],
+        n_nodes: usize,
+        rows: RowOrder,
+    ) -> Result<(Graph, Option<Vec<u32>>)> {
         check_elements(elements, nodes_per_element, n_nodes)?;
         if nodes_per_element == 0 {
-            return Ok(Graph::isolated(n_nodes));
+            return Ok((Graph::isolated(n_nodes), None));
         }
         if neighbors.len() == 3 * (elements.len() / nodes_per_element) {
             let from_sides = match nodes_per_element {
@@ -176,12 +201,12 @@ impl Graph {
                 6 => Graph::from_sides::<6>(elements, neighbors, n_nodes, rows),
                 _ => None,
             };
-            if let Some(graph) = from_sides {
-                return Ok(graph);
+            if let Some(built) = from_sides {
+                return Ok(built);
             }
         }
         let incidence = Incidence::new(elements, nodes_per_element, n_nodes);
-        Graph::from_incidence(elements, nodes_per_element, &incidence)
+        Ok((Graph::from_incidence(elements, nodes_per_element, &incidence)?, None))
     }
 
     /// Rows from the sides of `K`-node triangles (3 or 6), each side read as the half-edge
@@ -192,7 +217,8 @@ impl Graph {
     /// element also writes its six pairs that lie on no side, both ways. Row sizes therefore
     /// follow from the elements and the boundary flags alone (one counting pass with no
     /// lookups), one pass fills the rows and checks that every neighbour names the element back
-    /// on the reversed side, then each row is sorted ([`RowOrder::Sorted`]) or only checked.
+    /// on the reversed side, then each row is sorted ([`RowOrder::Sorted`]) or only checked
+    /// (which gives the first columns, see [`first_columns_if_simple`]).
     /// `None` when a neighbour does not (then a reverse half-edge may be missing) or a row holds
     /// a repeat or its own node: the caller falls back to the incidence. Ids must be below
     /// `n_nodes` and `neighbors` hold 3 entries per element, each [`crate::mesh::NONE`] or below
@@ -202,7 +228,7 @@ impl Graph {
         neighbors: &[u32],
         n_nodes: usize,
         rows: RowOrder,
-    ) -> Option<Graph> {
+    ) -> Option<(Graph, Option<Vec<u32>>)> {
         // end[v]: first the size of row v, then one past its last slot, then (moved down while
         // filling) its first slot.
         // (With room for the offsets' last entry, so that it becomes them without a copy.)
@@ -236,14 +262,17 @@ impl Graph {
         }
         let mut offsets = end;
         offsets.push(total as u32);
-        let simple = match rows {
-            RowOrder::Sorted => offsets
-                .windows(2)
-                .enumerate()
-                .all(|(v, w)| sort_row_checked(&mut adjacency[w[0] as usize..w[1] as usize], v as u32)),
-            RowOrder::AsBuilt => rows_are_simple(&offsets, &adjacency),
+        let first = match rows {
+            RowOrder::Sorted => {
+                let sorted = offsets
+                    .windows(2)
+                    .enumerate()
+                    .all(|(v, w)| sort_row_checked(&mut adjacency[w[0] as usize..w[1] as usize], v as u32));
+                sorted.then_some(None)?
+            }
+            RowOrder::AsBuilt => Some(first_columns_if_simple(&offsets, &adjacency)?),
         };
-        simple.then_some(Graph { offsets, adjacency })
+        Some((Graph { offsets, adjacency }, first))
     }
 
     /// Rows from the node → element incidence: the other nodes of the incident elements,
@@ -370,10 +399,11 @@ impl Graph {
         }
     }
 
-    /// Every row in node order (what [`Graph::neighbors`] gives for `0..node_count()`).
-    #[inline]
-    pub(crate) fn all_rows(&self) -> impl Iterator<Item = &[u32]> + '_ {
-        self.offsets.windows(2).map(|w| &self.adjacency[w[0] as usize..w[1] as usize])
+    /// Each node's first column in the current numbering: the smallest of the node and its
+    /// neighbours (rows in any order).
+    pub(crate) fn first_columns(&self) -> Vec<u32> {
+        let rows = self.offsets.windows(2).map(|w| &self.adjacency[w[0] as usize..w[1] as usize]);
+        rows.enumerate().map(|(v, row)| row.iter().fold(v as u32, |f, &u| f.min(u))).collect()
     }
 
     /// `(degree(v) << 32) | key[v]`: the order of [`Graph::sort_by_degree`] as one number.
@@ -521,15 +551,18 @@ fn sort_row_checked(row: &mut [u32], own: u32) -> bool {
     !has_own && 2 * rank_sum as usize == len * len.saturating_sub(1)
 }
 
-/// Whether no row of `adjacency` (row `v` from `offsets[v]` to `offsets[v + 1]`, ids below
-/// the row count) holds an id twice or its own node, in any order: row `v` stamps `v` on each
-/// of its ids (its own first), so a repeat or the own node finds the stamp already there. No
-/// branch on the data, and no clearing between rows.
-fn rows_are_simple(offsets: &[u32], adjacency: &[u32]) -> bool {
+/// Each row's first column in the current numbering (the smallest of the node and its
+/// entries), or `None` when a row of `adjacency` (row `v` from `offsets[v]` to `offsets[v + 1]`,
+/// ids below the row count) holds an id twice or its own node, in any order. Row `v` stamps `v`
+/// on itself and on each of its entries, so a repeat or the own node finds the stamp already
+/// there; rows go from the last to the first, so the stamp left on a node is the smallest of
+/// itself and its neighbours (the graph is symmetric): its first column. No branch on the data,
+/// no clearing between rows.
+fn first_columns_if_simple(offsets: &[u32], adjacency: &[u32]) -> Option<Vec<u32>> {
     let n = offsets.len().saturating_sub(1);
     let mut stamp = vec![u32::MAX; n];
     let mut clash = false;
-    for (v, w) in offsets.windows(2).enumerate() {
+    for (v, w) in offsets.windows(2).enumerate().rev() {
         let own = v as u32;
         stamp[v] = own;
         for &u in &adjacency[w[0] as usize..w[1] as usize] {
@@ -538,7 +571,7 @@ fn rows_are_simple(offsets: &[u32], adjacency: &[u32]) -> bool {
             *s = own;
         }
     }
-    !clash
+    (!clash).then_some(stamp)
 }
 
 /// Node → element incidence in compressed rows: the elements using node `v`, in increasing id,
@@ -899,8 +932,8 @@ pub(crate) mod tests {
                 false => Graph::from_sides::<3>(&elements, &neighbors, n, RowOrder::Sorted),
                 true => Graph::from_sides::<6>(&elements, &neighbors, n, RowOrder::Sorted),
             };
-            assert_eq!(by_sides.as_ref(), Some(&by_incidence), "{k} nodes");
-            assert_eq!(Graph::of_mesh(&elements, k, &neighbors, n, RowOrder::Sorted).unwrap(), by_incidence);
+            assert_eq!(by_sides, Some((by_incidence.clone(), None)), "{k} nodes");
+            assert_eq!(Graph::of_mesh(&elements, k, &neighbors, n).unwrap(), by_incidence);
             // Interior corners of the alternating grid have 4 or 8 corner neighbours.
             assert!(by_incidence.degree(7) >= 4);
         }
@@ -919,7 +952,7 @@ pub(crate) mod tests {
             // No neighbours at all: every shared side is written twice.
             let none = vec![crate::mesh::NONE; neighbors.len()];
             assert_eq!(from_sides(&none), None);
-            assert_eq!(Graph::of_mesh(&elements, k, &none, n, RowOrder::Sorted).unwrap(), truth);
+            assert_eq!(Graph::of_mesh(&elements, k, &none, n).unwrap(), truth);
             // Wrong, one-sided and rotated neighbours, and a degenerate element: the graph is
             // the elements' whichever way it is built.
             let ne = neighbors.len() / 3;
@@ -937,7 +970,7 @@ pub(crate) mod tests {
             cases.push((degenerate, neighbors.clone()));
             for (els, nb) in cases {
                 let expected = Graph::from_elements(&els, k, n).unwrap();
-                assert_eq!(Graph::of_mesh(&els, k, &nb, n, RowOrder::Sorted).unwrap(), expected);
+                assert_eq!(Graph::of_mesh(&els, k, &nb, n).unwrap(), expected);
             }
         }
     }
@@ -996,10 +1029,14 @@ pub(crate) mod tests {
             let k = if six { 6 } else { 3 };
             let (elements, neighbors, n) = grid_mesh(6, 5, six);
             let truth = Graph::from_elements(&elements, k, n).unwrap();
-            let as_built = Graph::of_mesh(&elements, k, &neighbors, n, RowOrder::AsBuilt).unwrap();
+            let (as_built, first) = Graph::of_mesh_as_built(&elements, k, &neighbors, n).unwrap();
             // Built from the sides, so not simply the sorted rows.
             assert_ne!(as_built, truth, "{k} nodes");
             assert_eq!(sorted_rows(&as_built), truth, "{k} nodes");
+            let smallest =
+                |v: usize| truth.neighbors(v as u32).first().map_or(v as u32, |&u| u.min(v as u32));
+            assert_eq!(first, (0..n).map(smallest).collect::<Vec<u32>>(), "{k} nodes");
+            assert_eq!(as_built.first_columns(), first, "{k} nodes");
             // Neighbours that name each other back, but a shared side that both elements call a
             // boundary (its entries written twice: repeats), or an element that repeats a node
             // (its own node in a row): the row check turns the sides down, and the graph is the
@@ -1029,8 +1066,9 @@ pub(crate) mod tests {
                 };
                 assert_eq!(sides, None, "{k} nodes");
                 let expected = Graph::from_elements(&els, k, n).unwrap();
-                let built = Graph::of_mesh(&els, k, &nb, n, RowOrder::AsBuilt).unwrap();
+                let (built, first) = Graph::of_mesh_as_built(&els, k, &nb, n).unwrap();
                 assert_eq!(sorted_rows(&built), expected, "{k} nodes");
+                assert_eq!(first, expected.first_columns(), "{k} nodes");
             }
         }
     }
@@ -1040,7 +1078,8 @@ pub(crate) mod tests {
         let g = Graph::from_elements(&[0, 1, 2, 2, 1, 3, 3, 4, 2], 3, 6).unwrap();
         for seed in 0..8 {
             let shuffled = shuffle_rows(&g, seed);
-            assert!(rows_are_simple(&shuffled.offsets, &shuffled.adjacency));
+            let first = first_columns_if_simple(&shuffled.offsets, &shuffled.adjacency);
+            assert_eq!(first, Some(vec![0, 0, 0, 1, 2, 5]));
             for e in 0..g.adjacency.len() {
                 // Entry `e` replaced by another entry of its row, or by the row's own node.
                 let v =
@@ -1048,12 +1087,16 @@ pub(crate) mod tests {
                 let (a, b) = (g.offsets[v] as usize, g.offsets[v + 1] as usize);
                 let mut own = shuffled.clone();
                 own.adjacency[e] = v as u32;
-                assert!(!rows_are_simple(&own.offsets, &own.adjacency), "entry {e}");
+                assert_eq!(first_columns_if_simple(&own.offsets, &own.adjacency), None, "entry {e}");
                 if b - a >= 2 {
                     let mut repeated = shuffled.clone();
                     let other = if e == a { a + 1 } else { a };
                     repeated.adjacency[e] = repeated.adjacency[other];
-                    assert!(!rows_are_simple(&repeated.offsets, &repeated.adjacency), "entry {e}");
+                    assert_eq!(
+                        first_columns_if_simple(&repeated.offsets, &repeated.adjacency),
+                        None,
+                        "entry {e}"
+                    );
                 }
             }
         }

@@ -116,13 +116,6 @@ fn row_sums(graph: &Graph, pos: &[u32], g: impl Fn(u32) -> f64) -> RowSums {
     reach.sums(g)
 }
 
-/// [`metrics`] of the current numbering, from the smallest entry of each row: no lookups.
-pub(crate) fn metrics_in_place(graph: &Graph) -> Metrics {
-    // Row `v`'s first column: the smallest of `v` and its neighbours (rows in any order).
-    let first = graph.all_rows().enumerate().map(|(v, row)| row.iter().fold(v as u32, |f, &u| f.min(u)));
-    metrics_of_first_columns(graph.node_count(), first)
-}
-
 /// [`metrics`] of the `n` rows whose first columns `f_i ≤ i` come in row order (taken by the
 /// caller from wherever it has them, e.g. the elements written in the new numbering).
 pub(crate) fn metrics_of_first_columns(n: usize, first: impl Iterator<Item = u32>) -> Metrics {

@@ -239,8 +239,12 @@ pub(crate) fn renumber_with_orders(
     if let Some(&bad) = mesh.boundary_edges.iter().find(|&&v| v as usize >= n) {
         return Err(invalid(format!("boundary edge node {bad} out of range ({n} nodes)")));
     }
-    // Rows as built: no method depends on the order within a row (see `graph`).
-    let graph = Graph::of_mesh(&mesh.elements, k, &mesh.neighbors, n, graph::RowOrder::AsBuilt)?;
+    // Rows as built: no method depends on the order within a row (see `graph`). The first
+    // columns of the current numbering come with the build: the metrics before, no pass of
+    // their own.
+    let (graph, first_columns) = Graph::of_mesh_as_built(&mesh.elements, k, &mesh.neighbors, n)?;
+    let before = metrics::metrics_of_first_columns(n, first_columns.iter().copied());
+    drop(first_columns);
 
     // The paper's start nodes (only its method reads them).
     let mut boundary = Vec::new();
@@ -262,7 +266,6 @@ pub(crate) fn renumber_with_orders(
         |what: &str| Error::Internal { message: format!("{what} order is not a permutation") };
     let node_old_to_new =
         inverse_permutation(&node_new_to_old, n).ok_or_else(|| not_permutation(used.as_str()))?;
-    let before = metrics::metrics_in_place(&graph);
     drop(graph);
     // The elements with their new node ids (in the old order) come with the element order.
     let (elem_new_to_old, elem_old_to_new, mapped) = match (used, k) {
@@ -425,7 +428,8 @@ mod tests {
                 let scrambled = graph::tests::shuffle_rows(&g, seed);
                 assert_ne!(scrambled, g);
                 assert_eq!(orders(&scrambled), sorted, "side {side}, seed {seed}");
-                assert_eq!(metrics::metrics_in_place(&scrambled), metrics::metrics_in_place(&g));
+                let identity: Vec<u32> = (0..n as u32).collect();
+                assert_eq!(metrics(&scrambled, &identity), metrics(&g, &identity));
                 assert_eq!(metrics(&scrambled, &sorted[1]), metrics(&g, &sorted[1]));
             }
         }
