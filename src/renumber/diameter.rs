@@ -10,7 +10,7 @@
 //! narrowest candidate's level structure is kept, so the end's comes with the ends: Sloan's
 //! distances, and for RCM (candidates built in Cuthill–McKee order) the numbering itself.
 
-use super::graph::{Components, Graph, Levels};
+use super::graph::{key_of, Components, Graph, Levels};
 
 /// Candidates tried per round (nodes of the last level with distinct degrees, smallest first).
 pub const CANDIDATES: usize = 5;
@@ -19,7 +19,7 @@ pub const MAX_RESTARTS: usize = 32;
 
 /// The node of smallest degree in `nodes` (ties: smallest `key`); `None` when empty.
 pub fn min_degree_node(graph: &Graph, key: &[u32], nodes: &[u32]) -> Option<u32> {
-    nodes.iter().copied().min_by_key(|&v| (graph.degree(v), key[v as usize]))
+    nodes.iter().copied().min_by_key(|&v| (graph.degree(v), key_of(key, v)))
 }
 
 /// The level structures a pseudo-diameter search works in: the current root's, the best
@@ -156,7 +156,7 @@ impl ComponentEnds {
         let n = graph.node_count();
         let mut search = Search::new(n, ordered);
         // The node of smallest degree (ties: smallest key), as `min_degree_node` of all nodes.
-        if let Some(start) = (0..n as u32).min_by_key(|&v| (graph.degree(v), key[v as usize])) {
+        if let Some(start) = (0..n as u32).min_by_key(|&v| (graph.degree(v), key_of(key, v))) {
             search.root.build(graph, start, u32::MAX);
             if search.root.reached() == n {
                 let components =

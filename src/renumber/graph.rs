@@ -406,10 +406,11 @@ impl Graph {
         rows.enumerate().map(|(v, row)| row.iter().fold(v as u32, |f, &u| f.min(u))).collect()
     }
 
-    /// `(degree(v) << 32) | key[v]`: the order of [`Graph::sort_by_degree`] as one number.
+    /// `(degree(v) << 32) | key[v]`: the order of [`Graph::sort_by_degree`] as one number
+    /// (`v` itself stands for `key[v]` past the end of `key`, see [`key_of`]).
     #[inline]
     pub fn degree_rank(&self, v: u32, key: &[u32]) -> u64 {
-        (self.degree(v) as u64) << 32 | key[v as usize] as u64
+        (self.degree(v) as u64) << 32 | key_of(key, v) as u64
     }
 
     /// Puts `nodes` in increasing degree, ties to the smallest `key` (the order every method's
@@ -496,6 +497,14 @@ impl Graph {
         }
         Components { nodes, starts }
     }
+}
+
+/// The tie-break key of node `v`: `key[v]`, or `v` itself past the end of `key`, so an empty
+/// key is the identity and costs no lookup (the renumbering methods' common case: a graph not
+/// relabelled, see `super::local`).
+#[inline]
+pub(crate) fn key_of(key: &[u32], v: u32) -> u32 {
+    key.get(v as usize).copied().unwrap_or(v)
 }
 
 /// Sorts a slice of distinct ids; insertion sort for the short rows of a mesh graph (cheaper

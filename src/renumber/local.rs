@@ -20,7 +20,8 @@ pub const MAX_SPAN: u32 = 1024;
 /// mean span large while nearly every access hits the cache; an unordered mesh has nearly all.
 pub const MAX_FAR_SHARE: f64 = 0.5;
 
-/// The graph the methods run on, with `key[v]` = original id of node `v`.
+/// The graph the methods run on, with `key[v]` = original id of node `v` (empty when the graph
+/// is not relabelled: the identity, see `super::graph::key_of`).
 pub struct Local<'a> {
     pub graph: Cow<'a, Graph>,
     pub key: Vec<u32>,
@@ -31,7 +32,7 @@ impl<'a> Local<'a> {
     pub fn new(graph: &'a Graph) -> Local<'a> {
         let n = graph.node_count();
         if n < MIN_NODES || graph.far_share(MAX_SPAN) <= MAX_FAR_SHARE {
-            return Local { graph: Cow::Borrowed(graph), key: (0..n as u32).collect(), relabelled: false };
+            return Local { graph: Cow::Borrowed(graph), key: Vec::new(), relabelled: false };
         }
         let key = graph.components().nodes; // new-to-old, a permutation of all nodes
         let mut old_to_new = vec![0u32; n];
@@ -44,7 +45,11 @@ impl<'a> Local<'a> {
 
     /// Per-node flags in local labels (missing entries are false).
     pub fn flags(&self, flags: &[bool]) -> Vec<bool> {
-        self.key.iter().map(|&old| flags.get(old as usize) == Some(&true)).collect()
+        let flag = |old: u32| flags.get(old as usize) == Some(&true);
+        match self.relabelled {
+            true => self.key.iter().map(|&old| flag(old)).collect(),
+            false => (0..self.graph.node_count() as u32).map(flag).collect(),
+        }
     }
 
     /// An order of local labels as an order of original ids.

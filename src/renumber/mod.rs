@@ -408,6 +408,22 @@ mod tests {
         }
     }
 
+    /// An empty key (what `Local` passes for a graph it does not relabel) breaks ties exactly
+    /// as the identity key does, in every method.
+    #[test]
+    fn empty_key_is_the_identity() {
+        let g = grid(30, true);
+        let n = g.node_count();
+        let id: Vec<u32> = (0..n as u32).collect();
+        let flags: Vec<bool> = (0..n).map(|v| v % 3 == 0).collect();
+        assert_eq!(rcm::rcm(&g, &[]), rcm::rcm(&g, &id));
+        assert_eq!(sloan::sloan_order(&g, &[]), sloan::sloan_order(&g, &id));
+        assert_eq!(paper::paper_order(&g, &[], Some(&flags)), paper::paper_order(&g, &id, Some(&flags)));
+        // A key that differs from the identity does change the order (the key is read).
+        let reversed: Vec<u32> = (0..n as u32).rev().collect();
+        assert_ne!(rcm::rcm(&g, &reversed), rcm::rcm(&g, &id));
+    }
+
     /// What `renumber` relies on to skip the row sort: no method, nor the metrics, depends on
     /// the order of the entries within rows (small and relabelled large graphs, the paper's
     /// method with and without start flags).

@@ -14,7 +14,7 @@
 //! indexed binary heap of the preactive and active nodes.
 
 use super::diameter::ComponentEnds;
-use super::graph::{Graph, Levels};
+use super::graph::{key_of, Graph, Levels};
 
 /// Weight of the front increment.
 pub const W1: i64 = 2;
@@ -63,7 +63,7 @@ pub fn sloan_order_with(graph: &Graph, key: &[u32], ends: &ComponentEnds) -> Vec
 
 fn number_component(graph: &Graph, key: &[u32], s: u32, heap: &mut Heap, out: &mut Vec<u32>) {
     heap.node[s as usize].status = PREACTIVE;
-    heap.push(s, key[s as usize]);
+    heap.push(s, key_of(key, s));
     while let Some(i) = heap.pop() {
         let iu = i as usize;
         if heap.node[iu].status == PREACTIVE {
@@ -74,7 +74,7 @@ fn number_component(graph: &Graph, key: &[u32], s: u32, heap: &mut Heap, out: &m
                 let st = &mut heap.node[j as usize].status;
                 if *st == INACTIVE {
                     *st = PREACTIVE;
-                    heap.push(j, key[j as usize]);
+                    heap.push(j, key_of(key, j));
                 }
             }
         }
@@ -95,7 +95,7 @@ fn number_component(graph: &Graph, key: &[u32], s: u32, heap: &mut Heap, out: &m
                     INACTIVE => {
                         heap.raise(k, W1);
                         heap.node[k as usize].status = PREACTIVE;
-                        heap.push(k, key[k as usize]);
+                        heap.push(k, key_of(key, k));
                     }
                     _ => heap.raise(k, W1),
                 }
