@@ -88,6 +88,23 @@ impl Reach {
         }
     }
 
+    /// The reach of the rows whose first columns are `first` (`first[i] ≤ i`), the array turned
+    /// into the difference array in place: row `i`'s `−1` goes where its first column was read,
+    /// its `+1` to a slot `f < i` already turned (so no second array is allocated and zeroed).
+    fn in_place(mut first: Vec<u32>) -> Reach {
+        let (mut b1, mut e1) = (0u64, 0u64);
+        for i in 0..first.len() {
+            let f = first[i];
+            let reach = (i as u32 - f) as u64;
+            b1 = b1.max(reach);
+            e1 += reach;
+            let opens = (f < i as u32) as u32;
+            first[i] = 0u32.wrapping_sub(opens);
+            first[f as usize] = first[f as usize].wrapping_add(opens);
+        }
+        Reach { delta: first, b1, e1 }
+    }
+
     /// One pass over the rows in order.
     fn sums(self, g: impl Fn(u32) -> f64) -> RowSums {
         let (mut open, mut c_max, mut sum_g) = (0u32, 0u32, 0.0f64);
@@ -127,6 +144,16 @@ pub(crate) fn metrics_of_first_columns(n: usize, first: impl Iterator<Item = u32
         reach.add(i, f);
     }
     from_row_sums(n, 1, reach.sums(dof_weight(1)))
+}
+
+/// [`metrics_of_first_columns`] of the first columns in an array (`first[i] ≤ i`), which
+/// becomes the work array.
+pub(crate) fn metrics_of_first_column_array(first: Vec<u32>) -> Metrics {
+    let n = first.len();
+    if n == 0 {
+        return Metrics::default();
+    }
+    from_row_sums(n, 1, Reach::in_place(first).sums(dof_weight(1)))
 }
 
 /// The profile measures of `graph` numbered by `new_to_old` (`order[new] = old`; an invalid
@@ -195,6 +222,27 @@ fn from_row_sums(n: usize, unknowns_per_node: u32, r: RowSums) -> Metrics {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn first_columns_in_place_measure_as_from_a_list() {
+        let mut state = 3u64;
+        for n in [0usize, 1, 2, 7, 100, 1000] {
+            // First columns at most the row, some equal to it (rows that reach back nowhere).
+            let first: Vec<u32> = (0..n as u32)
+                .map(|i| {
+                    state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                    let back = (state >> 33) as u32 % 40;
+                    if back % 5 == 0 {
+                        i
+                    } else {
+                        i.saturating_sub(back)
+                    }
+                })
+                .collect();
+            let listed = metrics_of_first_columns(n, first.iter().copied());
+            assert_eq!(metrics_of_first_column_array(first), listed, "{n} rows");
+        }
+    }
 
     #[test]
     fn positions_complete_a_bad_permutation() {

@@ -243,8 +243,7 @@ pub(crate) fn renumber_with_orders(
     // columns of the current numbering come with the build: the metrics before, no pass of
     // their own.
     let (graph, first_columns) = Graph::of_mesh_as_built(&mesh.elements, k, &mesh.neighbors, n)?;
-    let before = metrics::metrics_of_first_columns(n, first_columns.iter().copied());
-    drop(first_columns);
+    let before = metrics::metrics_of_first_column_array(first_columns);
 
     // The paper's start nodes (only its method reads them).
     let mut boundary = Vec::new();
