@@ -25,7 +25,8 @@ pub(crate) enum RowOrder {
     AsBuilt,
 }
 
-/// Symmetric adjacency of `n` nodes, no self-loops, rows sorted.
+/// Symmetric adjacency of `n` nodes, no self-loops, rows sorted (bar the graph `renumber` builds
+/// for itself, see the module doc).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Graph {
     /// Row `v` is `adjacency[offsets[v]..offsets[v + 1]]`.
@@ -389,7 +390,8 @@ impl Graph {
         self.adjacency.len() / 2
     }
 
-    /// The neighbours of `v`, sorted by id (empty for an id out of range).
+    /// The neighbours of `v`, sorted by id in every graph a caller can build (empty for an id
+    /// out of range).
     #[inline]
     pub fn neighbors(&self, v: u32) -> &[u32] {
         let v = v as usize;
@@ -407,7 +409,7 @@ impl Graph {
     }
 
     /// `(degree(v) << 32) | key[v]`: the order of [`Graph::sort_by_degree`] as one number
-    /// (`v` itself stands for `key[v]` past the end of `key`, see [`key_of`]).
+    /// (`v` itself stands for `key[v]` past the end of `key`, so an empty key is the identity).
     #[inline]
     pub fn degree_rank(&self, v: u32, key: &[u32]) -> u64 {
         (self.degree(v) as u64) << 32 | key_of(key, v) as u64
