@@ -3,8 +3,11 @@
 //! Two nodes are adjacent when some element uses both (the paper's "neighbor", §5.1): the nodes of
 //! one element are all mutually adjacent, so for 6-node elements the mid-nodes are graph nodes
 //! with the same standing as the corners, exactly as they are rows of the stiffness matrix.
-//! Rows are sorted by id and hold no duplicates and no self-loops. The degree of a node is the
-//! size of its row (the paper's `dgr`).
+//! Rows hold no duplicates and no self-loops and are sorted by id, except in the graph
+//! [`super::renumber`] builds for itself ([`RowOrder::AsBuilt`]): every method reads a row as
+//! a set (new neighbours are ordered by degree and key, first columns are minima), so the order
+//! of its entries changes no result, and that graph never leaves the call. The degree of a
+//! node is the size of its row (the paper's `dgr`).
 //!
 //! [`Levels`] is a reusable breadth-first level structure (the paper's neighbor levels `N_k`,
 //! GPS's rooted level structure): building one costs O(size of the component) and allocates
@@ -12,7 +15,18 @@
 
 use crate::error::{Error, Result};
 
-/// Symmetric adjacency of `n` nodes, no self-loops, rows sorted.
+/// Whether a graph's rows must come sorted by id.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum RowOrder {
+    /// Sorted by id (every public constructor).
+    Sorted,
+    /// In whichever order the build wrote them (checked for repeats and self-loops all the
+    /// same): for a graph only the renumbering methods read.
+    AsBuilt,
+}
+
+/// Symmetric adjacency of `n` nodes, no self-loops, rows sorted (bar the graph `renumber` builds
+/// for itself, see the module doc).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Graph {
     /// Row `v` is `adjacency[offsets[v]..offsets[v + 1]]`.
@@ -151,22 +165,49 @@ impl Graph {
         neighbors: &[u32],
         n_nodes: usize,
     ) -> Result<Graph> {
+        Graph::build(elements, nodes_per_element, neighbors, n_nodes, RowOrder::Sorted).map(|(g, _)| g)
+    }
+
+    /// [`Graph::of_mesh`] with the rows in the order they were written ([`RowOrder::AsBuilt`]),
+    /// and each node's first column in the current numbering (the smallest of the node and its
+    /// neighbours), which the row check leaves behind.
+    pub(crate) fn of_mesh_as_built(
+        elements: &[u32],
+        nodes_per_element: usize,
+        neighbors: &[u32],
+        n_nodes: usize,
+    ) -> Result<(Graph, Vec<u32>)> {
+        let (graph, first) =
+            Graph::build(elements, nodes_per_element, neighbors, n_nodes, RowOrder::AsBuilt)?;
+        let first = first.unwrap_or_else(|| graph.first_columns());
+        Ok((graph, first))
+    }
+
+    /// [`Graph::of_mesh`] with rows in `rows` order, and the first columns when the row check
+    /// gave them (from the sides, as built).
+    fn build(
+        elements: &[u32],
+        nodes_per_element: usize,
+        neighbors: &[u32],
+        n_nodes: usize,
+        rows: RowOrder,
+    ) -> Result<(Graph, Option<Vec<u32>>)> {
         check_elements(elements, nodes_per_element, n_nodes)?;
         if nodes_per_element == 0 {
-            return Ok(Graph::isolated(n_nodes));
+            return Ok((Graph::isolated(n_nodes), None));
         }
         if neighbors.len() == 3 * (elements.len() / nodes_per_element) {
             let from_sides = match nodes_per_element {
-                3 => Graph::from_sides::<3>(elements, neighbors, n_nodes),
-                6 => Graph::from_sides::<6>(elements, neighbors, n_nodes),
+                3 => Graph::from_sides::<3>(elements, neighbors, n_nodes, rows),
+                6 => Graph::from_sides::<6>(elements, neighbors, n_nodes, rows),
                 _ => None,
             };
-            if let Some(graph) = from_sides {
-                return Ok(graph);
+            if let Some(built) = from_sides {
+                return Ok(built);
             }
         }
         let incidence = Incidence::new(elements, nodes_per_element, n_nodes);
-        Graph::from_incidence(elements, nodes_per_element, &incidence)
+        Ok((Graph::from_incidence(elements, nodes_per_element, &incidence)?, None))
     }
 
     /// Rows from the sides of `K`-node triangles (3 or 6), each side read as the half-edge
@@ -177,11 +218,18 @@ impl Graph {
     /// element also writes its six pairs that lie on no side, both ways. Row sizes therefore
     /// follow from the elements and the boundary flags alone (one counting pass with no
     /// lookups), one pass fills the rows and checks that every neighbour names the element back
-    /// on the reversed side, then each short row is sorted. `None` when a neighbour does not
-    /// (then a reverse half-edge may be missing) or a row holds a repeat or its own node: the
-    /// caller falls back to the incidence. Ids must be below `n_nodes` and `neighbors` hold 3
-    /// entries per element, each [`crate::mesh::NONE`] or below the element count.
-    fn from_sides<const K: usize>(elements: &[u32], neighbors: &[u32], n_nodes: usize) -> Option<Graph> {
+    /// on the reversed side, then each row is sorted ([`RowOrder::Sorted`]) or only checked
+    /// (which gives the first columns, see [`first_columns_if_simple`]).
+    /// `None` when a neighbour does not (then a reverse half-edge may be missing) or a row holds
+    /// a repeat or its own node: the caller falls back to the incidence. Ids must be below
+    /// `n_nodes` and `neighbors` hold 3 entries per element, each [`crate::mesh::NONE`] or below
+    /// the element count.
+    fn from_sides<const K: usize>(
+        elements: &[u32],
+        neighbors: &[u32],
+        n_nodes: usize,
+        rows: RowOrder,
+    ) -> Option<(Graph, Option<Vec<u32>>)> {
         // end[v]: first the size of row v, then one past its last slot, then (moved down while
         // filling) its first slot.
         // (With room for the offsets' last entry, so that it becomes them without a copy.)
@@ -215,12 +263,17 @@ impl Graph {
         }
         let mut offsets = end;
         offsets.push(total as u32);
-        for (v, w) in offsets.windows(2).enumerate() {
-            if !sort_row_checked(&mut adjacency[w[0] as usize..w[1] as usize], v as u32) {
-                return None;
+        let first = match rows {
+            RowOrder::Sorted => {
+                let sorted = offsets
+                    .windows(2)
+                    .enumerate()
+                    .all(|(v, w)| sort_row_checked(&mut adjacency[w[0] as usize..w[1] as usize], v as u32));
+                sorted.then_some(None)?
             }
-        }
-        Some(Graph { offsets, adjacency })
+            RowOrder::AsBuilt => Some(first_columns_if_simple(&offsets, &adjacency)?),
+        };
+        Some((Graph { offsets, adjacency }, first))
     }
 
     /// Rows from the node → element incidence: the other nodes of the incident elements,
@@ -337,7 +390,8 @@ impl Graph {
         self.adjacency.len() / 2
     }
 
-    /// The neighbours of `v`, sorted by id (empty for an id out of range).
+    /// The neighbours of `v`, sorted by id in every graph a caller can build (empty for an id
+    /// out of range).
     #[inline]
     pub fn neighbors(&self, v: u32) -> &[u32] {
         let v = v as usize;
@@ -347,10 +401,18 @@ impl Graph {
         }
     }
 
-    /// `(degree(v) << 32) | key[v]`: the order of [`Graph::sort_by_degree`] as one number.
+    /// Each node's first column in the current numbering: the smallest of the node and its
+    /// neighbours (rows in any order).
+    pub(crate) fn first_columns(&self) -> Vec<u32> {
+        let rows = self.offsets.windows(2).map(|w| &self.adjacency[w[0] as usize..w[1] as usize]);
+        rows.enumerate().map(|(v, row)| row.iter().fold(v as u32, |f, &u| f.min(u))).collect()
+    }
+
+    /// `(degree(v) << 32) | key[v]`: the order of [`Graph::sort_by_degree`] as one number
+    /// (`v` itself stands for `key[v]` past the end of `key`, so an empty key is the identity).
     #[inline]
     pub fn degree_rank(&self, v: u32, key: &[u32]) -> u64 {
-        (self.degree(v) as u64) << 32 | key[v as usize] as u64
+        (self.degree(v) as u64) << 32 | key_of(key, v) as u64
     }
 
     /// Puts `nodes` in increasing degree, ties to the smallest `key` (the order every method's
@@ -439,6 +501,14 @@ impl Graph {
     }
 }
 
+/// The tie-break key of node `v`: `key[v]`, or `v` itself past the end of `key`, so an empty
+/// key is the identity and costs no lookup (the renumbering methods' common case: a graph not
+/// relabelled, see `super::local`).
+#[inline]
+pub(crate) fn key_of(key: &[u32], v: u32) -> u32 {
+    key.get(v as usize).copied().unwrap_or(v)
+}
+
 /// Sorts a slice of distinct ids; insertion sort for the short rows of a mesh graph (cheaper
 /// than the general sort's setup at a handful of entries).
 fn sort_short(row: &mut [u32]) {
@@ -490,6 +560,29 @@ fn sort_row_checked(row: &mut [u32], own: u32) -> bool {
         return row.windows(2).all(|p| p[0] < p[1]) && row.binary_search(&own).is_err();
     }
     !has_own && 2 * rank_sum as usize == len * len.saturating_sub(1)
+}
+
+/// Each row's first column in the current numbering (the smallest of the node and its
+/// entries), or `None` when a row of `adjacency` (row `v` from `offsets[v]` to `offsets[v + 1]`,
+/// ids below the row count) holds an id twice or its own node, in any order. Row `v` stamps `v`
+/// on itself and on each of its entries, so a repeat or the own node finds the stamp already
+/// there; rows go from the last to the first, so the stamp left on a node is the smallest of
+/// itself and its neighbours (the graph is symmetric): its first column. No branch on the data,
+/// no clearing between rows.
+fn first_columns_if_simple(offsets: &[u32], adjacency: &[u32]) -> Option<Vec<u32>> {
+    let n = offsets.len().saturating_sub(1);
+    let mut stamp = vec![u32::MAX; n];
+    let mut clash = false;
+    for (v, w) in offsets.windows(2).enumerate().rev() {
+        let own = v as u32;
+        stamp[v] = own;
+        for &u in &adjacency[w[0] as usize..w[1] as usize] {
+            let s = &mut stamp[u as usize];
+            clash |= *s == own;
+            *s = own;
+        }
+    }
+    (!clash).then_some(stamp)
 }
 
 /// Node → element incidence in compressed rows: the elements using node `v`, in increasing id,
@@ -759,7 +852,7 @@ impl Levels {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     #[test]
@@ -847,10 +940,10 @@ mod tests {
             let (elements, neighbors, n) = grid_mesh(5, 4, six);
             let by_incidence = Graph::from_incidence(&elements, k, &Incidence::new(&elements, k, n)).unwrap();
             let by_sides = match six {
-                false => Graph::from_sides::<3>(&elements, &neighbors, n),
-                true => Graph::from_sides::<6>(&elements, &neighbors, n),
+                false => Graph::from_sides::<3>(&elements, &neighbors, n, RowOrder::Sorted),
+                true => Graph::from_sides::<6>(&elements, &neighbors, n, RowOrder::Sorted),
             };
-            assert_eq!(by_sides.as_ref(), Some(&by_incidence), "{k} nodes");
+            assert_eq!(by_sides, Some((by_incidence.clone(), None)), "{k} nodes");
             assert_eq!(Graph::of_mesh(&elements, k, &neighbors, n).unwrap(), by_incidence);
             // Interior corners of the alternating grid have 4 or 8 corner neighbours.
             assert!(by_incidence.degree(7) >= 4);
@@ -864,8 +957,8 @@ mod tests {
             let (elements, neighbors, n) = grid_mesh(4, 3, six);
             let truth = Graph::from_elements(&elements, k, n).unwrap();
             let from_sides = |nb: &[u32]| match six {
-                false => Graph::from_sides::<3>(&elements, nb, n),
-                true => Graph::from_sides::<6>(&elements, nb, n),
+                false => Graph::from_sides::<3>(&elements, nb, n, RowOrder::Sorted),
+                true => Graph::from_sides::<6>(&elements, nb, n, RowOrder::Sorted),
             };
             // No neighbours at all: every shared side is written twice.
             let none = vec![crate::mesh::NONE; neighbors.len()];
@@ -914,6 +1007,108 @@ mod tests {
                 assert!(!sort_row_checked(&mut repeated, u32::MAX - 1), "length {len}");
                 let mut own = row.clone();
                 assert!(!sort_row_checked(&mut own, row[len / 2]), "length {len}");
+            }
+        }
+    }
+
+    /// `graph` with the entries of every row in a scrambled order (a seeded shuffle).
+    pub(crate) fn shuffle_rows(graph: &Graph, seed: u64) -> Graph {
+        let mut g = graph.clone();
+        let mut state = seed;
+        for w in graph.offsets.windows(2) {
+            let row = &mut g.adjacency[w[0] as usize..w[1] as usize];
+            for i in (1..row.len()).rev() {
+                state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                row.swap(i, ((state >> 33) % (i as u64 + 1)) as usize);
+            }
+        }
+        g
+    }
+
+    /// `graph` with every row sorted.
+    fn sorted_rows(graph: &Graph) -> Graph {
+        let mut g = graph.clone();
+        for w in graph.offsets.windows(2) {
+            g.adjacency[w[0] as usize..w[1] as usize].sort_unstable();
+        }
+        g
+    }
+
+    #[test]
+    fn rows_as_built_hold_the_sorted_rows_and_lying_neighbours_still_fall_back() {
+        for six in [false, true] {
+            let k = if six { 6 } else { 3 };
+            let (elements, neighbors, n) = grid_mesh(6, 5, six);
+            let truth = Graph::from_elements(&elements, k, n).unwrap();
+            let (as_built, first) = Graph::of_mesh_as_built(&elements, k, &neighbors, n).unwrap();
+            // Built from the sides, so not simply the sorted rows.
+            assert_ne!(as_built, truth, "{k} nodes");
+            assert_eq!(sorted_rows(&as_built), truth, "{k} nodes");
+            let smallest =
+                |v: usize| truth.neighbors(v as u32).first().map_or(v as u32, |&u| u.min(v as u32));
+            assert_eq!(first, (0..n).map(smallest).collect::<Vec<u32>>(), "{k} nodes");
+            assert_eq!(as_built.first_columns(), first, "{k} nodes");
+            // Neighbours that name each other back, but a shared side that both elements call a
+            // boundary (its entries written twice: repeats), or an element that repeats a node
+            // (its own node in a row): the row check turns the sides down, and the graph is the
+            // elements' all the same.
+            let mut both_boundary = neighbors.clone();
+            let e = both_boundary.iter().position(|&f| f != crate::mesh::NONE).unwrap();
+            let f = both_boundary[e] as usize;
+            both_boundary[e] = crate::mesh::NONE;
+            let back = (0..3).find(|&j| both_boundary[3 * f + j] == (e / 3) as u32).unwrap();
+            both_boundary[3 * f + back] = crate::mesh::NONE;
+            let mut degenerate = elements.clone();
+            degenerate[k + 1] = degenerate[k];
+            let mut nb_degenerate = neighbors.clone();
+            // The degenerate element's sides name no neighbour, nor do its neighbours name it.
+            for j in 0..3 {
+                let g = std::mem::replace(&mut nb_degenerate[3 + j], crate::mesh::NONE);
+                for s in (0..3).filter(|_| g != crate::mesh::NONE) {
+                    if nb_degenerate[3 * g as usize + s] == 1 {
+                        nb_degenerate[3 * g as usize + s] = crate::mesh::NONE;
+                    }
+                }
+            }
+            for (els, nb) in [(elements.clone(), both_boundary), (degenerate, nb_degenerate)] {
+                let sides = match six {
+                    false => Graph::from_sides::<3>(&els, &nb, n, RowOrder::AsBuilt),
+                    true => Graph::from_sides::<6>(&els, &nb, n, RowOrder::AsBuilt),
+                };
+                assert_eq!(sides, None, "{k} nodes");
+                let expected = Graph::from_elements(&els, k, n).unwrap();
+                let (built, first) = Graph::of_mesh_as_built(&els, k, &nb, n).unwrap();
+                assert_eq!(sorted_rows(&built), expected, "{k} nodes");
+                assert_eq!(first, expected.first_columns(), "{k} nodes");
+            }
+        }
+    }
+
+    #[test]
+    fn repeats_and_own_nodes_are_caught_in_rows_of_any_order() {
+        let g = Graph::from_elements(&[0, 1, 2, 2, 1, 3, 3, 4, 2], 3, 6).unwrap();
+        for seed in 0..8 {
+            let shuffled = shuffle_rows(&g, seed);
+            let first = first_columns_if_simple(&shuffled.offsets, &shuffled.adjacency);
+            assert_eq!(first, Some(vec![0, 0, 0, 1, 2, 5]));
+            for e in 0..g.adjacency.len() {
+                // Entry `e` replaced by another entry of its row, or by the row's own node.
+                let v =
+                    g.offsets.windows(2).position(|w| (w[0] as usize..w[1] as usize).contains(&e)).unwrap();
+                let (a, b) = (g.offsets[v] as usize, g.offsets[v + 1] as usize);
+                let mut own = shuffled.clone();
+                own.adjacency[e] = v as u32;
+                assert_eq!(first_columns_if_simple(&own.offsets, &own.adjacency), None, "entry {e}");
+                if b - a >= 2 {
+                    let mut repeated = shuffled.clone();
+                    let other = if e == a { a + 1 } else { a };
+                    repeated.adjacency[e] = repeated.adjacency[other];
+                    assert_eq!(
+                        first_columns_if_simple(&repeated.offsets, &repeated.adjacency),
+                        None,
+                        "entry {e}"
+                    );
+                }
             }
         }
     }

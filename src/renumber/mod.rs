@@ -239,7 +239,11 @@ pub(crate) fn renumber_with_orders(
     if let Some(&bad) = mesh.boundary_edges.iter().find(|&&v| v as usize >= n) {
         return Err(invalid(format!("boundary edge node {bad} out of range ({n} nodes)")));
     }
-    let graph = Graph::of_mesh(&mesh.elements, k, &mesh.neighbors, n)?;
+    // Rows as built: no method depends on the order within a row (see `graph`). The first
+    // columns of the current numbering come with the build: the metrics before, no pass of
+    // their own.
+    let (graph, first_columns) = Graph::of_mesh_as_built(&mesh.elements, k, &mesh.neighbors, n)?;
+    let before = metrics::metrics_of_first_column_array(first_columns);
 
     // The paper's start nodes (only its method reads them).
     let mut boundary = Vec::new();
@@ -261,7 +265,6 @@ pub(crate) fn renumber_with_orders(
         |what: &str| Error::Internal { message: format!("{what} order is not a permutation") };
     let node_old_to_new =
         inverse_permutation(&node_new_to_old, n).ok_or_else(|| not_permutation(used.as_str()))?;
-    let before = metrics::metrics_in_place(&graph);
     drop(graph);
     // The elements with their new node ids (in the old order) come with the element order.
     let (elem_new_to_old, elem_old_to_new, mapped) = match (used, k) {
@@ -400,6 +403,49 @@ mod tests {
                 assert_eq!(r.after, metrics(&g, &identity), "{m}, {k}-node");
                 let g0 = Graph::from_elements(&mesh.elements, k, nodes).unwrap();
                 assert_eq!(r.before, metrics(&g0, &identity), "{m}, {k}-node");
+            }
+        }
+    }
+
+    /// An empty key (what `Local` passes for a graph it does not relabel) breaks ties exactly
+    /// as the identity key does, in every method.
+    #[test]
+    fn empty_key_is_the_identity() {
+        let g = grid(30, true);
+        let n = g.node_count();
+        let id: Vec<u32> = (0..n as u32).collect();
+        let flags: Vec<bool> = (0..n).map(|v| v % 3 == 0).collect();
+        assert_eq!(rcm::rcm(&g, &[]), rcm::rcm(&g, &id));
+        assert_eq!(sloan::sloan_order(&g, &[]), sloan::sloan_order(&g, &id));
+        assert_eq!(paper::paper_order(&g, &[], Some(&flags)), paper::paper_order(&g, &id, Some(&flags)));
+        // A key that differs from the identity does change the order (the key is read).
+        let reversed: Vec<u32> = (0..n as u32).rev().collect();
+        assert_ne!(rcm::rcm(&g, &reversed), rcm::rcm(&g, &id));
+    }
+
+    /// What `renumber` relies on to skip the row sort: no method, nor the metrics, depends on
+    /// the order of the entries within rows (small and relabelled large graphs, the paper's
+    /// method with and without start flags).
+    #[test]
+    fn orders_do_not_depend_on_the_order_within_rows() {
+        for (side, shuffled) in [(23, true), (40, false), (190, true)] {
+            let g = grid(side, shuffled);
+            let n = g.node_count();
+            let flags: Vec<bool> = (0..n).map(|v| v % 5 == 0).collect();
+            let methods = [Method::Paper, Method::Rcm, Method::Sloan, Method::Best];
+            let orders = |g: &Graph| -> Vec<Vec<u32>> {
+                let mut all: Vec<Vec<u32>> = methods.iter().map(|&m| node_order(g, m, None)).collect();
+                all.push(node_order(g, Method::Paper, Some(&flags)));
+                all
+            };
+            let sorted = orders(&g);
+            for seed in [1, 2] {
+                let scrambled = graph::tests::shuffle_rows(&g, seed);
+                assert_ne!(scrambled, g);
+                assert_eq!(orders(&scrambled), sorted, "side {side}, seed {seed}");
+                let identity: Vec<u32> = (0..n as u32).collect();
+                assert_eq!(metrics(&scrambled, &identity), metrics(&g, &identity));
+                assert_eq!(metrics(&scrambled, &sorted[1]), metrics(&g, &sorted[1]));
             }
         }
     }
