@@ -153,8 +153,12 @@ impl Generator<'_> {
             // Space test, first part: the corners of `home` are on the boundary of any valid
             // cavity of q, so q nearer to one of them than dd/α fails the space test whatever
             // the cavity (checked before opening it, which costs far more).
-            let near =
-                self.tri.corners(home).iter().map(|&v| dist2(self.tri.p(v), q)).fold(f64::INFINITY, min_length);
+            let near = self
+                .tri
+                .corners(home)
+                .iter()
+                .map(|&v| dist2(self.tri.p(v), q))
+                .fold(f64::INFINITY, min_length);
             if alpha * near.sqrt() < dd {
                 self.report.space_rejections += 1;
                 continue;

@@ -274,10 +274,10 @@ impl Generator<'_> {
             .and_then(|()| self.vt.try_reserve(extra))
             .and_then(|()| self.sharp.try_reserve(extra))
             .map_err(|_| Error::TooLarge {
-            requested: extra as u64,
-            limit: self.node_count() as u64,
-            what: "memory for the triangulation (nodes)",
-        })?;
+                requested: extra as u64,
+                limit: self.node_count() as u64,
+                what: "memory for the triangulation (nodes)",
+            })?;
         Ok(())
     }
 
