@@ -39,15 +39,17 @@ const ready = import(pkgUrl)
 // by each method, analysis) before the worker reports ready, while the page loads: V8 compiles
 // wasm functions on first call with its baseline compiler and optimises the hot ones only after
 // they have run a while, so the user's first step would otherwise run on slow code (2–4× the
-// later steps). About 3 000 elements; `?warmup=0` on the worker's URL skips it. Returns its
-// duration in ms.
+// later steps). About 6 000 elements, drawn at the demo's canvas size in its default style: with
+// more than 6 000 sides the picture takes the path of the first real step (the sides as gaps
+// between slab fills), which a smaller run would leave uncompiled. `?warmup=0` on the worker's
+// URL skips it. Returns its duration in ms.
 function warmUp() {
   const t0 = performance.now();
-  const domain = { boundary: ["M0 0 H4 V4 H0 Z", "M3 2 A1 1 0 1 0 1 2 A1 1 0 1 0 3 2 Z"], h: 0.1 };
+  const domain = { boundary: ["M0 0 H4 V4 H0 Z", "M3 2 A1 1 0 1 0 1 2 A1 1 0 1 0 3 2 Z"], h: 0.07 };
   let m = null;
   try {
     m = lib.mesh(domain, { order: 1, minAngle: 25, smooth: 3, alpha: Math.SQRT2, renumber: "none" });
-    if (typeof m.render === "function") m.render(400, 300, { minSidePixels: 3 });
+    if (typeof m.render === "function") m.render(800, 600, { fill: "quality", boundary: true, minSidePixels: 3 });
     analyse(m, 0);
     // Every method the page offers: each has its own code, compiled on its first call.
     for (const method of features().methods) if (method !== "none") lib.renumber(m, method).free?.();

@@ -22,6 +22,10 @@ const CONFIGS = [
   { name: "demo defaults, no warm-up", options: DEMO, query: "?warmup=0" },
   // What a live slider could ask for while it moves: one sweep, no renumbering.
   { name: "one sweep, no renumbering", options: { order: 1, minAngle: 25, smooth: 1, alpha: Math.SQRT2, renumber: "none" } },
+  // The demo's defaults with the first step half a second after the worker is ready (as when a
+  // person reaches for a slider): the engine's optimising compiles that the warm-up started have
+  // had time to finish on the other core.
+  { name: "demo defaults, first step 0.5 s after ready", options: DEMO, idleMs: 500 },
 ];
 const WIDTH = 800, HEIGHT = 600, PAGES = 3, WARM = 9;
 // Steps after the cold one that are not counted as warm: the engine is still finishing the
@@ -44,6 +48,7 @@ try {
       const features = await page.evaluate(() => window.features());
       warmups.push(await page.evaluate(() => window.warmup()));
       if (!features.render) throw new Error("this build has no Mesh.render(): build the package with the renderer");
+      if (cfg.idleMs) await page.waitForTimeout(cfg.idleMs);
       const run = () => page.evaluate(([d, o, w, h]) => window.step(d, o, w, h), [DOMAIN, cfg.options, WIDTH, HEIGHT]);
       cold.push(await run());
       for (let k = 0; k < SETTLE; k++) await run();
