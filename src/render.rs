@@ -382,107 +382,9 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
     })?;
     let bg = style.background.0;
     pixmap.fill(Color::from_rgba8(bg[0], bg[1], bg[2], bg[3]));
-
-    // Every node in image pixels, once (ids were checked against the node count).
-    let pixels: Vec<(f32, f32)> =
-        mesh.coords.chunks_exact(2).map(|p| ((sx + s * p[0]) as f32, (sy - s * p[1]) as f32)).collect();
-    let to_px = |i: u32| -> (f32, f32) { pixels.get(i as usize).copied().unwrap_or((0.0, 0.0)) };
-    let k = mesh.nodes_per_element();
-    let curved = mesh.order == 2 && style.curved;
-    // The quadratic Bézier control point of the side a–b through mid-node m.
-    let control = |a: (f32, f32), m: (f32, f32), b: (f32, f32)| {
-        (2.0 * m.0 - 0.5 * (a.0 + b.0), 2.0 * m.1 - 0.5 * (a.1 + b.1))
-    };
-    // Side i of element `v` from corner i to corner i+1, as a path segment (the move_to is the
-    // caller's).
-    let push_side = |pb: &mut PathBuilder, v: &[u32], i: usize| {
-        let b = to_px(v[(i + 1) % 3]);
-        if curved {
-            let c = control(to_px(v[i]), to_px(v[3 + i]), b);
-            pb.quad_to(c.0, c.1, b.0, b.1);
-        } else {
-            pb.line_to(b.0, b.1);
-        }
-    };
-    // Culling: a side's curve lies in the hull of its ends and control point; skip what cannot
-    // touch the image grown by the widest stroke.
-    let margin = style.edge_width.max(style.boundary_width).max(style.node_radius) * style.pixel_ratio + 2.0;
-    let (wf, hf) = (width as f32, height as f32);
-    let seen = |pts: &[(f32, f32)]| {
-        let (mut x0, mut y0, mut x1, mut y1) =
-            (f32::INFINITY, f32::INFINITY, f32::NEG_INFINITY, f32::NEG_INFINITY);
-        for p in pts {
-            x0 = x0.min(p.0);
-            y0 = y0.min(p.1);
-            x1 = x1.max(p.0);
-            y1 = y1.max(p.1);
-        }
-        x1 >= -margin && y1 >= -margin && x0 <= wf + margin && y0 <= hf + margin
-    };
-    // Start, control (the start again for straight sides) and end of side i.
-    let side_points = |v: &[u32], i: usize| -> [(f32, f32); 3] {
-        let (a, b) = (to_px(v[i]), to_px(v[(i + 1) % 3]));
-        let c = if curved { control(a, to_px(v[3 + i]), b) } else { a };
-        [a, c, b]
-    };
-    let element_seen = |v: &[u32]| {
-        let mut pts = [(0.0f32, 0.0f32); 6];
-        for i in 0..3 {
-            let sp = side_points(v, i);
-            pts[2 * i] = sp[0];
-            pts[2 * i + 1] = sp[1];
-        }
-        seen(&pts)
-    };
-    // The element as a closed contour, started at the corner before the top one (smallest image
-    // y): its first two sides leave the top corner and the third starts lower, the order in which
-    // tiny-skia sorts edges (top scanline, then x), so a batch in top order is nearly sorted.
-    let element_path = |pb: &mut PathBuilder, v: &[u32]| {
-        let top = (0..3).fold(0, |t, i| if to_px(v[i]).1 < to_px(v[t]).1 { i } else { t });
-        let start = (top + 2) % 3;
-        let a = to_px(v[start]);
-        pb.move_to(a.0, a.1);
-        for i in 0..3 {
-            push_side(pb, v, (start + i) % 3);
-        }
-        pb.close();
-    };
-    let ne = mesh.element_count();
-    let elements = || mesh.elements.chunks_exact(k);
-
-    // Element sides, each shared side once (the element with the smaller id draws it), as
-    // `3 e + i` for side i of element e; anti-aliased only when there are few (ANTI_ALIASED_SIDES).
-    // When every node is in the (grown) image nothing can be culled, and `seen` is skipped.
-    let all_seen =
-        pixels.iter().all(|&(x, y)| x >= -margin && y >= -margin && x <= wf + margin && y <= hf + margin);
-    let min_side2 = style.min_side_pixels * style.min_side_pixels;
-    let long_enough = |a: (f32, f32), b: (f32, f32)| (a.0 - b.0).powi(2) + (a.1 - b.1).powi(2) >= min_side2;
-    // The visible sides, stopping after `limit + 1` of them.
-    let collect_sides = |limit: usize| {
-        let mut sides: Vec<u32> = Vec::new();
-        if style.edge_width <= 0.0 {
-            return sides;
-        }
-        let consistent = mesh.neighbors.len() == 3 * ne;
-        for (e, v) in elements().enumerate() {
-            for i in 0..3 {
-                let nb = if consistent { mesh.neighbors[3 * e + i] } else { NONE };
-                if nb != NONE && (nb as usize) < e {
-                    continue;
-                }
-                let pts = side_points(v, i);
-                if !long_enough(pts[0], pts[2]) || !(all_seen || seen(&pts)) {
-                    continue;
-                }
-                sides.push((3 * e + i) as u32);
-                if sides.len() > limit {
-                    return sides;
-                }
-            }
-        }
-        sides
-    };
+    let frame = Frame::new(mesh, [s, sx, sy], width, height, style);
     let width = style.edge_width * style.pixel_ratio;
+
     // Many straight sides over an opaque fill are drawn as the gaps between the fills: the domain
     // is first filled in the side colour, then every element inset by half the side width along
     // each side long enough to draw, so that tiny-skia writes the sides as parts of the fills'
@@ -494,27 +396,210 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
         FillMode::Quality => true,
         FillMode::Solid | FillMode::Marker => style.fill_color.0[3] == 255,
     };
-    let gaps_possible = !curved && opaque_fill && style.edge_color.0[3] == 255;
-    let mut sides = collect_sides(if gaps_possible { ANTI_ALIASED_SIDES } else { usize::MAX });
+    let gaps_possible = !frame.curved && opaque_fill && style.edge_color.0[3] == 255;
+    let mut sides = collect_sides(&frame, style, if gaps_possible { ANTI_ALIASED_SIDES } else { usize::MAX });
     let gaps = sides.len() > ANTI_ALIASED_SIDES
         && gaps_possible
-        && underlay(mesh, &mut pixmap, &to_px, style.edge_color);
+        && underlay(mesh, &mut pixmap, &|i| frame.to_px(i), style.edge_color);
     if !gaps && gaps_possible && sides.len() > ANTI_ALIASED_SIDES {
-        sides = collect_sides(usize::MAX); // the count stopped early, but the sides are stroked
+        sides = collect_sides(&frame, style, usize::MAX); // the count stopped early, but the sides are stroked
     }
 
     // Fills: the elements of one colour together, in colour order (fills without anti-aliasing,
     // so that neighbours tile exactly and no background shows along shared sides). Each element
     // takes a colour of `palette`; `rank` orders the palette by colour value, equal colours
     // sharing a rank (one fill).
-    let (palette, colour_of): (Vec<Rgba>, Vec<u32>) = match style.fill {
+    let (palette, colour_of) = element_colours(mesh, style);
+    let rank = colour_ranks(&palette);
+    let order = draw_order(&frame, &colour_of, &rank, height);
+    // The colour of each rank.
+    let mut colour_of_rank = vec![Rgba([0; 4]); order.start.len() - 1];
+    for (i, &r) in rank.iter().enumerate() {
+        colour_of_rank[r as usize] = palette[i];
+    }
+    if gaps {
+        fill_slabs(&frame, &mut pixmap, &order, &colour_of_rank, width, height);
+    } else {
+        fill_elements(&frame, &mut pixmap, &order, &colour_of_rank);
+        stroke_element_sides(&frame, &mut pixmap, &sides, style.edge_color, width);
+    }
+    if style.boundary && style.boundary_width > 0.0 {
+        stroke_boundary(&frame, &mut pixmap, style);
+    }
+    if style.nodes && style.node_radius > 0.0 {
+        draw_nodes(&frame, &mut pixmap, style);
+    }
+
+    // Source-over onto an opaque background leaves every pixel opaque, and opaque pixels are the
+    // same premultiplied or not: only a translucent background needs the conversion.
+    Ok(if bg[3] == 255 { pixmap.take() } else { unpremultiply(pixmap) })
+}
+
+/// The mesh in image pixels and what the drawing passes of [`render_rgba`] share. Those passes
+/// are separate functions (not inlined into one): V8 compiles each wasm function on its own with
+/// its optimising tier, in time that grows faster than the function's size, so smaller functions
+/// are optimised sooner after the demo's warm-up (bench/PROFILE.md, demo step, sixth round).
+struct Frame<'a> {
+    mesh: &'a Mesh,
+    /// Every node in image pixels, once (ids were checked against the node count).
+    pixels: Vec<(f32, f32)>,
+    curved: bool,
+    /// Culling: a side's curve lies in the hull of its ends and control point; what cannot touch
+    /// the image grown by `margin` (the widest stroke) is skipped.
+    margin: f32,
+    wf: f32,
+    hf: f32,
+    /// Every node is in the grown image: nothing can be culled, and `seen` is skipped.
+    all_seen: bool,
+    /// Sides shorter than `min_side_pixels` (squared) are not drawn.
+    min_side2: f32,
+}
+
+impl<'a> Frame<'a> {
+    fn new(mesh: &'a Mesh, [s, sx, sy]: [f64; 3], width: u32, height: u32, style: &RenderStyle) -> Self {
+        let pixels: Vec<(f32, f32)> =
+            mesh.coords.chunks_exact(2).map(|p| ((sx + s * p[0]) as f32, (sy - s * p[1]) as f32)).collect();
+        let margin =
+            style.edge_width.max(style.boundary_width).max(style.node_radius) * style.pixel_ratio + 2.0;
+        let (wf, hf) = (width as f32, height as f32);
+        let all_seen =
+            pixels.iter().all(|&(x, y)| x >= -margin && y >= -margin && x <= wf + margin && y <= hf + margin);
+        Frame {
+            mesh,
+            pixels,
+            curved: mesh.order == 2 && style.curved,
+            margin,
+            wf,
+            hf,
+            all_seen,
+            min_side2: style.min_side_pixels * style.min_side_pixels,
+        }
+    }
+
+    #[inline]
+    fn to_px(&self, i: u32) -> (f32, f32) {
+        self.pixels.get(i as usize).copied().unwrap_or((0.0, 0.0))
+    }
+
+    #[inline]
+    fn seen(&self, pts: &[(f32, f32)]) -> bool {
+        let (mut x0, mut y0, mut x1, mut y1) =
+            (f32::INFINITY, f32::INFINITY, f32::NEG_INFINITY, f32::NEG_INFINITY);
+        for p in pts {
+            x0 = x0.min(p.0);
+            y0 = y0.min(p.1);
+            x1 = x1.max(p.0);
+            y1 = y1.max(p.1);
+        }
+        let m = self.margin;
+        x1 >= -m && y1 >= -m && x0 <= self.wf + m && y0 <= self.hf + m
+    }
+
+    /// Start, control (the start again for straight sides) and end of side i of element `v`.
+    #[inline]
+    fn side_points(&self, v: &[u32], i: usize) -> [(f32, f32); 3] {
+        let (a, b) = (self.to_px(v[i]), self.to_px(v[(i + 1) % 3]));
+        let c = if self.curved { control(a, self.to_px(v[3 + i]), b) } else { a };
+        [a, c, b]
+    }
+
+    #[inline]
+    fn element_seen(&self, v: &[u32]) -> bool {
+        let mut pts = [(0.0f32, 0.0f32); 6];
+        for i in 0..3 {
+            let sp = self.side_points(v, i);
+            pts[2 * i] = sp[0];
+            pts[2 * i + 1] = sp[1];
+        }
+        self.seen(&pts)
+    }
+
+    #[inline]
+    fn long_enough(&self, a: (f32, f32), b: (f32, f32)) -> bool {
+        (a.0 - b.0).powi(2) + (a.1 - b.1).powi(2) >= self.min_side2
+    }
+
+    /// Side i of element `v` from corner i to corner i+1, as a path segment (the move_to is the
+    /// caller's).
+    #[inline]
+    fn push_side(&self, pb: &mut PathBuilder, v: &[u32], i: usize) {
+        let b = self.to_px(v[(i + 1) % 3]);
+        if self.curved {
+            let c = control(self.to_px(v[i]), self.to_px(v[3 + i]), b);
+            pb.quad_to(c.0, c.1, b.0, b.1);
+        } else {
+            pb.line_to(b.0, b.1);
+        }
+    }
+
+    /// The element as a closed contour, started at the corner before the top one (smallest image
+    /// y): its first two sides leave the top corner and the third starts lower, the order in which
+    /// tiny-skia sorts edges (top scanline, then x), so a batch in top order is nearly sorted.
+    #[inline]
+    fn element_path(&self, pb: &mut PathBuilder, v: &[u32]) {
+        let top = (0..3).fold(0, |t, i| if self.to_px(v[i]).1 < self.to_px(v[t]).1 { i } else { t });
+        let start = (top + 2) % 3;
+        let a = self.to_px(v[start]);
+        pb.move_to(a.0, a.1);
+        for i in 0..3 {
+            self.push_side(pb, v, (start + i) % 3);
+        }
+        pb.close();
+    }
+}
+
+/// The quadratic Bézier control point of the side a–b through mid-node m.
+#[inline]
+fn control(a: (f32, f32), m: (f32, f32), b: (f32, f32)) -> (f32, f32) {
+    (2.0 * m.0 - 0.5 * (a.0 + b.0), 2.0 * m.1 - 0.5 * (a.1 + b.1))
+}
+
+/// The visible element sides, each shared side once (the element with the smaller id draws it),
+/// as `3 e + i` for side i of element e, stopping after `limit + 1` of them; anti-aliased only
+/// when there are few (ANTI_ALIASED_SIDES).
+#[inline(never)]
+fn collect_sides(frame: &Frame, style: &RenderStyle, limit: usize) -> Vec<u32> {
+    let mesh = frame.mesh;
+    let mut sides: Vec<u32> = Vec::new();
+    if style.edge_width <= 0.0 {
+        return sides;
+    }
+    let ne = mesh.element_count();
+    let consistent = mesh.neighbors.len() == 3 * ne;
+    for (e, v) in mesh.elements.chunks_exact(mesh.nodes_per_element()).enumerate() {
+        for i in 0..3 {
+            let nb = if consistent { mesh.neighbors[3 * e + i] } else { NONE };
+            if nb != NONE && (nb as usize) < e {
+                continue;
+            }
+            let pts = frame.side_points(v, i);
+            if !frame.long_enough(pts[0], pts[2]) || !(frame.all_seen || frame.seen(&pts)) {
+                continue;
+            }
+            sides.push((3 * e + i) as u32);
+            if sides.len() > limit {
+                return sides;
+            }
+        }
+    }
+    sides
+}
+
+/// The palette of the fill and each element's colour in it.
+#[inline(never)]
+fn element_colours(mesh: &Mesh, style: &RenderStyle) -> (Vec<Rgba>, Vec<u32>) {
+    let ne = mesh.element_count();
+    let k = mesh.nodes_per_element();
+    match style.fill {
         FillMode::None => (Vec::new(), Vec::new()),
         FillMode::Solid => (vec![style.fill_color], vec![0; ne]),
         FillMode::Quality => {
             // The colours of the QUALITY_LEVELS + 1 steps, once.
             let steps: Vec<Rgba> =
                 (0..=QUALITY_LEVELS).map(|i| quality_color(i as f64 / QUALITY_LEVELS as f64)).collect();
-            let of = elements()
+            let of = mesh
+                .elements
+                .chunks_exact(k)
                 .map(|v| {
                     quality_step(triangle_quality(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2])))
                         as u32
@@ -550,32 +635,46 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
             }
             (palette, of)
         }
-    };
-    let rank: Vec<u32> = {
-        let mut by_colour: Vec<u32> = (0..palette.len() as u32).collect();
-        crate::sort::sort_by_u64_key(&mut by_colour, |&i| colour_key(palette[i as usize]));
-        let mut rank = vec![0u32; palette.len()];
-        let mut r = 0;
-        for (k, &i) in by_colour.iter().enumerate() {
-            if k > 0 && palette[i as usize] != palette[by_colour[k - 1] as usize] {
-                r += 1;
-            }
-            rank[i as usize] = r;
+    }
+}
+
+/// The rank of each palette colour in colour order, equal colours sharing one.
+fn colour_ranks(palette: &[Rgba]) -> Vec<u32> {
+    let mut by_colour: Vec<u32> = (0..palette.len() as u32).collect();
+    crate::sort::sort_by_u64_key(&mut by_colour, |&i| colour_key(palette[i as usize]));
+    let mut rank = vec![0u32; palette.len()];
+    let mut r = 0;
+    for (k, &i) in by_colour.iter().enumerate() {
+        if k > 0 && palette[i as usize] != palette[by_colour[k - 1] as usize] {
+            r += 1;
         }
-        rank
-    };
-    // Then each colour's visible elements from the top of the image down (a counting sort on the
-    // image row of the top corner, then a stable one on the colour rank). tiny-skia sorts each
-    // path's edges (by first row, then x) before it scans them: by insertion up to 20 edges,
-    // linear on this nearly sorted order, and by a stable sort above, which was half of the fill
-    // cost at one path per colour. So elements go FILL_BATCH per path, or, for the gaps, as slabs
-    // (`push_slabs`) whose edges come in tiny-skia's own order: one path per colour, no sorting
-    // work, no per-path setup (3 353 fills → 38 on the demo plate).
+        rank[i as usize] = r;
+    }
+    rank
+}
+
+/// The visible elements in drawing order: `elements[start[r]..start[r + 1]]` are those of colour
+/// rank r, from the top of the image down.
+struct DrawOrder {
+    elements: Vec<u32>,
+    start: Vec<u32>,
+}
+
+/// Each colour's visible elements from the top of the image down (a counting sort on the image
+/// row of the top corner, then a stable one on the colour rank). tiny-skia sorts each path's
+/// edges (by first row, then x) before it scans them: by insertion up to 20 edges, linear on this
+/// nearly sorted order, and by a stable sort above, which was half of the fill cost at one path
+/// per colour. So elements go FILL_BATCH per path, or, for the gaps, as slabs (`push_slabs`)
+/// whose edges come in tiny-skia's own order: one path per colour, no sorting work, no per-path
+/// setup (3 353 fills → 38 on the demo plate).
+#[inline(never)]
+fn draw_order(frame: &Frame, colour_of: &[u32], rank: &[u32], height: u32) -> DrawOrder {
+    let mesh = frame.mesh;
     let mut row_of = vec![0u32; colour_of.len()];
     let mut in_view = Vec::with_capacity(colour_of.len());
-    for (e, v) in elements().enumerate().take(colour_of.len()) {
-        if all_seen || element_seen(v) {
-            let top = to_px(v[0]).1.min(to_px(v[1]).1).min(to_px(v[2]).1);
+    for (e, v) in mesh.elements.chunks_exact(mesh.nodes_per_element()).enumerate().take(colour_of.len()) {
+        if frame.all_seen || frame.element_seen(v) {
+            let top = frame.to_px(v[0]).1.min(frame.to_px(v[1]).1).min(frame.to_px(v[2]).1);
             // Rows above the image count as row 0 (a saturating cast), below as the last.
             row_of[e] = (top.max(0.0) as u32).min(height);
             in_view.push(e as u32);
@@ -583,130 +682,144 @@ pub fn render_rgba(mesh: &Mesh, width: u32, height: u32, style: &RenderStyle) ->
     }
     let (by_row, _) =
         crate::sort::counting_sort(&in_view, height as usize + 1, |e| row_of[e as usize] as usize);
-    let visible = by_row.len();
     let ranks = rank.iter().max().map_or(0, |&r| r as usize + 1);
-    let (by_colour, start) =
+    let (elements, start) =
         crate::sort::counting_sort(&by_row, ranks, |e| rank[colour_of[e as usize] as usize] as usize);
-    // The colour of each rank.
-    let mut colour_of_rank = vec![Rgba([0; 4]); ranks];
-    for (i, &r) in rank.iter().enumerate() {
-        colour_of_rank[r as usize] = palette[i];
+    DrawOrder { elements, start }
+}
+
+/// The fills of the gaps: the inset elements as slabs (each split at its middle corner's
+/// height), all of one colour in one path, ordered so that tiny-skia's edge sort finds them
+/// sorted. `width`: of the sides, in image pixels.
+#[inline(never)]
+fn fill_slabs(
+    frame: &Frame,
+    pixmap: &mut Pixmap,
+    order: &DrawOrder,
+    colour_of_rank: &[Rgba],
+    width: f32,
+    height: u32,
+) {
+    let mesh = frame.mesh;
+    let mut slabs = Vec::with_capacity(2 * order.elements.len());
+    for (r, range) in order.start.windows(2).enumerate() {
+        for &e in &order.elements[range[0] as usize..range[1] as usize] {
+            let v = mesh.element(e as usize);
+            let p = [frame.to_px(v[0]), frame.to_px(v[1]), frame.to_px(v[2])];
+            let d = |i: usize| if frame.long_enough(p[i], p[(i + 1) % 3]) { 0.5 * width } else { 0.0 };
+            if let Some(q) = inset(p, [d(0), d(1), d(2)]) {
+                push_slabs(q, r as u32, height, &mut slabs);
+            }
+        }
     }
     let mut pb = PathBuilder::new();
-    if gaps {
-        // The inset elements as slabs (each split at its middle corner's height), all of one
-        // colour in one path, ordered so that tiny-skia's edge sort finds them sorted.
-        let mut slabs = Vec::with_capacity(2 * visible);
-        for (r, range) in start.windows(2).enumerate() {
-            for &e in &by_colour[range[0] as usize..range[1] as usize] {
-                let v = mesh.element(e as usize);
-                let p = [to_px(v[0]), to_px(v[1]), to_px(v[2])];
-                let d = |i: usize| if long_enough(p[i], p[(i + 1) % 3]) { 0.5 * width } else { 0.0 };
-                if let Some(q) = inset(p, [d(0), d(1), d(2)]) {
-                    push_slabs(q, r as u32, height, &mut slabs);
-                }
+    for (r, list) in slabs_by_colour(&slabs, height, colour_of_rank.len()).iter().enumerate() {
+        for chunk in list.chunks(BATCH) {
+            for &i in chunk {
+                let p = slabs[i as usize].points;
+                pb.move_to(p[0].0, p[0].1);
+                pb.line_to(p[1].0, p[1].1);
+                pb.line_to(p[2].0, p[2].1);
+                pb.close();
             }
-        }
-        for (r, list) in slabs_by_colour(&slabs, height, ranks).iter().enumerate() {
-            for chunk in list.chunks(BATCH) {
-                for &i in chunk {
-                    let p = slabs[i as usize].points;
-                    pb.move_to(p[0].0, p[0].1);
-                    pb.line_to(p[1].0, p[1].1);
-                    pb.line_to(p[2].0, p[2].1);
-                    pb.close();
-                }
-                pb = fill(&mut pixmap, pb, colour_of_rank[r], false);
-            }
-        }
-    } else {
-        let batch = if curved { FILL_BATCH / 2 } else { FILL_BATCH };
-        for (r, &c) in colour_of_rank.iter().enumerate() {
-            let list = &by_colour[start[r] as usize..start[r + 1] as usize];
-            for chunk in list.chunks(batch) {
-                for &e in chunk {
-                    element_path(&mut pb, mesh.element(e as usize));
-                }
-                pb = fill(&mut pixmap, pb, c, false);
-            }
+            pb = fill(pixmap, pb, colour_of_rank[r], false);
         }
     }
+}
 
-    if !gaps {
-        let anti_alias = sides.len() <= ANTI_ALIASED_SIDES;
-        for chunk in sides.chunks(BATCH) {
-            let mut pb = PathBuilder::new();
-            for &side in chunk {
-                let (e, i) = (side as usize / 3, side as usize % 3);
-                let v = mesh.element(e);
-                let a = to_px(v[i]);
+/// The element fills, FILL_BATCH elements per path (half for curved ones).
+#[inline(never)]
+fn fill_elements(frame: &Frame, pixmap: &mut Pixmap, order: &DrawOrder, colour_of_rank: &[Rgba]) {
+    let batch = if frame.curved { FILL_BATCH / 2 } else { FILL_BATCH };
+    let mut pb = PathBuilder::new();
+    for (r, &c) in colour_of_rank.iter().enumerate() {
+        let list = &order.elements[order.start[r] as usize..order.start[r + 1] as usize];
+        for chunk in list.chunks(batch) {
+            for &e in chunk {
+                frame.element_path(&mut pb, frame.mesh.element(e as usize));
+            }
+            pb = fill(pixmap, pb, c, false);
+        }
+    }
+}
+
+/// The element sides (from [`collect_sides`]) as strokes of `width` image pixels, anti-aliased
+/// when there are at most ANTI_ALIASED_SIDES.
+#[inline(never)]
+fn stroke_element_sides(frame: &Frame, pixmap: &mut Pixmap, sides: &[u32], color: Rgba, width: f32) {
+    let anti_alias = sides.len() <= ANTI_ALIASED_SIDES;
+    for chunk in sides.chunks(BATCH) {
+        let mut pb = PathBuilder::new();
+        for &side in chunk {
+            let (e, i) = (side as usize / 3, side as usize % 3);
+            let v = frame.mesh.element(e);
+            let a = frame.to_px(v[i]);
+            pb.move_to(a.0, a.1);
+            frame.push_side(&mut pb, v, i);
+        }
+        stroke_sides(pixmap, pb, color, width, anti_alias);
+    }
+}
+
+/// Boundary edges, one stroke per marker (in marker order, for determinism).
+#[inline(never)]
+fn stroke_boundary(frame: &Frame, pixmap: &mut Pixmap, style: &RenderStyle) {
+    let mesh = frame.mesh;
+    let be = mesh.order as usize + 1;
+    let mut by_marker: Vec<(i32, usize)> = mesh
+        .boundary_edges
+        .chunks_exact(be)
+        .enumerate()
+        .map(|(j, _)| (mesh.boundary_markers.get(j).copied().unwrap_or(0), j))
+        .collect();
+    crate::sort::sort_by_u64_key(&mut by_marker, |&(m, _)| crate::sort::i32_key(m) as u64);
+    for group in by_marker.chunk_by(|a, b| a.0 == b.0).flat_map(|g| g.chunks(BATCH)) {
+        let mut pb = PathBuilder::new();
+        // The first and the last node of the open contour: an edge that starts at its end
+        // continues it (a round join, where separate edges put two round caps on every node),
+        // and one that ends at its start closes it.
+        let (mut start, mut end) = (NONE, NONE);
+        for &(_, j) in group {
+            let edge = &mesh.boundary_edges[be * j..be * j + be];
+            let (a, b) = (frame.to_px(edge[0]), frame.to_px(edge[1]));
+            let c = if frame.curved && be == 3 { Some(control(a, frame.to_px(edge[2]), b)) } else { None };
+            if !frame.seen(&[a, c.unwrap_or(a), b]) {
+                end = NONE;
+                continue;
+            }
+            if edge[0] != end {
                 pb.move_to(a.0, a.1);
-                push_side(&mut pb, v, i);
+                start = edge[0];
             }
-            stroke_sides(&mut pixmap, pb, style.edge_color, width, anti_alias);
-        }
-    }
-
-    // Boundary edges, one stroke per marker (in marker order, for determinism).
-    if style.boundary && style.boundary_width > 0.0 {
-        let be = mesh.order as usize + 1;
-        let mut by_marker: Vec<(i32, usize)> = mesh
-            .boundary_edges
-            .chunks_exact(be)
-            .enumerate()
-            .map(|(j, _)| (mesh.boundary_markers.get(j).copied().unwrap_or(0), j))
-            .collect();
-        crate::sort::sort_by_u64_key(&mut by_marker, |&(m, _)| crate::sort::i32_key(m) as u64);
-        for group in by_marker.chunk_by(|a, b| a.0 == b.0).flat_map(|g| g.chunks(BATCH)) {
-            let mut pb = PathBuilder::new();
-            // The first and the last node of the open contour: an edge that starts at its end
-            // continues it (a round join, where separate edges put two round caps on every node),
-            // and one that ends at its start closes it.
-            let (mut start, mut end) = (NONE, NONE);
-            for &(_, j) in group {
-                let edge = &mesh.boundary_edges[be * j..be * j + be];
-                let (a, b) = (to_px(edge[0]), to_px(edge[1]));
-                let c = if curved && be == 3 { Some(control(a, to_px(edge[2]), b)) } else { None };
-                if !seen(&[a, c.unwrap_or(a), b]) {
-                    end = NONE;
-                    continue;
-                }
-                if edge[0] != end {
-                    pb.move_to(a.0, a.1);
-                    start = edge[0];
-                }
-                match c {
-                    Some(c) => pb.quad_to(c.0, c.1, b.0, b.1),
-                    None => pb.line_to(b.0, b.1),
-                }
-                end = edge[1];
-                if end == start {
-                    pb.close();
-                    end = NONE;
-                }
+            match c {
+                Some(c) => pb.quad_to(c.0, c.1, b.0, b.1),
+                None => pb.line_to(b.0, b.1),
             }
-            let color = style.marker_color(group[0].0);
-            stroke(&mut pixmap, pb, color, style.boundary_width * style.pixel_ratio, true);
-        }
-    }
-
-    if style.nodes && style.node_radius > 0.0 {
-        let r = style.node_radius * style.pixel_ratio;
-        // Dots inside the image (zoomed views skip the rest), BATCH per path.
-        let inside: Vec<(f32, f32)> =
-            pixels.iter().copied().filter(|&(x, y)| x > -r && y > -r && x < wf + r && y < hf + r).collect();
-        for chunk in inside.chunks(BATCH) {
-            let mut pb = PathBuilder::new();
-            for &(x, y) in chunk {
-                pb.push_circle(x, y, r);
+            end = edge[1];
+            if end == start {
+                pb.close();
+                end = NONE;
             }
-            fill(&mut pixmap, pb, style.node_color, true);
         }
+        let color = style.marker_color(group[0].0);
+        stroke(pixmap, pb, color, style.boundary_width * style.pixel_ratio, true);
     }
+}
 
-    // Source-over onto an opaque background leaves every pixel opaque, and opaque pixels are the
-    // same premultiplied or not: only a translucent background needs the conversion.
-    Ok(if bg[3] == 255 { pixmap.take() } else { unpremultiply(pixmap) })
+/// The nodes as dots inside the image (zoomed views skip the rest), BATCH per path.
+#[inline(never)]
+fn draw_nodes(frame: &Frame, pixmap: &mut Pixmap, style: &RenderStyle) {
+    let r = style.node_radius * style.pixel_ratio;
+    let (wf, hf) = (frame.wf, frame.hf);
+    let inside: Vec<(f32, f32)> =
+        frame.pixels.iter().copied().filter(|&(x, y)| x > -r && y > -r && x < wf + r && y < hf + r).collect();
+    for chunk in inside.chunks(BATCH) {
+        let mut pb = PathBuilder::new();
+        for &(x, y) in chunk {
+            pb.push_circle(x, y, r);
+        }
+        fill(pixmap, pb, style.node_color, true);
+    }
 }
 
 /// A horizontal slab of a straight fill: a triangle with a horizontal side, as a contour whose
