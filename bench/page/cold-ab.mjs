@@ -3,8 +3,9 @@
 // `?pkg=`), its worker's warm-up, then the first slider step right after ready (and IDLE ms
 // later, if set), as bench/page/run.mjs times it; prints each build's medians (ms) and the rows.
 //
-//   node bench/page/cold-ab.mjs DIR_A/p2mesh.js DIR_B/p2mesh.js …   (paths inside the repository,
-//   e.g. copies of pkg/ under target/ab/; R=rounds, IDLE=ms between ready and the step,
+//   node bench/page/cold-ab.mjs DIR_A/p2mesh.js DIR_B/p2mesh.js@WORKER.js …   (paths inside the
+//   repository, e.g. copies of pkg/ under target/ab/; `@NAME` runs another worker script in www/
+//   with that build; R=rounds, IDLE=ms between ready and the step,
 //   QUERY=extra query such as "&warmup=0")
 import { chromium } from "playwright-core";
 import { fileURLToPath } from "node:url";
@@ -25,7 +26,9 @@ try {
   for (let r = 0; r < R; r++) {
     for (let i = 0; i < builds.length; i++) {
       const page = await browser.newPage();
-      await page.goto(server.url + "bench/page/index.html?pkg=" + encodeURIComponent("/" + builds[i]) + (process.env.QUERY || ""));
+      const [pkg, worker] = builds[i].split("@");
+      const query = "?pkg=" + encodeURIComponent("/" + pkg) + (worker ? "&worker=" + encodeURIComponent(worker) : "");
+      await page.goto(server.url + "bench/page/index.html" + query + (process.env.QUERY || ""));
       await page.evaluate(() => window.features());
       const warmupMs = await page.evaluate(() => window.warmup());
       if (+process.env.IDLE) await page.waitForTimeout(+process.env.IDLE);
