@@ -3,7 +3,8 @@
 // ready: first calls, memory growth; the worker's warm-up run at load, timed apart, unless the
 // config turns it off) and warm (the median of the steps after SETTLE more). Writes JSON records.
 //
-//   node bench/page/run.mjs OUT.json        (after scripts/build.sh; run by scripts/bench.sh)
+//   node bench/page/run.mjs OUT.json        (after scripts/build.sh; run by scripts/bench.sh;
+//   PKG=dir/p2mesh.js, WORKER=name.js: another build of the package, another worker in www/)
 import { chromium } from "playwright-core";
 import { writeFileSync } from "node:fs";
 import { fileURLToPath } from "node:url";
@@ -44,7 +45,12 @@ try {
       const page = await browser.newPage();
       const errors = [];
       page.on("pageerror", (e) => errors.push(String(e)));
-      await page.goto(server.url + "bench/page/index.html" + (cfg.query || ""));
+      const query = new URLSearchParams(cfg.query || "");
+      // Another build (PKG=path/p2mesh.js inside the repository) or worker script in www/
+      // (WORKER=name.js), for before/after runs in the same minutes.
+      if (process.env.PKG) query.set("pkg", "/" + process.env.PKG);
+      if (process.env.WORKER) query.set("worker", process.env.WORKER);
+      await page.goto(server.url + "bench/page/index.html" + (query.size ? "?" + query : ""));
       const features = await page.evaluate(() => window.features());
       warmups.push(await page.evaluate(() => window.warmup()));
       if (!features.render) throw new Error("this build has no Mesh.render(): build the package with the renderer");
