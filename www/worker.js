@@ -35,30 +35,32 @@ const ready = import(pkgUrl)
     postMessage({ type: "fatal", error: { code: "LOAD", message: `the p2mesh WebAssembly module did not load: ${e && e.message ? e.message : e}` } });
   });
 
-// Two small runs of what a slider step does (mesh with the demo's defaults, picture, analysis,
+// Three small runs of what a slider step does (mesh with the demo's defaults, picture, analysis,
 // the deferred renumbering by the default method and its analysis; the other renumbering methods
 // once) before the worker reports ready, while the page loads: V8 compiles wasm functions on first
 // call with its baseline compiler and optimises one only after it has run a while (a budget per
 // function), on a background thread, so the user's first step would otherwise run on slow code
 // (2–4× the later steps). One run at this size leaves the functions that run once per step with
 // loops over the elements (the picture's passes, the mesher's setup, the renumbering) short of
-// their budget, so the first real step would start their optimisation instead: the second run
-// does. About 7 000 elements, drawn at the demo's canvas size in its default style: with more than
-// 6 000 sides the picture takes the path of the first real step (the sides as gaps between slab
-// fills), which a smaller run would leave uncompiled. `?warmup=0` on the worker's URL skips it.
-// Returns its duration in ms.
+// their budget, so the first real step would start their optimisation instead; the second run
+// reaches it for most, the third for the rest (tiny-skia's fill and stroke, the domain's contact
+// checks), and costs little, most of its code being optimised by then (bench/PROFILE.md, demo
+// step, sixth round). About 7 000 elements, drawn at the demo's canvas size in its default style:
+// with more than 6 000 sides the picture takes the path of the first real step (the sides as gaps
+// between slab fills), which a smaller run would leave uncompiled. `?warmup=0` on the worker's URL
+// skips it. Returns its duration in ms.
 function warmUp() {
   const t0 = performance.now();
   const domain = { boundary: ["M0 0 H4 V4 H0 Z", "M3 2 A1 1 0 1 0 1 2 A1 1 0 1 0 3 2 Z"], h: 0.07 };
   const methods = features().methods.filter((method) => method !== "none");
-  for (let run = 0; run < 2; run++) {
+  for (let run = 0; run < 3; run++) {
     let m = null;
     try {
       m = lib.mesh(domain, { order: 1, minAngle: 25, smooth: 3, alpha: Math.SQRT2, renumber: "none" });
       if (typeof m.render === "function") m.render(800, 600, { fill: "quality", boundary: true, minSidePixels: 3 });
       analyse(m, 0);
-      // The demo's default ("paper", the first of the list) in both runs, every other one once: each has its
-      // own code, compiled on its first call.
+      // The demo's default ("paper", the first of the list) in every run, every other method once:
+      // each has its own code, compiled on its first call.
       for (const method of run === 0 ? methods : methods.slice(0, 1)) {
         const r = lib.renumber(m, method);
         if (method === methods[0]) analyse(r, 0);
