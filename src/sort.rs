@@ -79,6 +79,8 @@ pub(crate) fn order_by_key(n: u32, key: impl Fn(u32) -> u64) -> Vec<u32> {
 
 /// `ids` ordered by `key(id)`, which must be below `buckets`, ties in their given order (a stable
 /// counting sort), and where each key's run starts (`buckets + 1` offsets, the last the length).
+/// (Only the renderer uses it.)
+#[cfg_attr(not(feature = "render"), allow(dead_code))]
 pub(crate) fn counting_sort(ids: &[u32], buckets: usize, key: impl Fn(u32) -> usize) -> (Vec<u32>, Vec<u32>) {
     let mut start = vec![0u32; buckets + 1];
     for &i in ids {
