@@ -207,15 +207,14 @@ impl Generator<'_> {
         let (pa, pb, pc) = (self.tri.p(a), self.tri.p(b), self.tri.p(c));
         let cc = circumcenter(pa, pb, pc)?;
         let r = crate::geometry::dist(cc, pa);
-        let h_here = min(min(self.h[a as usize], self.h[b as usize]), self.h[c as usize]);
         // (min(h, s)·0.999 = min(h·0.999, s·0.999) exactly, so the interpolation is only
         // needed when the corners' spacing alone would reject. Without a size field it is a
         // convex combination of the corners' spacings, at least their minimum up to rounding,
         // so then it only matters within rounding of the threshold.)
+        let (limit, strict_limit) = candidate_limits(self.corner_spacing([a, b, c]));
         let size = alpha * r;
-        let small = size < h_here * 0.999
-            && ((self.size_field.is_none() && size < h_here * (0.999 * (1.0 - 1e-12)))
-                || size < self.spacing_at(t, cc) * 0.999);
+        let small = size < limit
+            && ((self.size_field.is_none() && size < strict_limit) || size < self.spacing_at(t, cc) * 0.999);
         (!small).then_some(cc)
     }
 
@@ -223,12 +222,17 @@ impl Generator<'_> {
     /// without the circumcentre (see [`circumradius_test`]).
     fn is_candidate(&self, t: u32, alpha: f64) -> bool {
         let [a, b, c] = self.tri.corners(t);
-        let h_here = min(min(self.h[a as usize], self.h[b as usize]), self.h[c as usize]);
+        let h_here = self.corner_spacing([a, b, c]);
         let strict = self.size_field.is_none();
         match circumradius_test(self.tri.p(a), self.tri.p(b), self.tri.p(c), alpha, h_here, strict) {
             Some(candidate) => candidate,
             None => self.candidate(t, alpha).is_some(),
         }
+    }
+
+    /// The smallest spacing of an element's corners.
+    fn corner_spacing(&self, [a, b, c]: [u32; 3]) -> f64 {
+        min(min(self.h[a as usize], self.h[b as usize]), self.h[c as usize])
     }
 
     /// Applies the gradation limit to a spacing `h` wanted at `q` in element `t`.
@@ -243,6 +247,13 @@ impl Generator<'_> {
     pub(super) fn encroaches_cavity_boundary(&self, q: Point) -> bool {
         self.cav.boundary.iter().any(|&e| self.tri.is_fixed(e) && self.inside_diametral(e, q))
     }
+}
+
+/// The two thresholds on α·r of [`Generator::candidate`] for an element whose corners' smallest
+/// spacing is `h_here`: below the first it is too small when the spacing at its circumcentre
+/// agrees, below the second (the smaller) it is too small without a size field.
+fn candidate_limits(h_here: f64) -> (f64, f64) {
+    (h_here * 0.999, h_here * (0.999 * (1.0 - 1e-12)))
 }
 
 /// [`Generator::candidate`]'s decision for triangle abc from the circumcentre's numerators and
@@ -267,8 +278,7 @@ fn circumradius_test(pa: Point, pb: Point, pc: Point, alpha: f64, h_here: f64, s
     let (nx, ny) = (cy * b2 - by * c2, bx * c2 - cx * b2);
     let n2 = alpha * alpha * (nx * nx + ny * ny);
     let d2 = d * d;
-    // The two thresholds of `candidate` (the strict one is the smaller).
-    let (limit, strict_limit) = (h_here * 0.999, h_here * (0.999 * (1.0 - 1e-12)));
+    let (limit, strict_limit) = candidate_limits(h_here);
     let margin = 64.0 * f64::EPSILON * (strict_limit + alpha * (pa[0].abs() + pa[1].abs()));
     let scale = strict_limit * strict_limit * d2;
     // (Every comparison below is false for a NaN, which leaves the decision to the caller.)
@@ -294,8 +304,8 @@ mod tests {
     fn reference(pa: Point, pb: Point, pc: Point, alpha: f64, h: f64) -> (bool, bool) {
         let Some(cc) = circumcenter(pa, pb, pc) else { return (false, false) };
         let size = alpha * dist(cc, pa);
-        let first = size < h * 0.999;
-        (!(first && size < h * (0.999 * (1.0 - 1e-12))), !first)
+        let (limit, strict_limit) = candidate_limits(h);
+        (!(size < limit && size < strict_limit), !(size < limit))
     }
 
     #[test]
