@@ -11,7 +11,7 @@ use crate::delaunay::radix_sort_high32;
 use crate::error::Result;
 use crate::geometry::{hilbert_index, Point};
 use crate::mesh::NONE;
-use crate::triangulation::by_vertex;
+use crate::triangulation::{by_vertex, inverse};
 
 /// Meshes with fewer triangles fit the caches as they are: renumbering them buys nothing.
 const REORDER_FROM: usize = 1 << 15;
@@ -50,10 +50,7 @@ impl Generator<'_> {
         // Both ways: new-to-old for the gathers, old-to-new for the ids they map.
         let old_vertex: Vec<u32> = (0..first as u32).chain(keys.iter().map(|&k| k as u32)).collect();
         drop(keys);
-        let mut new_vertex = vec![0u32; n];
-        for (new, &old) in old_vertex.iter().enumerate() {
-            new_vertex[old as usize] = new as u32;
-        }
+        let new_vertex = inverse(&old_vertex, n);
 
         // Triangles by the new id of their lowest corner (ties by slot), a counting sort: the
         // fans follow the nodes' order. Each live slot's key is found once (NONE: a free slot).

@@ -13,10 +13,7 @@ impl Triangulation {
     pub fn permute(&mut self, new_vertex: &[u32], old_vertex: &[u32], old_slot: &[u32]) {
         debug_assert_eq!(new_vertex.len(), self.pts.len());
         debug_assert_eq!(old_vertex.len(), self.pts.len());
-        let mut new_slot = vec![NONE; self.slots()];
-        for (n, &o) in old_slot.iter().enumerate() {
-            new_slot[o as usize] = n as u32;
-        }
+        let new_slot = inverse(old_slot, self.slots());
         let halfedge = |e: u32| if e == NONE { NONE } else { 3 * new_slot[(e / 3) as usize] + e % 3 };
 
         by_vertex(&mut self.pts, old_vertex, |p| p);
@@ -70,6 +67,16 @@ impl Triangulation {
         self.fan_stamp = Vec::new();
         self.stamp = Vec::new();
     }
+}
+
+/// The old-to-new map of a new-to-old `order` over `n` ids (`order[new] = old`, each old id at
+/// most once): `inverse[old] = new`, [`NONE`] for an id `order` leaves out.
+pub(crate) fn inverse(order: &[u32], n: usize) -> Vec<u32> {
+    let mut inverse = vec![NONE; n];
+    for (new, &old) in order.iter().enumerate() {
+        inverse[old as usize] = new as u32;
+    }
+    inverse
 }
 
 /// `values[old_vertex[v]]` moved to `v` (mapped), keeping the capacity: a gather in the new

@@ -147,11 +147,7 @@ fn permuting_vertices_and_slots_keeps_the_triangulation() {
     let new_vertex: Vec<u32> = (0..n).map(|v| if v < 3 { v } else { n + 2 - v }).collect();
     let old_slot: Vec<u32> = (0..t.slots() as u32).rev().filter(|&x| t.alive(x)).collect();
     let live = old_slot.len();
-    let mut old_vertex = vec![0u32; n as usize];
-    for (old, &new) in new_vertex.iter().enumerate() {
-        old_vertex[new as usize] = old as u32;
-    }
-    t.permute(&new_vertex, &old_vertex, &old_slot);
+    t.permute(&new_vertex, &inverse(&new_vertex, n as usize), &old_slot);
     t.sanity_check().unwrap();
     assert_eq!(t.slots(), live);
     assert_eq!(corners(&t), before);
