@@ -9,7 +9,7 @@
 use super::Generator;
 use crate::delaunay::radix_sort_high32;
 use crate::error::Result;
-use crate::geometry::{hilbert_index, Point};
+use crate::geometry::{hilbert_index, max, min, Point};
 use crate::mesh::NONE;
 use crate::triangulation::{by_vertex, inverse};
 
@@ -24,11 +24,14 @@ impl Generator<'_> {
         if tri.slots() < REORDER_FROM {
             return Ok(());
         }
+        // The box of the nodes that came before density insertion (the boundary's and the
+        // user's density points): the density nodes lie in the domain, so inside it (and a
+        // point outside would only be clamped to the box's edge cells).
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-        for p in &tri.pts[3..] {
+        for p in &tri.pts[3..first] {
             for k in 0..2 {
-                lo[k] = lo[k].min(p[k]);
-                hi[k] = hi[k].max(p[k]);
+                lo[k] = min(lo[k], p[k]);
+                hi[k] = max(hi[k], p[k]);
             }
         }
         let side = (hi[0] - lo[0]).max(hi[1] - lo[1]);
