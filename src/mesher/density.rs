@@ -25,7 +25,7 @@ use super::Generator;
 use crate::error::{Error, Result};
 use crate::geometry::{circumcenter, dist2, min, min_length, Point};
 use crate::mesh::NONE;
-use crate::triangulation::Located;
+use crate::triangulation::{Located, Triangulation};
 
 /// Largest growth of the spacing per unit distance from a node of the element a candidate falls
 /// in: dd(q) ≤ h_j + GRADING·|q − x_j|. Eq. (2) interpolates linearly over elements that, early
@@ -35,10 +35,12 @@ use crate::triangulation::Located;
 pub const GRADING: f64 = 0.3;
 
 /// A slot's state in the density loop: its element not decided yet (the elements of the
-/// boundary triangulation), a candidate, or not one.
+/// boundary triangulation), a candidate, not one, or a candidate already queued in the current
+/// generation (see [`distinct_candidates`]).
 const UNKNOWN: u8 = 0;
 const CANDIDATE: u8 = 1;
 const NOT_CANDIDATE: u8 = 2;
+const QUEUED: u8 = 3;
 
 /// Generations of the density queue at least this long are processed in Hilbert order (shorter
 /// ones fit the caches as they are, and sorting them costs more than it saves).
@@ -66,7 +68,8 @@ impl Generator<'_> {
         state.resize(self.tri.slots(), UNKNOWN);
         let mut head = 0usize;
         // The queue is processed in generations (the elements pending when the previous one
-        // ended), each sorted along a Hilbert curve of the elements' first corners: consecutive
+        // ended), each first reduced to its distinct candidates ([`distinct_candidates`]) and,
+        // when long, sorted along a Hilbert curve of the elements' first corners: consecutive
         // insertions then touch neighbouring nodes and slots, which keeps the time per element
         // flat as meshes grow past the caches (a plain FIFO sweeps the whole domain per
         // generation and misses the cache on almost every access beyond ~10^5 elements). One
@@ -85,51 +88,20 @@ impl Generator<'_> {
         let mut keyed: Vec<u64> = Vec::new();
         // Each element is visited once per creation; the queue cannot outgrow the node cap.
         while head < queue.len() {
-            if head >= generation_end && queue.len() - head >= SORTED_GENERATION {
-                keyed.clear();
-                // About four grid cells per pending element: finer buys no locality.
-                let len = queue.len() - head;
-                let bits = ((usize::BITS - len.leading_zeros()) / 2 + 1).clamp(1, 16);
-                let cells = f64::from((1u32 << bits) - 1);
-                let scale = scale * cells / 65535.0;
-                // In three passes (first corners, their cells, the cells' curve positions), so
-                // that the scattered reads of each pass are independent of one another and
-                // overlap instead of waiting behind the curve arithmetic. A free slot (first
-                // corner NONE) gets cell (0, 0).
-                let (tri, pts) = (&self.tri.tri, &self.tri.pts);
-                keyed.extend(
-                    queue[head..].iter().map(|&t| (u64::from(tri[3 * t as usize]) << 32) | u64::from(t)),
-                );
-                for k in keyed.iter_mut() {
-                    let v = (*k >> 32) as u32;
-                    let (x, y) = if v == NONE {
-                        (0, 0)
-                    } else {
-                        let pa = pts[v as usize];
-                        (
-                            ((pa[0] - lo[0]) * scale).clamp(0.0, cells) as u32,
-                            ((pa[1] - lo[1]) * scale).clamp(0.0, cells) as u32,
-                        )
-                    };
-                    *k = (u64::from((x << 16) | y) << 32) | (*k & 0xffff_ffff);
-                }
-                for k in keyed.iter_mut() {
-                    let cell = (*k >> 32) as u32;
-                    let key = crate::geometry::hilbert_index(cell >> 16, cell & 0xffff, bits);
-                    *k = (u64::from(key) << 32) | (*k & 0xffff_ffff);
-                }
-                crate::delaunay::radix_sort_high32(&mut keyed, 2 * bits)?;
-                for (slot, &k) in queue[head..].iter_mut().zip(&keyed) {
-                    *slot = k as u32;
-                }
-            }
             if head >= generation_end {
+                distinct_candidates(&mut queue, head, &mut state);
+                if queue.len() - head >= SORTED_GENERATION {
+                    sort_generation(&mut queue[head..], &mut keyed, &self.tri, lo, scale)?;
+                }
                 generation_end = queue.len();
+                if head == generation_end {
+                    break;
+                }
             }
             let t = queue[head];
             head += 1;
-            // The slot's state first: most popped slots hold a non-candidate by now, and this
-            // skips them with one scattered read. A known candidate was created inside the
+            // The slot's state first: many popped slots hold a non-candidate by now (destroyed
+            // and reused since the generation began), skipped with one read. A known candidate was created inside the
             // domain (a slot's region and state are only rewritten together).
             let known = state[t as usize];
             if known == NOT_CANDIDATE || !self.tri.alive(t) {
@@ -247,6 +219,71 @@ impl Generator<'_> {
     pub(super) fn encroaches_cavity_boundary(&self, q: Point) -> bool {
         self.cav.boundary.iter().any(|&e| self.tri.is_fixed(e) && self.inside_diametral(e, q))
     }
+}
+
+/// Drops from the generation `queue[head..]` the entries whose slot holds no candidate any more
+/// (its element was destroyed and the slot reused by one that is no candidate) and the repeats of
+/// a slot (queued once per candidate it held), and marks the kept candidates [`QUEUED`]. One
+/// pass whose scattered reads overlap, instead of one stalled read per pop; a candidate created
+/// later in a dropped slot has an entry of its own.
+fn distinct_candidates(queue: &mut Vec<u32>, head: usize, state: &mut [u8]) {
+    let mut kept = head;
+    for i in head..queue.len() {
+        let t = queue[i];
+        let s = &mut state[t as usize];
+        if *s == CANDIDATE || *s == UNKNOWN {
+            if *s == CANDIDATE {
+                *s = QUEUED;
+            }
+            queue[kept] = t;
+            kept += 1;
+        }
+    }
+    queue.truncate(kept);
+}
+
+/// Sorts a generation of the density queue along a Hilbert curve of its elements' first
+/// corners, on a grid of about four cells per element (finer buys no locality) over the box
+/// from `lo` (`scale`: 16-bit grid units per unit length); `keyed` is scratch.
+fn sort_generation(
+    generation: &mut [u32],
+    keyed: &mut Vec<u64>,
+    tri: &Triangulation,
+    lo: Point,
+    scale: f64,
+) -> Result<()> {
+    let len = generation.len();
+    let bits = ((usize::BITS - len.leading_zeros()) / 2 + 1).clamp(1, 16);
+    let cells = f64::from((1u32 << bits) - 1);
+    let scale = scale * cells / 65535.0;
+    // In three passes (first corners, their cells, the cells' curve positions), so that the
+    // scattered reads of each pass are independent of one another and overlap instead of
+    // waiting behind the curve arithmetic. A free slot (first corner NONE) gets cell (0, 0).
+    keyed.clear();
+    keyed.extend(generation.iter().map(|&t| (u64::from(tri.tri[3 * t as usize]) << 32) | u64::from(t)));
+    for k in keyed.iter_mut() {
+        let v = (*k >> 32) as u32;
+        let (x, y) = if v == NONE {
+            (0, 0)
+        } else {
+            let pa = tri.pts[v as usize];
+            (
+                ((pa[0] - lo[0]) * scale).clamp(0.0, cells) as u32,
+                ((pa[1] - lo[1]) * scale).clamp(0.0, cells) as u32,
+            )
+        };
+        *k = (u64::from((x << 16) | y) << 32) | (*k & 0xffff_ffff);
+    }
+    for k in keyed.iter_mut() {
+        let cell = (*k >> 32) as u32;
+        let key = crate::geometry::hilbert_index(cell >> 16, cell & 0xffff, bits);
+        *k = (u64::from(key) << 32) | (*k & 0xffff_ffff);
+    }
+    crate::delaunay::radix_sort_high32(keyed, 2 * bits)?;
+    for (slot, &k) in generation.iter_mut().zip(keyed.iter()) {
+        *slot = k as u32;
+    }
+    Ok(())
 }
 
 /// The two thresholds on α·r of [`Generator::candidate`] for an element whose corners' smallest
