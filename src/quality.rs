@@ -4,7 +4,7 @@
 //! 1 for an equilateral triangle, 0 for a degenerate one, negative for a clockwise (inverted) one.
 //! A 6-node element is measured by its corner triangle. Angles are in degrees.
 
-use crate::geometry::{area2, dist2, math, max, Point};
+use crate::geometry::{area2, dist2, math, max, Pair, Point};
 use crate::mesh::Mesh;
 use serde::Serialize;
 
@@ -49,6 +49,14 @@ pub(crate) fn quality_of(area2: f64, l2: f64) -> f64 {
     } else {
         0.0
     }
+}
+
+/// [`quality_of`] in each lane of a pair, for squared longest sides that are `+0`, positive or
+/// `+∞` (never NaN or negative): the same bits per lane.
+#[inline(always)]
+pub(crate) fn quality_of_pair(area2: Pair, l2: Pair) -> Pair {
+    // A zero l2 gives an infinite or NaN quotient, which becomes 0 as in `quality_of`.
+    (Pair::splat(F * 0.5) * area2 / l2).finite_or_zero()
 }
 
 /// The interior angles of triangle abc at a, b and c, in degrees (each in [0, 180]; they sum to

@@ -6,9 +6,11 @@
 
 mod hilbert;
 pub mod math;
+mod pair;
 mod predicates;
 
 pub use hilbert::hilbert_index;
+pub use pair::Pair;
 pub use predicates::{in_circle, orient, orient_value, Orientation};
 
 /// A point or vector in the plane, `[x, y]`.
@@ -49,17 +51,6 @@ pub fn min_length(a: f64, b: f64) -> f64 {
         f64::from_bits(a.to_bits().min(b.to_bits()))
     } else {
         min(a, b)
-    }
-}
-
-/// [`max`] for lengths, as [`min_length`].
-#[inline(always)]
-pub fn max_length(a: f64, b: f64) -> f64 {
-    debug_assert!(a.is_sign_positive() && b.is_sign_positive() && !a.is_nan() && !b.is_nan());
-    if cfg!(target_arch = "wasm32") {
-        f64::from_bits(a.to_bits().max(b.to_bits()))
-    } else {
-        max(a, b)
     }
 }
 

@@ -10,9 +10,9 @@
 //! the barycentre between its two boundary neighbours.
 
 use super::Generator;
-use crate::geometry::{area2, dist2, math, max, max_length, min, min_length, orient, Orientation, Point};
+use crate::geometry::{area2, dist2, math, max, orient, Orientation, Pair, Point};
 use crate::mesh::NONE;
-use crate::quality::quality_of;
+use crate::quality::quality_of_pair;
 use crate::triangulation::next;
 
 impl Generator<'_> {
@@ -108,7 +108,8 @@ impl Generator<'_> {
     /// Where eq. (4) would put `v`, and for a sliding boundary node its new curve parameter.
     fn smoothing_target(&self, v: u32, ring: &Ring, on_curve: bool) -> Option<(Point, Option<f64>)> {
         let p = self.tri.p(v);
-        let (mut sx, mut sy, mut sa) = (0.0, 0.0, 0.0);
+        // Σ aᵢ·cᵢ, x and y as the two lanes.
+        let (mut s, mut sa) = (Pair::splat(0.0), 0.0);
         for (&inside, [b, c]) in ring.inside().iter().zip(ring.triangles()) {
             if !inside {
                 if on_curve {
@@ -117,13 +118,13 @@ impl Generator<'_> {
                 return None;
             }
             let a = 0.5 * area2(p, b, c);
-            sx += a * (p[0] + b[0] + c[0]) / 3.0;
-            sy += a * (p[1] + b[1] + c[1]) / 3.0;
+            s += Pair::splat(a) * (Pair::point(p) + Pair::point(b) + Pair::point(c)) / Pair::splat(3.0);
             sa += a;
         }
         if !(sa > 0.0) {
             return None;
         }
+        let [sx, sy] = s.lanes();
         let target: Point = [sx / sa, sy / sa];
         if !(target[0].is_finite() && target[1].is_finite()) || target == p {
             return None;
@@ -186,16 +187,32 @@ impl Generator<'_> {
     /// Moves `v` to `target` when every triangle around it stays valid and the worst quality of
     /// the domain elements around it does not drop (`bound_cos`: cosine of the angle bound).
     /// The angle test runs only for a move that passes the others (most refusals are on Q).
+    ///
+    /// The arithmetic of each element is done for both positions at once, as the two lanes of a
+    /// [`Pair`]: lane 0 with `v` where it is (p), lane 1 with `v` at `target`, each lane the
+    /// operations of [`area2`] and [`dist2`] in their order.
     fn try_move(&mut self, v: u32, ring: &mut Ring, target: Point, bound_cos: f64) -> bool {
         let p = self.tri.p(v);
-        let (mut worst, mut new_worst) = (f64::INFINITY, f64::INFINITY);
+        let (x, y) = (Pair::new(p[0], target[0]), Pair::new(p[1], target[1]));
+        // |p c|² and |target c|².
+        let dist2_to = |c: Point| {
+            let (dx, dy) = (x - Pair::splat(c[0]), y - Pair::splat(c[1]));
+            dx * dx + dy * dy
+        };
+        // Twice the signed areas of (p, b, c) and (target, b, c).
+        let area2_with = |b: Point, c: Point| {
+            (Pair::splat(b[0]) - x) * (Pair::splat(c[1]) - y)
+                - (Pair::splat(b[1]) - y) * (Pair::splat(c[0]) - x)
+        };
+        // The worst Q before and after the move.
+        let mut worst = Pair::splat(f64::INFINITY);
         let n = ring.len;
         let (far, edges) = (&ring.far[..n + 1], &ring.edges[..n]);
         let (inside, outer_fixed) = (&ring.inside[..n], &ring.outer_fixed[..n]);
         let angles = &mut ring.angles[..n];
         // |p b|² and |target b|² of the element's first far corner b, carried from the element
         // before (each far corner is in two elements).
-        let (mut pb, mut tb) = (dist2(p, far[0]), dist2(target, far[0]));
+        let mut to_b = dist2_to(far[0]);
         for k in 0..n {
             let (b, c) = (far[k], far[k + 1]);
             if orient(target, b, c) != Orientation::Ccw {
@@ -205,33 +222,29 @@ impl Generator<'_> {
             if outer_fixed[k] && self.inside_diametral(next(edges[k]), target) {
                 return false;
             }
-            let (pc, tc) = (dist2(p, c), dist2(target, c));
+            let to_c = dist2_to(c);
             if inside[k] {
-                let bc = dist2(b, c);
-                let (q, [n_before, p_before]) = shape(area2(p, b, c), bc, pc, pb);
-                let (new_q, [n_after, p_after]) = shape(area2(target, b, c), bc, tc, tb);
-                worst = min(worst, q);
-                new_worst = min(new_worst, new_q);
-                angles[k] = [n_before, n_after, p_before, p_after];
+                let (q, cosine) = shape(area2_with(b, c), Pair::splat(dist2(b, c)), to_c, to_b);
+                worst = worst.min(q);
+                angles[k] = cosine;
             }
-            (pb, tb) = (pc, tc);
+            to_b = to_c;
         }
+        let [worst, new_worst] = worst.lanes();
         if new_worst < worst {
             return false;
         }
         // Cosines of the smallest angles (larger = sharper), before and after the move.
-        let (mut sharpest_cos, mut new_sharpest_cos) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+        let mut sharpest = Pair::splat(f64::NEG_INFINITY);
         // +0 while every cosine is finite (x − x is +0 for a finite x, NaN otherwise).
-        let mut nonfinite = 0.0;
-        for (&[n_before, n_after, p_before, p_after], _) in
-            angles.iter().zip(inside).filter(|&(_, &inside)| inside)
-        {
-            let (before, after) = (n_before / (2.0 * p_before.sqrt()), n_after / (2.0 * p_after.sqrt()));
-            nonfinite += (before - before) + (after - after);
-            sharpest_cos = max(sharpest_cos, before);
-            new_sharpest_cos = max(new_sharpest_cos, after);
+        let mut nonfinite = Pair::splat(0.0);
+        for (&[numerator, product], _) in angles.iter().zip(inside).filter(|&(_, &inside)| inside) {
+            let cos = numerator / (Pair::splat(2.0) * product.sqrt());
+            nonfinite += cos - cos;
+            sharpest = sharpest.max(cos);
         }
-        let degenerate = nonfinite != 0.0;
+        let [sharpest_cos, new_sharpest_cos] = sharpest.lanes();
+        let degenerate = nonfinite.lanes() != [0.0, 0.0];
         // Neither the angle bound that refinement reached nor the smallest angle around `v` may
         // suffer. Decided on the cosines; when they are too close to call (or degenerate), on
         // the angles themselves, so the decision is the one the angles give.
@@ -286,9 +299,9 @@ struct Ring {
     inside: Vec<bool>,
     /// Per element: its side opposite `v` is a boundary edge.
     outer_fixed: Vec<bool>,
-    /// Per element, scratch of the move test: the law-of-cosines numerators before and after
-    /// the move, then the products under the root.
-    angles: Vec<[f64; 4]>,
+    /// Per element, scratch of the move test: the law-of-cosines numerator and the product under
+    /// the root ([`shape`]), each before and after the move (lanes 0 and 1).
+    angles: Vec<[Pair; 2]>,
 }
 
 impl Ring {
@@ -316,7 +329,7 @@ impl Ring {
         self.far.resize(cap + 1, [0.0; 2]);
         self.inside.resize(cap, false);
         self.outer_fixed.resize(cap, false);
-        self.angles.resize(cap, [0.0; 4]);
+        self.angles.resize(cap, [Pair::splat(0.0); 2]);
     }
 }
 
@@ -324,14 +337,15 @@ impl Ring {
 /// area and its squared sides `bc`, `ca`, `ab`, and the cosine of its smallest angle as the
 /// numerator and the product under the root of the law of cosines `(o1 + o2 − s) / (2 √(o1 o2))`
 /// (`s` the shortest squared side, see [`crate::geometry::sides_shortest_first`]; NaN or infinite
-/// for a degenerate triangle).
-#[inline]
-fn shape(area2: f64, bc: f64, ca: f64, ab: f64) -> (f64, [f64; 2]) {
+/// for a degenerate triangle). Two triangles at once, one per lane.
+#[inline(always)]
+fn shape(area2: Pair, bc: Pair, ca: Pair, ab: Pair) -> (Pair, [Pair; 2]) {
     // The sides sorted without branches: shortest s, middle m, longest l. The same values as
-    // `shortest_first` gives (the other two in either order: their sum and product commute).
-    let (lo, hi) = (min_length(bc, ca), max_length(bc, ca));
-    let (s, m, l) = (min_length(lo, ab), max_length(lo, min_length(hi, ab)), max_length(hi, ab));
-    (quality_of(area2, l), [m + l - s, m * l])
+    // `shortest_first` gives (the other two in either order: their sum and product commute);
+    // a pair's min and max are `min_length` and `max_length` on lengths.
+    let (lo, hi) = (bc.min(ca), bc.max(ca));
+    let (s, m, l) = (lo.min(ab), lo.max(hi.min(ab)), hi.max(ab));
+    (quality_of_pair(area2, l), [m + l - s, m * l])
 }
 
 /// Smallest angle of triangle abc in degrees.
@@ -344,11 +358,14 @@ fn min_angle(a: Point, b: Point, c: Point) -> f64 {
 mod tests {
     use super::*;
     use crate::geometry::shortest_first;
+    use crate::quality::quality_of;
 
     #[test]
     fn shape_sorts_the_sides_as_shortest_first_does() {
-        // Every order of three squared sides, with ties and a zero side: the same Q and the
-        // same cosine bits as the law of cosines on `shortest_first`'s order.
+        // Every order of three squared sides, with ties, zero and infinite sides, two orders
+        // and two areas at a time (one per lane): in each lane the same Q bits as `quality_of`
+        // and the same cosine bits as the law of cosines on `shortest_first`'s order.
+        let inf = f64::INFINITY;
         let sides = [
             [1.0, 2.0, 3.0],
             [2.0, 2.0, 1.0],
@@ -356,15 +373,26 @@ mod tests {
             [5.0, 5.0, 5.0],
             [0.0, 1.0, 1.0],
             [0.3, 0.7, 0.45],
+            [0.0, 0.0, 0.0],
+            [0.0, 0.0, 2.0],
+            [1.0, inf, inf],
         ];
+        let bits = |x: f64| if x.is_nan() { f64::NAN.to_bits() } else { x.to_bits() };
         for [x, y, z] in sides {
-            for [bc, ca, ab] in [[x, y, z], [x, z, y], [y, x, z], [y, z, x], [z, x, y], [z, y, x]] {
-                let (q, [numerator, product]) = shape(0.8, bc, ca, ab);
-                let cos = numerator / (2.0 * product.sqrt());
-                let (s, o1, o2) = shortest_first(bc, ca, ab);
-                let expected = (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt());
-                assert_eq!(q, quality_of(0.8, x.max(y).max(z)));
-                assert_eq!(cos.to_bits(), expected.to_bits(), "{bc} {ca} {ab}");
+            let orders = [[x, y, z], [x, z, y], [y, x, z], [y, z, x], [z, x, y], [z, y, x]];
+            for (k, &first) in orders.iter().enumerate() {
+                let lanes = [(0.8, first), (-0.3, orders[5 - k])];
+                let lane = |i: usize| Pair::new(lanes[0].1[i], lanes[1].1[i]);
+                let area = Pair::new(lanes[0].0, lanes[1].0);
+                let (q, [numerator, product]) = shape(area, lane(0), lane(1), lane(2));
+                let cos = numerator / (Pair::splat(2.0) * product.sqrt());
+                for (i, (area, [bc, ca, ab])) in lanes.into_iter().enumerate() {
+                    let (s, o1, o2) = shortest_first(bc, ca, ab);
+                    let expected = (o1 + o2 - s) / (2.0 * (o1 * o2).sqrt());
+                    let q_expected = quality_of(area, x.max(y).max(z));
+                    assert_eq!(q.lanes()[i].to_bits(), q_expected.to_bits(), "Q {area} {bc} {ca} {ab}");
+                    assert_eq!(bits(cos.lanes()[i]), bits(expected), "cos {bc} {ca} {ab}");
+                }
             }
         }
     }
