@@ -216,6 +216,9 @@ impl core::ops::AddAssign for Pair {
     }
 }
 
+/// Natively these check the `[f64; 2]` lanes; the `v128` ones run in Node with
+/// `CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner cargo test --profile ci
+/// --target wasm32-unknown-unknown --lib pair` (and `--lib smooth` for `shape`).
 #[cfg(test)]
 mod tests {
     use super::super::{max, min, min_length};
@@ -238,7 +241,8 @@ mod tests {
         assert_eq!(bits(got), bits(expected), "{what}: {got:?} vs {expected:?}");
     }
 
-    #[test]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
     fn each_lane_has_the_bits_of_the_scalar_operation() {
         let xs = values();
         for &a in &xs {
@@ -272,7 +276,8 @@ mod tests {
         }
     }
 
-    #[test]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
     fn min_and_max_of_lengths_are_the_integer_comparisons_of_their_bits() {
         // Ties (1.0 twice) and +0 included: the same bits as `min_length` and as the integer
         // comparisons wasm used for lengths before pairs.
@@ -288,7 +293,8 @@ mod tests {
         }
     }
 
-    #[test]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
     fn running_extremes_skip_nan_like_the_scalar_folds() {
         let xs = [2.0, f64::NAN, -1.0, 0.0, -0.0, f64::INFINITY];
         let (mut lo, mut hi) = (Pair::splat(f64::INFINITY), Pair::splat(f64::NEG_INFINITY));

@@ -360,7 +360,8 @@ mod tests {
     use crate::geometry::shortest_first;
     use crate::quality::quality_of;
 
-    #[test]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
     fn shape_sorts_the_sides_as_shortest_first_does() {
         // Every order of three squared sides, with ties, zero and infinite sides, two orders
         // and two areas at a time (one per lane): in each lane the same Q bits as `quality_of`
