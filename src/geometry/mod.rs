@@ -1,4 +1,5 @@
-//! Geometric primitives: exact predicates and the small float helpers built on points.
+//! Geometric primitives: exact predicates, the small float helpers built on points, and
+//! [`Pair`], two `f64` lanes for arithmetic done twice (one SIMD instruction each in wasm).
 //!
 //! Points are `[f64; 2]`, y up. The rest of the crate asks "which side?" through
 //! [`orient`] and [`in_circle`] and gets an answer that is exact (Shewchuk's adaptive
