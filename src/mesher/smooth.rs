@@ -286,7 +286,7 @@ impl Generator<'_> {
     }
 }
 
-/// The elements around a vertex `v`: element k is (v, far[k], far[k + 1]), CCW. The buffers
+/// The elements around a vertex `v`: element k is `(v, far[k], far[k + 1])`, CCW. The buffers
 /// are reused from node to node; the first `len` entries (`len + 1` of `far`) are the ring.
 #[derive(Default)]
 struct Ring {
