@@ -42,9 +42,13 @@ const CANDIDATE: u8 = 1;
 const NOT_CANDIDATE: u8 = 2;
 const QUEUED: u8 = 3;
 
-/// Generations of the density queue at least this long are processed in Hilbert order (shorter
-/// ones fit the caches as they are, and sorting them costs more than it saves).
-const SORTED_GENERATION: usize = 1 << 17;
+/// Generations of the density queue are processed in Hilbert order once the mesh has this many
+/// triangle slots (smaller meshes stay in the caches as they are: ~3 MB of arrays), and when
+/// they hold at least [`SORTED_GENERATION`] entries (for fewer, sorting costs more than it
+/// saves). A generation sweeps the whole domain, however few its entries, so the mesh's size
+/// decides whether it misses the caches, not the generation's length.
+const SORTED_FROM_SLOTS: usize = 1 << 15;
+const SORTED_GENERATION: usize = 1 << 12;
 
 impl Generator<'_> {
     pub(super) fn density(&mut self) -> Result<()> {
@@ -90,7 +94,7 @@ impl Generator<'_> {
         while head < queue.len() {
             if head >= generation_end {
                 distinct_candidates(&mut queue, head, &mut state);
-                if queue.len() - head >= SORTED_GENERATION {
+                if queue.len() - head >= SORTED_GENERATION && self.tri.slots() >= SORTED_FROM_SLOTS {
                     sort_generation(&mut queue[head..], &mut keyed, &self.tri, lo, scale)?;
                 }
                 generation_end = queue.len();
