@@ -55,7 +55,7 @@ impl Generator<'_> {
             // Restore Delaunay from the edges whose quad has a moved node: all others kept their
             // incircle test.
             let mut stack: Vec<u32> = Vec::new();
-            self.tri.inside_edges_near(&moved_node, &mut stack);
+            self.tri.non_delaunay_edges_near(&moved_node, &mut stack);
             self.report.smoothing_flips += self.tri.legalize(&mut stack);
         }
     }

@@ -380,10 +380,14 @@ impl Triangulation {
     }
 
     /// Appends to `out`, in halfedge order, every flip candidate of the domain whose quad holds a
-    /// vertex marked in `marked` (indexed by vertex): each edge between two inside triangles that
-    /// is not fixed, once (by its lower halfedge). The edges whose incircle test a move of the
-    /// marked vertices can have changed, for [`Triangulation::legalize`].
-    pub fn inside_edges_near(&self, marked: &[bool], out: &mut Vec<u32>) {
+    /// vertex marked in `marked` (indexed by vertex) and that fails the incircle test: each edge
+    /// between two inside triangles that is not fixed, once (by its lower halfedge), whose far
+    /// apex lies inside its triangle's circumcircle. The edges a move of the marked vertices can
+    /// have made non-Delaunay, for [`Triangulation::legalize`]: tested here, while the triangle
+    /// is at hand, instead of each being pushed, popped and read again there (legalize then
+    /// flips exactly as it would from every candidate: the ones that pass are no-ops there, and
+    /// an edge a flip changes is pushed again by the flip).
+    pub fn non_delaunay_edges_near(&self, marked: &[bool], out: &mut Vec<u32>) {
         let triangles = self.tri.chunks_exact(3).zip(self.twin.chunks_exact(3)).zip(&self.inside);
         for (t, ((corners, twins), &inside)) in triangles.enumerate() {
             if !inside || corners[0] == NONE {
@@ -394,7 +398,13 @@ impl Triangulation {
             let e0 = 3 * t as u32;
             for (e, &raw) in (e0..e0 + 3).zip(twins) {
                 // Clear bit 31: neither the hull (NONE) nor fixed; `raw` is then the twin.
-                if raw & FIXED == 0 && e < raw && (own || marked[self.tri[prev(raw) as usize] as usize]) {
+                if raw & FIXED != 0 || e >= raw {
+                    continue;
+                }
+                let d = self.tri[prev(raw) as usize];
+                if (own || marked[d as usize])
+                    && in_circle(self.p(corners[0]), self.p(corners[1]), self.p(corners[2]), self.p(d))
+                {
                     out.push(e);
                 }
             }

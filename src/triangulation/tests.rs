@@ -225,7 +225,7 @@ fn fixed_flags_stop_walks_and_cavities_and_follow_a_split() {
 }
 
 #[test]
-fn inside_edges_near_are_the_unfixed_inner_edges_of_quads_with_a_marked_vertex() {
+fn non_delaunay_edges_near_are_the_unfixed_inner_edges_of_quads_with_a_marked_vertex_that_fail_incircle() {
     let mut t = random_triangulation(600, 3);
     // A few fixed edges, the triangles of every third slot inside.
     for v in (10..t.pts.len() as u32).step_by(53) {
@@ -239,24 +239,35 @@ fn inside_edges_near_are_the_unfixed_inner_edges_of_quads_with_a_marked_vertex()
     for (i, inside) in t.inside.iter_mut().enumerate() {
         *inside = i % 3 != 0;
     }
-    let marked: Vec<bool> = (0..t.pts.len()).map(|v| v % 7 == 0).collect();
+    // Every fifth vertex moved a third of the way to a neighbour, as a smoothing move would,
+    // so that some edges around it stop being Delaunay; every seventh marked.
+    for v in (3..t.pts.len() as u32).step_by(5) {
+        let w = t.tri[next(t.vert_edge[v as usize]) as usize];
+        let (p, q) = (t.pts[v as usize], t.pts[w as usize]);
+        t.pts[v as usize] = [p[0] + (q[0] - p[0]) / 3.0, p[1] + (q[1] - p[1]) / 3.0];
+    }
+    let marked: Vec<bool> = (0..t.pts.len()).map(|v| v % 7 == 0 || v % 5 == 3).collect();
     let mut got = Vec::new();
-    t.inside_edges_near(&marked, &mut got);
+    t.non_delaunay_edges_near(&marked, &mut got);
     // The same edges, in the same order, by the accessors one halfedge at a time.
-    let mut expected = Vec::new();
+    let (mut expected, mut candidates) = (Vec::new(), 0);
     for tr in 0..t.slots() as u32 {
         if !t.alive(tr) || !t.inside[tr as usize] {
             continue;
         }
-        let own = t.corners(tr).iter().any(|&v| marked[v as usize]);
+        let [a, b, c] = t.corners(tr);
+        let own = [a, b, c].iter().any(|&v| marked[v as usize]);
         for e in 3 * tr..3 * tr + 3 {
             let f = t.twin(e);
             if f != NONE && e < f && !t.is_fixed(e) && (own || marked[t.tri[prev(f) as usize] as usize]) {
-                expected.push(e);
+                candidates += 1;
+                if in_circle(t.p(a), t.p(b), t.p(c), t.p(t.tri[prev(f) as usize])) {
+                    expected.push(e);
+                }
             }
         }
     }
-    assert!(expected.len() > 100 && expected.len() < 3 * t.slots() / 2, "{}", expected.len());
+    assert!(expected.len() > 20 && expected.len() < candidates, "{} of {candidates}", expected.len());
     assert!((0..t.slots() as u32 * 3).any(|e| t.is_fixed(e)));
     assert_eq!(got, expected);
 }
