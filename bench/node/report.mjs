@@ -67,9 +67,28 @@ L.push('');
 
 L.push('## Growth: time per triangle from 10^4 to 10^6');
 L.push('');
+L.push('Each case at 10^4, 10^5 and 10^6 back to back (fresh processes, warm calls as above), in five rounds: the sizes are the medians of the rounds, ' +
+  'the growth is the median of the rounds\' own 10^6 ÷ 10^4 (so that it compares runs seconds apart, not the table\'s groups minutes apart), with the range of the rounds. Target: within ±25 % (1.25).');
+L.push('');
+L.push('| case | 10^4 | 10^5 | 10^6 | 10^6 ÷ 10^4 (rounds) |');
+L.push('|---|---|---|---|---|');
+const med = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
+for (const [plat, name] of [['native', 'mesh/p2mesh'], ['wasm', 'mesh/p2mesh-wasm'], ['native', 'mesh/spade'], ['wasm', 'mesh/spade-wasm']]) {
+  const g = get(plat, `growth/${name}`, 0);
+  if (!g || g.rounds.length === 0) {
+    L.push(`| ${name} (${plat}) | — | — | — | — |`);
+    continue;
+  }
+  const at = (i) => `${(med(g.rounds.map((r) => r[i])) * 1e9).toFixed(0)} ns`;
+  const ratios = g.rounds.map((r) => r[2] / r[0]);
+  L.push(`| ${name} (${plat}) | ${at(0)} | ${at(1)} | ${at(2)} | ${med(ratios).toFixed(2)} (${Math.min(...ratios).toFixed(2)}–${Math.max(...ratios).toFixed(2)}) |`);
+}
+L.push('');
+L.push('The Delaunay rows of the tables above, per triangle (their sizes minutes apart):');
+L.push('');
 L.push('| case | 10^4 | 10^5 | 10^6 | 10^6 ÷ 10^4 |');
 L.push('|---|---|---|---|---|');
-for (const [plat, name] of [['native', 'delaunay/p2mesh'], ['wasm', 'delaunay/p2mesh-wasm'], ['native', 'mesh/p2mesh'], ['wasm', 'mesh/p2mesh-wasm'], ['native', 'mesh/spade'], ['wasm', 'mesh/spade-wasm']]) {
+for (const [plat, name] of [['native', 'delaunay/p2mesh'], ['wasm', 'delaunay/p2mesh-wasm']]) {
   const r = sizes.map((n) => get(plat, name, n));
   const g = r[0] && r[2] ? `${((r[2].median_s / r[2].count) / (r[0].median_s / r[0].count)).toFixed(2)}` : '—';
   L.push(`| ${name} (${plat}) | ${r.map(perItem).join(' | ')} | ${g} |`);

@@ -106,6 +106,30 @@ if (mode === 'case') {
       out.push(a);
     }
   }
+  // Growth: the three sizes of a case back to back in each of GROWTH_ROUNDS rounds (see the
+  // native harness): one round's 10^6 ÷ 10^4 compares processes a few seconds apart.
+  const GROWTH_ROUNDS = 5;
+  for (const k of ['mesh/p2mesh-wasm', 'mesh/spade-wasm']) {
+    const name = `growth/${k}`;
+    if (!name.startsWith(only)) continue;
+    const rounds = [];
+    for (let round = 0; round < GROWTH_ROUNDS; round++) {
+      const perTriangle = [];
+      for (const [n, r] of [[1e4, 15], [1e5, 5], [1e6, 1]]) {
+        try {
+          const line = execFileSync(process.execPath, ['--max-old-space-size=4096', self, 'case', k, String(n), String(r)], { encoding: 'utf8' }).trim();
+          const v = JSON.parse(line);
+          perTriangle.push(v.median_s / v.count);
+        } catch (e) {
+          console.error(`case ${k} ${n} failed: ${e.message}`);
+        }
+      }
+      if (perTriangle.length === 3) rounds.push(perTriangle);
+    }
+    const record = { platform: 'wasm', case: name, size: 0, rounds };
+    console.error(JSON.stringify(record));
+    out.push(record);
+  }
   writeFileSync(a ?? 'wasm.json', JSON.stringify(out, null, 1) + '\n');
 } else {
   console.error('usage: node run.mjs all OUT.json [PREFIX] | case NAME SIZE REPS');

@@ -40,6 +40,9 @@ fn vm_hwm() -> u64 {
         .map_or(0, |kb| kb * 1024)
 }
 
+/// Rounds of the growth measurement (each: 10^4, 10^5 and 10^6 of one case, back to back).
+const GROWTH_ROUNDS: usize = 5;
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(|a, b| a.partial_cmp(b).unwrap());
     v[v.len() / 2]
@@ -403,6 +406,43 @@ fn main() {
                     eprintln!("{line}");
                     lines.push(line);
                 }
+            }
+            // Growth: the three sizes of a case back to back in each of GROWTH_ROUNDS rounds, so
+            // that the ratio of one round's 10^6 and 10^4 times per triangle compares runs a few
+            // seconds apart (the groups above run minutes apart, and this machine's speed drifts
+            // by more than the growth in between).
+            for c in ["mesh/p2mesh", "mesh/spade"] {
+                let name = format!("growth/{c}");
+                if !(only.is_empty() || name.starts_with(&only)) {
+                    continue;
+                }
+                let mut rounds = Vec::new();
+                for _ in 0..GROWTH_ROUNDS {
+                    let mut per_triangle = Vec::new();
+                    for (n, reps) in [(10_000usize, 15usize), (100_000, 5), (1_000_000, 1)] {
+                        let o = Command::new(&exe)
+                            .args(["case", c, &n.to_string(), &reps.to_string()])
+                            .output()
+                            .unwrap();
+                        let line = String::from_utf8_lossy(&o.stdout).trim().to_string();
+                        match serde_json::from_str::<serde_json::Value>(&line) {
+                            Ok(v) => {
+                                let (t, count) = (v["median_s"].as_f64(), v["count"].as_f64());
+                                per_triangle.push(t.unwrap() / count.unwrap());
+                            }
+                            Err(_) => {
+                                eprintln!("case {c} {n} failed: {}", String::from_utf8_lossy(&o.stderr));
+                            }
+                        }
+                    }
+                    if per_triangle.len() == 3 {
+                        rounds.push(per_triangle);
+                    }
+                }
+                let record =
+                    serde_json::json!({ "platform": "native", "case": name, "size": 0, "rounds": rounds });
+                eprintln!("{record}");
+                lines.push(record.to_string());
             }
             std::fs::write(&out, format!("[\n{}\n]\n", lines.join(",\n"))).unwrap();
         }
