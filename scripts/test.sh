@@ -5,6 +5,7 @@
 #      format        cargo fmt --check (rustfmt.toml)
 #   1. native        cargo test (profile `ci`: optimised, overflow checks and debug assertions on)
 #      no-render     the wasm library without the renderer feature still compiles
+#      wasm-unit     the unit tests of wasm's own SIMD arithmetic, run in wasm32 under Node
 #      fuzz          scripts/fuzz.sh --ci: every fuzz target for a fixed number of inputs (about
 #                    20 s each) from the committed seeds with a fixed seed; FUZZ_SECONDS=600
 #                    bash scripts/fuzz.sh fuzzes longer on demand (see fuzz/README.md)
@@ -51,6 +52,17 @@ step format cargo fmt --check
 step native cargo test --profile ci
 # The package without the renderer (cargo feature `render` off) must keep compiling for wasm.
 step no-render cargo check --quiet --lib --no-default-features --target wasm32-unknown-unknown
+# The unit tests whose answers come from wasm's own instructions (geometry::Pair's f64x2 lanes
+# against the scalar operations, smoothing's side sort on them), compiled to wasm32 and run in
+# Node by wasm-bindgen-test-runner: natively they test the [f64; 2] fallback only.
+wasm_unit_tests() {
+  local filter
+  for filter in geometry::pair:: mesher::smooth::; do
+    CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+      cargo test --profile ci --target wasm32-unknown-unknown --lib "$filter" || return 1
+  done
+}
+step wasm-unit wasm_unit_tests
 step fuzz bash scripts/fuzz.sh --ci
 
 step build bash scripts/build.sh

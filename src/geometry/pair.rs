@@ -218,7 +218,8 @@ impl core::ops::AddAssign for Pair {
 
 /// Natively these check the `[f64; 2]` lanes; the `v128` ones run in Node with
 /// `CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner cargo test --profile ci
-/// --target wasm32-unknown-unknown --lib pair` (and `--lib smooth` for `shape`).
+/// --target wasm32-unknown-unknown --lib pair` (and `--lib smooth` for `shape`), the
+/// `wasm-unit` step of scripts/test.sh.
 #[cfg(test)]
 mod tests {
     use super::super::{max, min, min_length};
