@@ -177,37 +177,20 @@ impl Default for Pair {
     }
 }
 
-impl core::ops::Add for Pair {
-    type Output = Pair;
-    #[inline(always)]
-    fn add(self, other: Pair) -> Pair {
-        Pair(lanes::add(self.0, other.0))
-    }
+/// The arithmetic operators, each the lane operation of the same name.
+macro_rules! lanewise {
+    ($($trait:ident $method:ident),*) => {$(
+        impl core::ops::$trait for Pair {
+            type Output = Pair;
+            #[inline(always)]
+            fn $method(self, other: Pair) -> Pair {
+                Pair(lanes::$method(self.0, other.0))
+            }
+        }
+    )*};
 }
 
-impl core::ops::Sub for Pair {
-    type Output = Pair;
-    #[inline(always)]
-    fn sub(self, other: Pair) -> Pair {
-        Pair(lanes::sub(self.0, other.0))
-    }
-}
-
-impl core::ops::Mul for Pair {
-    type Output = Pair;
-    #[inline(always)]
-    fn mul(self, other: Pair) -> Pair {
-        Pair(lanes::mul(self.0, other.0))
-    }
-}
-
-impl core::ops::Div for Pair {
-    type Output = Pair;
-    #[inline(always)]
-    fn div(self, other: Pair) -> Pair {
-        Pair(lanes::div(self.0, other.0))
-    }
-}
+lanewise!(Add add, Sub sub, Mul mul, Div div);
 
 impl core::ops::AddAssign for Pair {
     #[inline(always)]
