@@ -105,8 +105,9 @@ impl Generator<'_> {
             let t = queue[head];
             head += 1;
             // The slot's state first: many popped slots hold a non-candidate by now (destroyed
-            // and reused since the generation began), skipped with one read. A known candidate was created inside the
-            // domain (a slot's region and state are only rewritten together).
+            // and reused since the generation began), skipped with one read. A known candidate
+            // was created inside the domain (a slot's region and state are only rewritten
+            // together).
             let known = state[t as usize];
             if known == NOT_CANDIDATE || !self.tri.alive(t) {
                 continue;
@@ -347,6 +348,27 @@ mod tests {
         let size = alpha * dist(cc, pa);
         let (limit, strict_limit) = candidate_limits(h);
         (!(size < limit && size < strict_limit), !(size < limit))
+    }
+
+    #[test]
+    fn a_generation_keeps_each_candidate_slot_once_in_queue_order() {
+        // Slots 0..8: candidates, non-candidates, undecided ones (the boundary triangulation's)
+        // and one already queued in this generation; the queue holds entries before `head`
+        // (popped) and repeats after it.
+        let mut state =
+            vec![CANDIDATE, NOT_CANDIDATE, UNKNOWN, CANDIDATE, QUEUED, NOT_CANDIDATE, CANDIDATE, UNKNOWN];
+        let mut queue = vec![5, 1, 3, 1, 0, 2, 3, 6, 4, 0, 7, 6, 5, 3];
+        distinct_candidates(&mut queue, 2, &mut state);
+        // The popped entries stay; after them each candidate once, first occurrence first, and
+        // every undecided entry (their repeats are caught at the pop, where they are decided).
+        assert_eq!(queue, vec![5, 1, 3, 0, 2, 6, 7]);
+        for t in [0, 3, 6] {
+            assert_eq!(state[t], QUEUED);
+        }
+        assert_eq!(
+            (state[1], state[2], state[5], state[7]),
+            (NOT_CANDIDATE, UNKNOWN, NOT_CANDIDATE, UNKNOWN)
+        );
     }
 
     #[test]
