@@ -73,6 +73,9 @@ if (mode === 'case') {
   const ROUNDS = 3;
   const out = [];
   const self = fileURLToPath(import.meta.url);
+  // One case in a fresh Node process; its record.
+  const runChild = (k, n, reps) =>
+    JSON.parse(execFileSync(process.execPath, ['--max-old-space-size=4096', self, 'case', k, String(n), String(reps)], { encoding: 'utf8' }).trim());
   const groups = [];
   for (const c of cases) {
     const g = groups.at(-1);
@@ -85,9 +88,7 @@ if (mode === 'case') {
     for (let round = 0; round < ROUNDS; round++) {
       for (const [k, n, r] of todo) {
         try {
-          const per = Math.max(1, Math.ceil(r / ROUNDS));
-          const line = execFileSync(process.execPath, ['--max-old-space-size=4096', self, 'case', k, String(n), String(per)], { encoding: 'utf8' }).trim();
-          const v = JSON.parse(line);
+          const v = runChild(k, n, Math.max(1, Math.ceil(r / ROUNDS)));
           const a = acc.get(k);
           if (!a) acc.set(k, { ...v, colds: [v.cold_s] });
           else {
@@ -117,8 +118,7 @@ if (mode === 'case') {
       const perTriangle = [];
       for (const [n, r] of [[1e4, 15], [1e5, 5], [1e6, 1]]) {
         try {
-          const line = execFileSync(process.execPath, ['--max-old-space-size=4096', self, 'case', k, String(n), String(r)], { encoding: 'utf8' }).trim();
-          const v = JSON.parse(line);
+          const v = runChild(k, n, r);
           perTriangle.push(v.median_s / v.count);
         } catch (e) {
           console.error(`case ${k} ${n} failed: ${e.message}`);

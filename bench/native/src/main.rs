@@ -40,6 +40,18 @@ fn vm_hwm() -> u64 {
         .map_or(0, |kb| kb * 1024)
 }
 
+/// Runs `exe case NAME SIZE REPS` in a fresh process and returns its record (None, reported,
+/// when it failed).
+fn run_child(exe: &std::path::Path, name: &str, size: usize, reps: usize) -> Option<serde_json::Value> {
+    let o = Command::new(exe).args(["case", name, &size.to_string(), &reps.to_string()]).output().unwrap();
+    let line = String::from_utf8_lossy(&o.stdout).trim().to_string();
+    let v = serde_json::from_str::<serde_json::Value>(&line).ok();
+    if v.is_none() {
+        eprintln!("case {name} {size} failed: {}", String::from_utf8_lossy(&o.stderr));
+    }
+    v
+}
+
 /// Rounds of the growth measurement (each: 10^4, 10^5 and 10^6 of one case, back to back).
 const GROWTH_ROUNDS: usize = 5;
 
@@ -369,15 +381,7 @@ fn main() {
                 for _ in 0..ROUNDS {
                     for (j, &(c, n, r)) in group.iter().enumerate() {
                         let per = r.div_ceil(ROUNDS).max(1);
-                        let o = Command::new(&exe)
-                            .args(["case", c, &n.to_string(), &per.to_string()])
-                            .output()
-                            .unwrap();
-                        let line = String::from_utf8_lossy(&o.stdout).trim().to_string();
-                        let Ok(v) = serde_json::from_str::<serde_json::Value>(&line) else {
-                            eprintln!("case {c} {n} failed: {}", String::from_utf8_lossy(&o.stderr));
-                            continue;
-                        };
+                        let Some(v) = run_child(&exe, c, n, per) else { continue };
                         acc[j] = Some(match acc[j].take() {
                             None => v,
                             Some(mut a) => {
@@ -420,19 +424,8 @@ fn main() {
                 for _ in 0..GROWTH_ROUNDS {
                     let mut per_triangle = Vec::new();
                     for (n, reps) in [(10_000usize, 15usize), (100_000, 5), (1_000_000, 1)] {
-                        let o = Command::new(&exe)
-                            .args(["case", c, &n.to_string(), &reps.to_string()])
-                            .output()
-                            .unwrap();
-                        let line = String::from_utf8_lossy(&o.stdout).trim().to_string();
-                        match serde_json::from_str::<serde_json::Value>(&line) {
-                            Ok(v) => {
-                                let (t, count) = (v["median_s"].as_f64(), v["count"].as_f64());
-                                per_triangle.push(t.unwrap() / count.unwrap());
-                            }
-                            Err(_) => {
-                                eprintln!("case {c} {n} failed: {}", String::from_utf8_lossy(&o.stderr));
-                            }
+                        if let Some(v) = run_child(&exe, c, n, reps) {
+                            per_triangle.push(v["median_s"].as_f64().unwrap() / v["count"].as_f64().unwrap());
                         }
                     }
                     if per_triangle.len() == 3 {
