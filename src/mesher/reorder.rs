@@ -11,7 +11,7 @@ use crate::delaunay::radix_sort_high32;
 use crate::error::Result;
 use crate::geometry::{hilbert_index, max, min, Point};
 use crate::mesh::NONE;
-use crate::triangulation::{by_vertex, inverse};
+use crate::triangulation::{by_vertex, inverse, Renumbering};
 
 /// Meshes with fewer triangles fit the caches as they are: renumbering them buys nothing.
 const REORDER_FROM: usize = 1 << 15;
@@ -50,37 +50,38 @@ impl Generator<'_> {
         let n = tri.pts.len();
         let mut keys: Vec<u64> = (first..n).map(|v| key(tri.pts[v]) | v as u64).collect();
         radix_sort_high32(&mut keys, 2 * bits)?;
-        // Both ways: new-to-old for the gathers, old-to-new for the ids they map.
-        let old_vertex: Vec<u32> = (0..first as u32).chain(keys.iter().map(|&k| k as u32)).collect();
+        let old: Vec<u32> = (0..first as u32).chain(keys.iter().map(|&k| k as u32)).collect();
         drop(keys);
-        let new_vertex = inverse(&old_vertex, n);
+        let vertices = Renumbering { new: inverse(&old, n), old };
 
         // Triangles by the new id of their lowest corner (ties by slot), a counting sort: the
-        // fans follow the nodes' order. Each live slot's key is found once (NONE: a free slot).
-        let low = |t: u32| tri.corners(t).iter().map(|&v| new_vertex[v as usize]).min().unwrap_or(0);
-        let lows: Vec<u32> =
+        // fans follow the nodes' order. Each live slot's key is found once (NONE: a free slot),
+        // and replaced by the slot's new id when the sort places it.
+        let low = |t: u32| tri.corners(t).iter().map(|&v| vertices.new[v as usize]).min().unwrap_or(0);
+        let mut new_slot: Vec<u32> =
             (0..tri.slots() as u32).map(|t| if tri.alive(t) { low(t) } else { NONE }).collect();
         let mut start = vec![0u32; n + 1];
-        for &l in lows.iter().filter(|&&l| l != NONE) {
+        for &l in new_slot.iter().filter(|&&l| l != NONE) {
             start[l as usize + 1] += 1;
         }
         for v in 0..n {
             start[v + 1] += start[v];
         }
         let mut old_slot = vec![0u32; start[n] as usize];
-        for (t, &l) in lows.iter().enumerate().filter(|&(_, &l)| l != NONE) {
-            let at = &mut start[l as usize];
+        for (t, slot) in new_slot.iter_mut().enumerate().filter(|(_, l)| **l != NONE) {
+            let at = &mut start[*slot as usize];
             old_slot[*at as usize] = t as u32;
+            *slot = *at;
             *at += 1;
         }
-        drop(lows);
         drop(start);
 
-        self.tri.permute(&new_vertex, &old_vertex, &old_slot);
-        by_vertex(&mut self.h, &old_vertex, |x| x);
-        by_vertex(&mut self.vcurve, &old_vertex, |x| x);
-        by_vertex(&mut self.vt, &old_vertex, |x| x);
-        by_vertex(&mut self.sharp, &old_vertex, |x| x);
+        self.tri.permute(&vertices, &Renumbering { old: old_slot, new: new_slot });
+        let old_vertex = &vertices.old;
+        by_vertex(&mut self.h, old_vertex, |x| x);
+        by_vertex(&mut self.vcurve, old_vertex, |x| x);
+        by_vertex(&mut self.vt, old_vertex, |x| x);
+        by_vertex(&mut self.sharp, old_vertex, |x| x);
         Ok(())
     }
 }

@@ -23,7 +23,7 @@ mod permute;
 
 pub use constrain::ConstrainError;
 pub use insert::{Cavity, Located};
-pub(crate) use permute::{by_vertex, inverse};
+pub(crate) use permute::{by_vertex, inverse, Renumbering};
 
 use crate::geometry::{in_circle, orient, Orientation, Point};
 use crate::mesh::NONE;

@@ -4,20 +4,28 @@
 use super::{Subsegment, Triangulation, FIXED};
 use crate::mesh::NONE;
 
-impl Triangulation {
-    /// Renumbers the vertices (`new_vertex[old]` is the new id of vertex `old`, a permutation
-    /// that keeps the enclosing vertices 0, 1, 2) and the triangles (`old_slot[new]` is the old
-    /// slot of the triangle that gets slot `new`; every live triangle exactly once). Free slots
-    /// are dropped. `old_vertex` is the inverse of `new_vertex` (`old_vertex[new]` = old id).
-    /// The arrays are rebuilt one at a time, so the extra memory stays at about one of them.
-    pub fn permute(&mut self, new_vertex: &[u32], old_vertex: &[u32], old_slot: &[u32]) {
-        debug_assert_eq!(new_vertex.len(), self.pts.len());
-        debug_assert_eq!(old_vertex.len(), self.pts.len());
-        let new_slot = inverse(old_slot, self.slots());
-        let halfedge = |e: u32| if e == NONE { NONE } else { 3 * new_slot[(e / 3) as usize] + e % 3 };
+/// A renumbering of ids, both ways: `old[new]` is the old id of new id `new` (for gathers),
+/// `new[old]` the new id of old id `old` (for the ids the arrays hold; [`NONE`] for an id the
+/// renumbering drops).
+pub struct Renumbering {
+    pub old: Vec<u32>,
+    pub new: Vec<u32>,
+}
 
-        by_vertex(&mut self.pts, old_vertex, |p| p);
-        by_vertex(&mut self.vert_edge, old_vertex, halfedge);
+impl Triangulation {
+    /// Renumbers the vertices (a permutation that keeps the enclosing vertices 0, 1, 2) and the
+    /// triangle slots (every live triangle exactly once; free slots are dropped), keeping the
+    /// triangulation the same. The arrays are rebuilt one at a time, each halfedge array into
+    /// the one rebuilt before it, so the extra memory stays at about one of them.
+    pub fn permute(&mut self, vertices: &Renumbering, slots: &Renumbering) {
+        debug_assert_eq!(vertices.new.len(), self.pts.len());
+        debug_assert_eq!(vertices.old.len(), self.pts.len());
+        debug_assert_eq!(slots.new.len(), self.slots());
+        let (new_vertex, old_slot) = (&vertices.new, &slots.old);
+        let halfedge = |e: u32| if e == NONE { NONE } else { 3 * slots.new[(e / 3) as usize] + e % 3 };
+
+        by_vertex(&mut self.pts, &vertices.old, |p| p);
+        by_vertex(&mut self.vert_edge, &vertices.old, halfedge);
         // The cavity scratch is not carried over: a fan slot is written before it is read in
         // every commit (and `fan_edge_to` checks what it finds), and every stamp is older than
         // the next cavity search's generation, whichever vertex or slot it ends up on.
@@ -25,26 +33,23 @@ impl Triangulation {
         for s in &mut self.subsegs {
             *s = Subsegment { a: new_vertex[s.a as usize], b: new_vertex[s.b as usize], ..*s };
         }
-        per_halfedge(&mut self.tri, old_slot, |v| new_vertex[v as usize]);
+        let tri = per_halfedge(&self.tri, old_slot, Vec::with_capacity(self.tri.capacity()), |_, _, v| {
+            new_vertex[v as usize]
+        });
+        let spare = std::mem::replace(&mut self.tri, tri);
         // (The fixed flag stays with its halfedge.) `seg` is read only for fixed halfedges, and
         // they are few (the boundary's): their entries are listed during this pass and moved in
         // place after it, the other entries left stale.
         let mut fixed: Vec<(u32, u32)> = Vec::new();
-        let mut twin = Vec::with_capacity(self.twin.capacity());
-        for (n, &o) in old_slot.iter().enumerate() {
-            for k in 0..3 {
-                let (old, new) = (3 * o + k, 3 * n as u32 + k);
-                let raw = self.twin[old as usize];
-                twin.push(if raw == NONE {
-                    NONE
-                } else {
-                    if raw & FIXED != 0 {
-                        fixed.push((new, self.seg[old as usize]));
-                    }
-                    halfedge(raw & !FIXED) | raw & FIXED
-                });
+        let twin = per_halfedge(&self.twin, old_slot, spare, |old, new, raw| {
+            if raw == NONE {
+                return NONE;
             }
-        }
+            if raw & FIXED != 0 {
+                fixed.push((new, self.seg[old as usize]));
+            }
+            halfedge(raw & !FIXED) | raw & FIXED
+        });
         self.twin = twin;
         self.seg.truncate(self.twin.len());
         for (e, s) in fixed {
@@ -69,6 +74,30 @@ impl Triangulation {
     }
 }
 
+impl Triangulation {
+    /// Output compaction in place: slot `to` gets an element's corner ids and neighbour ids
+    /// (plain values: no fixed flag is read from them). Compacting in slot order, with `to` at
+    /// most the slot just read, overwrites only slots already read.
+    pub fn overwrite_slot(&mut self, to: u32, corners: [u32; 3], neighbours: [u32; 3]) {
+        let i = 3 * to as usize;
+        self.tri[i..i + 3].copy_from_slice(&corners);
+        self.twin[i..i + 3].copy_from_slice(&neighbours);
+    }
+
+    /// The corner and neighbour arrays of the first `n` slots written by
+    /// [`Triangulation::overwrite_slot`], handed over (an output reuses them rather than
+    /// allocating its own). Nothing else may be called afterwards.
+    pub fn take_compacted(&mut self, n: usize) -> (Vec<u32>, Vec<u32>) {
+        let mut arrays = [std::mem::take(&mut self.tri), std::mem::take(&mut self.twin)];
+        for a in &mut arrays {
+            a.truncate(3 * n);
+            a.shrink_to_fit();
+        }
+        let [corners, neighbours] = arrays;
+        (corners, neighbours)
+    }
+}
+
 /// The old-to-new map of a new-to-old `order` over `n` ids (`order[new] = old`, each old id at
 /// most once): `inverse[old] = new`, [`NONE`] for an id `order` leaves out.
 pub(crate) fn inverse(order: &[u32], n: usize) -> Vec<u32> {
@@ -87,14 +116,22 @@ pub(crate) fn by_vertex<T: Copy>(values: &mut Vec<T>, old_vertex: &[u32], map: i
     *values = out;
 }
 
-/// The three halfedge values of each slot in `old_slot`, in that order (mapped).
-fn per_halfedge(values: &mut Vec<u32>, old_slot: &[u32], map: impl Fn(u32) -> u32) {
-    let mut out = Vec::with_capacity(values.capacity());
-    for &o in old_slot {
-        let i = 3 * o as usize;
-        out.extend(values[i..i + 3].iter().map(|&x| map(x)));
+/// The three halfedge values of each slot in `old_slot`, in that order, written into `out` (whose
+/// contents are dropped; reusing a spent array saves the fresh pages a new one costs); `map` gets
+/// the old halfedge id, the new one and the value.
+fn per_halfedge(
+    values: &[u32],
+    old_slot: &[u32],
+    mut out: Vec<u32>,
+    mut map: impl FnMut(u32, u32, u32) -> u32,
+) -> Vec<u32> {
+    out.clear();
+    for (n, &o) in old_slot.iter().enumerate() {
+        let (old, new) = (3 * o, 3 * n as u32);
+        let v = &values[old as usize..old as usize + 3];
+        out.extend_from_slice(&[map(old, new, v[0]), map(old + 1, new + 1, v[1]), map(old + 2, new + 2, v[2])]);
     }
-    *values = out;
+    out
 }
 
 /// The value of each slot in `old_slot`, in that order.
