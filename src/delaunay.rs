@@ -124,7 +124,7 @@ fn hilbert_order(coords: &[f64]) -> Result<(Vec<u32>, f64)> {
         let key = (round << (2 * bits)) | hilbert_index(qx, qy, bits);
         (u64::from(key) << 32) | i as u64
     }));
-    radix_sort_high32(&mut keys, 2 * bits + 6)?;
+    radix_sort_high32(&mut keys, &mut Vec::new(), 2 * bits + 6)?;
     Ok((keys.into_iter().map(|k| k as u32).collect(), side))
 }
 
@@ -140,16 +140,17 @@ fn mix(i: u64) -> u32 {
 /// Stable LSD radix sort of the keys by their high 32 bits, of which only the low `key_bits` are
 /// used; the low 32 bits (point ids, already increasing) break ties. The digits are as narrow as
 /// the fewest passes of at most 16 bits allow (22 bits: two passes of 11), so that the scatter
-/// writes go to fewer places at once.
-pub(crate) fn radix_sort_high32(keys: &mut Vec<u64>, key_bits: u32) -> Result<()> {
+/// writes go to fewer places at once. `tmp` is scratch (reused by callers that sort often: a
+/// fresh array costs its pages again).
+pub(crate) fn radix_sort_high32(keys: &mut Vec<u64>, tmp: &mut Vec<u64>, key_bits: u32) -> Result<()> {
     if key_bits == 0 {
         return Ok(());
     }
     let passes = key_bits.div_ceil(16);
     let digit = key_bits.div_ceil(passes);
     let mask = (1u64 << digit) - 1;
-    let mut tmp: Vec<u64> = Vec::new();
-    reserve(&mut tmp, keys.len())?;
+    tmp.clear();
+    reserve(tmp, keys.len())?;
     tmp.resize(keys.len(), 0);
     let mut count = vec![0usize; 1 << digit];
     for pass in 0..passes {
@@ -169,7 +170,7 @@ pub(crate) fn radix_sort_high32(keys: &mut Vec<u64>, key_bits: u32) -> Result<()
             tmp[*slot] = k;
             *slot += 1;
         }
-        std::mem::swap(keys, &mut tmp);
+        std::mem::swap(keys, tmp);
     }
     Ok(())
 }

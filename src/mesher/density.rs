@@ -89,13 +89,12 @@ impl Generator<'_> {
         let side = (hi[0] - lo[0]).max(hi[1] - lo[1]);
         let scale = if side > 0.0 { 65535.0 / side } else { 0.0 };
         let mut generation_end = 0usize;
-        let mut keyed: Vec<u64> = Vec::new();
         // Each element is visited once per creation; the queue cannot outgrow the node cap.
         while head < queue.len() {
             if head >= generation_end {
                 distinct_candidates(&mut queue, head, &mut state);
                 if queue.len() - head >= SORTED_GENERATION && self.tri.slots() >= SORTED_FROM_SLOTS {
-                    sort_generation(&mut queue[head..], &mut keyed, &self.tri, lo, scale)?;
+                    sort_generation(&mut queue[head..], &mut self.sort_buffers, &self.tri, lo, scale)?;
                 }
                 generation_end = queue.len();
                 if head == generation_end {
@@ -249,10 +248,11 @@ fn distinct_candidates(queue: &mut Vec<u32>, head: usize, state: &mut [u8]) {
 
 /// Sorts a generation of the density queue along a Hilbert curve of its elements' first
 /// corners, on a grid of about four cells per element (finer buys no locality) over the box
-/// from `lo` (`scale`: 16-bit grid units per unit length); `keyed` is scratch.
+/// from `lo` (`scale`: 16-bit grid units per unit length); the buffers (keys, radix scratch) are
+/// scratch.
 fn sort_generation(
     generation: &mut [u32],
-    keyed: &mut Vec<u64>,
+    [keyed, tmp]: &mut [Vec<u64>; 2],
     tri: &Triangulation,
     lo: Point,
     scale: f64,
@@ -284,7 +284,7 @@ fn sort_generation(
         let key = crate::geometry::hilbert_index(cell >> 16, cell & 0xffff, bits);
         *k = (u64::from(key) << 32) | (*k & 0xffff_ffff);
     }
-    crate::delaunay::radix_sort_high32(keyed, 2 * bits)?;
+    crate::delaunay::radix_sort_high32(keyed, tmp, 2 * bits)?;
     for (slot, &k) in generation.iter_mut().zip(keyed.iter()) {
         *slot = k as u32;
     }

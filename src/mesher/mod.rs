@@ -92,6 +92,7 @@ impl<'a> Generator<'a> {
             options,
             report: Report { refinement_complete: true, ..Report::default() },
             cav: Cavity::new(),
+            sort_buffers: [Vec::new(), Vec::new()],
             output_edges: Vec::new(),
             trace,
         };
@@ -153,6 +154,9 @@ pub(crate) struct Generator<'a> {
     pub options: &'a Options,
     pub report: Report,
     pub cav: Cavity,
+    /// Sort keys and their radix scratch, shared by density insertion's generation sorts and the
+    /// spatial renumbering, which frees them (fresh arrays would cost their pages again).
+    pub sort_buffers: [Vec<u64>; 2],
     /// Per boundary edge of the last output: its halfedge.
     pub output_edges: Vec<u32>,
     /// Learning mode's recorder (None: nothing is recorded).

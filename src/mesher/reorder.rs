@@ -20,6 +20,8 @@ impl Generator<'_> {
     /// Renumbers the vertices from `first` on along a Hilbert curve, and the triangles by their
     /// lowest new corner id.
     pub(super) fn reorder(&mut self, first: usize) -> Result<()> {
+        // The last sort: its buffers are freed on the way out.
+        let [mut keys, mut tmp] = std::mem::take(&mut self.sort_buffers);
         let tri = &self.tri;
         if tri.slots() < REORDER_FROM {
             return Ok(());
@@ -48,10 +50,11 @@ impl Generator<'_> {
         };
 
         let n = tri.pts.len();
-        let mut keys: Vec<u64> = (first..n).map(|v| key(tri.pts[v]) | v as u64).collect();
-        radix_sort_high32(&mut keys, 2 * bits)?;
+        keys.clear();
+        keys.extend((first..n).map(|v| key(tri.pts[v]) | v as u64));
+        radix_sort_high32(&mut keys, &mut tmp, 2 * bits)?;
         let old: Vec<u32> = (0..first as u32).chain(keys.iter().map(|&k| k as u32)).collect();
-        drop(keys);
+        drop((keys, tmp));
         let vertices = Renumbering { new: inverse(&old, n), old };
 
         // Triangles by the new id of their lowest corner (ties by slot), a counting sort: the
@@ -76,12 +79,13 @@ impl Generator<'_> {
         }
         drop(start);
 
-        self.tri.permute(&vertices, &Renumbering { old: old_slot, new: new_slot });
+        // Each gather fills the array the one before it spent.
+        let spent = self.tri.permute(&vertices, &Renumbering { old: old_slot, new: new_slot });
         let old_vertex = &vertices.old;
-        by_vertex(&mut self.h, old_vertex, |x| x);
-        by_vertex(&mut self.vcurve, old_vertex, |x| x);
-        by_vertex(&mut self.vt, old_vertex, |x| x);
-        by_vertex(&mut self.sharp, old_vertex, |x| x);
+        by_vertex(&mut self.vcurve, old_vertex, spent, |x| x);
+        let spent = by_vertex(&mut self.h, old_vertex, Vec::new(), |x| x);
+        by_vertex(&mut self.vt, old_vertex, spent, |x| x);
+        by_vertex(&mut self.sharp, old_vertex, Vec::new(), |x| x);
         Ok(())
     }
 }

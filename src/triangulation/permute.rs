@@ -16,16 +16,17 @@ impl Triangulation {
     /// Renumbers the vertices (a permutation that keeps the enclosing vertices 0, 1, 2) and the
     /// triangle slots (every live triangle exactly once; free slots are dropped), keeping the
     /// triangulation the same. The arrays are rebuilt one at a time, each halfedge array into
-    /// the one rebuilt before it, so the extra memory stays at about one of them.
-    pub fn permute(&mut self, vertices: &Renumbering, slots: &Renumbering) {
+    /// the one rebuilt before it, so the extra memory stays at about one of them. Returns a spent
+    /// `u32` array as long as the vertex arrays, for the caller's next gather.
+    pub fn permute(&mut self, vertices: &Renumbering, slots: &Renumbering) -> Vec<u32> {
         debug_assert_eq!(vertices.new.len(), self.pts.len());
         debug_assert_eq!(vertices.old.len(), self.pts.len());
         debug_assert_eq!(slots.new.len(), self.slots());
         let (new_vertex, old_slot) = (&vertices.new, &slots.old);
         let halfedge = |e: u32| if e == NONE { NONE } else { 3 * slots.new[(e / 3) as usize] + e % 3 };
 
-        by_vertex(&mut self.pts, &vertices.old, |p| p);
-        by_vertex(&mut self.vert_edge, &vertices.old, halfedge);
+        by_vertex(&mut self.pts, &vertices.old, Vec::new(), |p| p);
+        let spent = by_vertex(&mut self.vert_edge, &vertices.old, Vec::new(), halfedge);
         // The cavity scratch is not carried over: a fan slot is written before it is read in
         // every commit (and `fan_edge_to` checks what it finds), and every stamp is older than
         // the next cavity search's generation, whichever vertex or slot it ends up on.
@@ -58,6 +59,7 @@ impl Triangulation {
         per_triangle(&mut self.inside, old_slot);
         self.stamp.truncate(old_slot.len());
         self.free.clear();
+        spent
     }
 }
 
@@ -108,12 +110,19 @@ pub(crate) fn inverse(order: &[u32], n: usize) -> Vec<u32> {
     inverse
 }
 
-/// `values[old_vertex[v]]` moved to `v` (mapped), keeping the capacity: a gather in the new
-/// order (`old_vertex` is new-to-old).
-pub(crate) fn by_vertex<T: Copy>(values: &mut Vec<T>, old_vertex: &[u32], map: impl Fn(T) -> T) {
-    let mut out = Vec::with_capacity(values.capacity());
-    out.extend(old_vertex.iter().map(|&o| map(values[o as usize])));
-    *values = out;
+/// `values[old_vertex[v]]` moved to `v` (mapped): a gather in the new order (`old_vertex` is
+/// new-to-old) into `spare` (its contents dropped, its capacity grown to that of `values` if
+/// short). Returns the array `values` had, spent, for the next gather of the same type.
+pub(crate) fn by_vertex<T: Copy>(
+    values: &mut Vec<T>,
+    old_vertex: &[u32],
+    mut spare: Vec<T>,
+    map: impl Fn(T) -> T,
+) -> Vec<T> {
+    spare.clear();
+    spare.reserve(values.capacity());
+    spare.extend(old_vertex.iter().map(|&o| map(values[o as usize])));
+    std::mem::replace(values, spare)
 }
 
 /// The three halfedge values of each slot in `old_slot`, in that order, written into `out` (whose
@@ -129,7 +138,11 @@ fn per_halfedge(
     for (n, &o) in old_slot.iter().enumerate() {
         let (old, new) = (3 * o, 3 * n as u32);
         let v = &values[old as usize..old as usize + 3];
-        out.extend_from_slice(&[map(old, new, v[0]), map(old + 1, new + 1, v[1]), map(old + 2, new + 2, v[2])]);
+        out.extend_from_slice(&[
+            map(old, new, v[0]),
+            map(old + 1, new + 1, v[1]),
+            map(old + 2, new + 2, v[2]),
+        ]);
     }
     out
 }
