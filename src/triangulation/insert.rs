@@ -261,7 +261,7 @@ impl Triangulation {
             // The two fan sides are linked below; `seg` is written only for a fixed edge.
             self.twin[i..i + 3].copy_from_slice(&[outer_raw, NONE, NONE]);
             if s != NONE {
-                self.seg[i] = s;
+                self.set_seg(i as u32, s);
             }
             // (The outer side already carries the same fixed id and flag: twins share them.)
             if outer_raw != NONE {

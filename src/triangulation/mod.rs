@@ -9,7 +9,8 @@
 //!
 //! The stored `twin` entry also carries the fixed flag in bit 31 ([`FIXED`]), so that the walks
 //! and the cavity search learn whether an edge is fixed from the array they read anyway; `seg`
-//! is read only for the id of a fixed edge. Halfedge ids stay below bit 31 because a
+//! is read only for the id of a fixed edge, so it is a map over the fixed halfedges alone (a few
+//! per boundary edge, not 12 bytes per triangle). Halfedge ids stay below bit 31 because a
 //! triangulation holds at most [`MAX_VERTICES`] vertices (the generator's node cap enforces it).
 //!
 //! The triangulation always covers a large enclosing triangle (three *super* vertices `0, 1, 2`),
@@ -24,6 +25,9 @@ mod permute;
 pub use constrain::ConstrainError;
 pub use insert::{Cavity, Located};
 pub(crate) use permute::{by_vertex, inverse, Renumbering};
+
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 use crate::geometry::{in_circle, orient, Orientation, Point};
 use crate::mesh::NONE;
@@ -73,15 +77,41 @@ pub struct Subsegment {
     pub tb: f64,
 }
 
+/// Hashes the halfedge ids that key [`Triangulation`]'s `seg` map: one multiplication by an odd
+/// constant (a bijection, so distinct ids never collide in full). Fixed, unlike the standard
+/// hasher's random keys, so the map behaves the same in every run.
+#[derive(Default)]
+struct HalfedgeHasher(u64);
+
+impl Hasher for HalfedgeHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0.rotate_left(8) ^ u64::from(b)).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        }
+    }
+
+    fn write_u32(&mut self, id: u32) {
+        self.0 = u64::from(id).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+type SegMap = HashMap<u32, u32, BuildHasherDefault<HalfedgeHasher>>;
+
 /// The triangulation. See the module doc for the conventions.
 pub struct Triangulation {
     pub pts: Vec<Point>,
     pub tri: Vec<u32>,
     /// Per halfedge: the twin, with the [`FIXED`] flag (read through [`Triangulation::twin`]).
     twin: Vec<u32>,
-    /// Per halfedge: the subsegment of a fixed edge (read through [`Triangulation::seg`], written
-    /// with the flag by [`Triangulation::fix`] and `link`; stale where the flag is clear).
-    seg: Vec<u32>,
+    /// Fixed halfedge → its subsegment (read through [`Triangulation::seg`], written with the flag
+    /// by [`Triangulation::fix`], `link` and cavity commits). The entries of halfedge ids no
+    /// longer fixed linger (cavities and flips move a fixed edge to new ids) and are never read;
+    /// the renumbering keeps only the live ones.
+    seg: SegMap,
     pub inside: Vec<bool>,
     /// One halfedge leaving each vertex (NONE before the vertex is inserted).
     pub vert_edge: Vec<u32>,
@@ -106,7 +136,7 @@ impl Triangulation {
             pts: vec![[-3.0 * s, -3.0 * s], [3.0 * s, -3.0 * s], [0.0, 3.0 * s]],
             tri: vec![0, 1, 2],
             twin: vec![NONE; 3],
-            seg: vec![NONE; 3],
+            seg: SegMap::default(),
             inside: vec![false],
             vert_edge: vec![0, 1, 2],
             subsegs: Vec::new(),
@@ -128,7 +158,6 @@ impl Triangulation {
         self.fan_stamp.try_reserve(extra)?;
         self.tri.try_reserve(6 * extra)?;
         self.twin.try_reserve(6 * extra)?;
-        self.seg.try_reserve(6 * extra)?;
         self.inside.try_reserve(2 * extra)?;
         self.stamp.try_reserve(2 * extra)?;
         Ok(())
@@ -190,10 +219,26 @@ impl Triangulation {
     #[inline]
     pub fn seg(&self, e: u32) -> u32 {
         if self.is_fixed(e) {
-            self.seg[e as usize]
+            self.fixed_seg(e)
         } else {
             NONE
         }
+    }
+
+    /// The map lookup of [`Triangulation::seg`], kept out of line: fixed edges are rare, and the
+    /// loops that ask stay tight.
+    #[cold]
+    #[inline(never)]
+    fn fixed_seg(&self, e: u32) -> u32 {
+        self.seg.get(&e).copied().unwrap_or(NONE)
+    }
+
+    /// Records subsegment `s` for halfedge `e` (which the caller flags fixed), out of line for the
+    /// same reason.
+    #[cold]
+    #[inline(never)]
+    fn set_seg(&mut self, e: u32, s: u32) {
+        self.seg.insert(e, s);
     }
 
     /// True for one of the three enclosing vertices.
@@ -208,13 +253,13 @@ impl Triangulation {
         if a != NONE {
             self.twin[a as usize] = tag(b, s);
             if s != NONE {
-                self.seg[a as usize] = s;
+                self.set_seg(a, s);
             }
         }
         if b != NONE {
             self.twin[b as usize] = tag(a, s);
             if s != NONE {
-                self.seg[b as usize] = s;
+                self.set_seg(b, s);
             }
         }
     }
@@ -224,10 +269,10 @@ impl Triangulation {
         let f = self.twin(e);
         debug_assert!(f != NONE, "a hull edge is never fixed");
         self.twin[e as usize] = tag(f, s);
-        self.seg[e as usize] = s;
+        self.set_seg(e, s);
         if f != NONE {
             self.twin[f as usize] = tag(e, s);
-            self.seg[f as usize] = s;
+            self.set_seg(f, s);
         }
     }
 
@@ -239,7 +284,6 @@ impl Triangulation {
             let t = self.slots() as u32;
             self.tri.extend_from_slice(&[NONE; 3]);
             self.twin.extend_from_slice(&[NONE; 3]);
-            self.seg.extend_from_slice(&[NONE; 3]);
             self.inside.push(false);
             self.stamp.push(0);
             t
@@ -487,7 +531,7 @@ impl Triangulation {
             }
             for i in 0..3 {
                 let e = 3 * t + i;
-                if self.is_fixed(e) && self.seg[e as usize] == NONE {
+                if self.is_fixed(e) && !self.seg.contains_key(&e) {
                     return Err(format!("fixed halfedge {e} has no subsegment"));
                 }
                 let f = self.twin(e);

@@ -38,24 +38,20 @@ impl Triangulation {
             new_vertex[v as usize]
         });
         let spare = std::mem::replace(&mut self.tri, tri);
-        // (The fixed flag stays with its halfedge.) `seg` is read only for fixed halfedges, and
-        // they are few (the boundary's): their entries are listed during this pass and moved in
-        // place after it, the other entries left stale.
-        let mut fixed: Vec<(u32, u32)> = Vec::new();
+        // (The fixed flag stays with its halfedge.) The subsegments of the fixed halfedges are
+        // listed during this pass under their new ids.
+        let mut seg = super::SegMap::default();
         let twin = per_halfedge(&self.twin, old_slot, spare, |old, new, raw| {
             if raw == NONE {
                 return NONE;
             }
             if raw & FIXED != 0 {
-                fixed.push((new, self.seg[old as usize]));
+                seg.insert(new, self.seg.get(&old).copied().unwrap_or(NONE));
             }
             halfedge(raw & !FIXED) | raw & FIXED
         });
         self.twin = twin;
-        self.seg.truncate(self.twin.len());
-        for (e, s) in fixed {
-            self.seg[e as usize] = s;
-        }
+        self.seg = seg;
         per_triangle(&mut self.inside, old_slot);
         self.stamp.truncate(old_slot.len());
         self.free.clear();
