@@ -67,7 +67,7 @@ L.push('');
 
 L.push('## Growth: time per triangle from 10^4 to 10^6');
 L.push('');
-L.push('Each case at 10^4, 10^5 and 10^6 back to back (fresh processes, warm calls as above), in five rounds: the sizes are the medians of the rounds, ' +
+L.push('Each case at 10^4, 10^5 and 10^6 back to back (fresh processes, warm calls as above), in seven rounds: the sizes are the medians of the rounds, ' +
   'the growth is the median of the rounds\' own 10^6 ÷ 10^4 (so that it compares runs seconds apart, not the table\'s groups minutes apart), with the range of the rounds. Target: within ±25 % (1.25).');
 L.push('');
 L.push('| case | 10^4 | 10^5 | 10^6 | 10^6 ÷ 10^4 (rounds) |');

@@ -109,7 +109,7 @@ if (mode === 'case') {
   }
   // Growth: the three sizes of a case back to back in each of GROWTH_ROUNDS rounds (see the
   // native harness): one round's 10^6 ÷ 10^4 compares processes a few seconds apart.
-  const GROWTH_ROUNDS = 5;
+  const GROWTH_ROUNDS = 7;
   for (const k of ['mesh/p2mesh-wasm', 'mesh/spade-wasm']) {
     const name = `growth/${k}`;
     if (!name.startsWith(only)) continue;

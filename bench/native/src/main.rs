@@ -53,7 +53,7 @@ fn run_child(exe: &std::path::Path, name: &str, size: usize, reps: usize) -> Opt
 }
 
 /// Rounds of the growth measurement (each: 10^4, 10^5 and 10^6 of one case, back to back).
-const GROWTH_ROUNDS: usize = 5;
+const GROWTH_ROUNDS: usize = 7;
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(|a, b| a.partial_cmp(b).unwrap());
