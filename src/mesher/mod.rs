@@ -337,4 +337,25 @@ mod tests {
             other => panic!("{:?}", other.map(|m| m.elements.len())),
         }
     }
+
+    /// Giving the generator up, the output compacts the elements and their neighbours in place
+    /// over the generator's own arrays; kept, it copies them out. Both give the same mesh, here
+    /// on a plate with a hole large enough to have been renumbered.
+    #[test]
+    fn the_output_in_place_equals_the_copied_one() {
+        let d = Domain::from_json(
+            r#"{ "boundary": ["M0 0 H4 V4 H0 Z", "M3 2 A1 1 0 1 0 1 2 A1 1 0 1 0 3 2 Z"], "h": 0.025 }"#,
+        )
+        .unwrap();
+        let options = Options { renumber: crate::Method::None, ..Options::default() };
+        let boundary = crate::domain::discretize(&d, options.max_nodes).unwrap();
+        let mut g = Generator::start(&boundary, &d.sizes, d.size_field.as_ref(), &options, None).unwrap();
+        assert!(g.tri.slots() >= reorder::REORDER_FROM);
+        let copied = g.output().unwrap();
+        let in_place = g.into_output().unwrap();
+        in_place.validate().unwrap();
+        assert_eq!(in_place.elements.len(), copied.elements.len());
+        assert_eq!(in_place, copied);
+        assert_eq!(in_place, mesh(&d, &options).unwrap());
+    }
 }

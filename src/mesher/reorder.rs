@@ -14,7 +14,7 @@ use crate::mesh::NONE;
 use crate::triangulation::{by_vertex, inverse, Renumbering};
 
 /// Meshes with fewer triangles fit the caches as they are: renumbering them buys nothing.
-const REORDER_FROM: usize = 1 << 15;
+pub(super) const REORDER_FROM: usize = 1 << 15;
 
 impl Generator<'_> {
     /// Renumbers the vertices from `first` on along a Hilbert curve, and the triangles by their
