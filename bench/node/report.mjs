@@ -68,20 +68,22 @@ L.push('');
 L.push('## Growth: time per triangle from 10^4 to 10^6');
 L.push('');
 L.push('Each case at 10^4, 10^5 and 10^6 back to back (fresh processes, warm calls as above), in seven rounds: the sizes are the medians of the rounds, ' +
-  'the growth is the median of the rounds\' own 10^6 ÷ 10^4 (so that it compares runs seconds apart, not the table\'s groups minutes apart), with the range of the rounds. Target: within ±25 % (1.25).');
+  'the growth is the median of the rounds\' own 10^6 ÷ 10^4 (so that it compares runs seconds apart, not the table\'s groups minutes apart), with the range of the rounds. Target: within ±25 % (1.25). ' +
+  'The last column divides the fastest 10^6 round by the fastest 10^4 round: on this shared machine a slow spell only ever adds time, and it can last through several rounds of one case, so the fastest rounds show the growth with the least of it (for reading only: the target is judged on the median).');
 L.push('');
-L.push('| case | 10^4 | 10^5 | 10^6 | 10^6 ÷ 10^4 (rounds) |');
-L.push('|---|---|---|---|---|');
+L.push('| case | 10^4 | 10^5 | 10^6 | 10^6 ÷ 10^4 (rounds) | fastest 10^6 ÷ fastest 10^4 |');
+L.push('|---|---|---|---|---|---|');
 const med = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
 for (const [plat, name] of [['native', 'mesh/p2mesh'], ['wasm', 'mesh/p2mesh-wasm'], ['native', 'mesh/spade'], ['wasm', 'mesh/spade-wasm']]) {
   const g = get(plat, `growth/${name}`, 0);
   if (!g || g.rounds.length === 0) {
-    L.push(`| ${name} (${plat}) | — | — | — | — |`);
+    L.push(`| ${name} (${plat}) | — | — | — | — | — |`);
     continue;
   }
   const at = (i) => `${(med(g.rounds.map((r) => r[i])) * 1e9).toFixed(0)} ns`;
   const ratios = g.rounds.map((r) => r[2] / r[0]);
-  L.push(`| ${name} (${plat}) | ${at(0)} | ${at(1)} | ${at(2)} | ${med(ratios).toFixed(2)} (${Math.min(...ratios).toFixed(2)}–${Math.max(...ratios).toFixed(2)}) |`);
+  const fastest = (i) => Math.min(...g.rounds.map((r) => r[i]));
+  L.push(`| ${name} (${plat}) | ${at(0)} | ${at(1)} | ${at(2)} | ${med(ratios).toFixed(2)} (${Math.min(...ratios).toFixed(2)}–${Math.max(...ratios).toFixed(2)}) | ${(fastest(2) / fastest(0)).toFixed(2)} |`);
 }
 L.push('');
 L.push('The Delaunay rows of the tables above, per triangle (their sizes minutes apart):');
