@@ -3,6 +3,13 @@
 //! and connect the node to the boundary of the opened block).
 
 use super::{next, tagged_fixed, untag, Triangulation, FIXED};
+
+/// Bit 31 of a slot's first corner entry while an open cavity holds the triangle (vertex ids stay
+/// below it: [`super::MAX_VERTICES`]); as a whole value, the mark of a fan origin in `fan_of`
+/// (slot ids stay below it too).
+const MARK: u32 = 1 << 31;
+
+const _: () = assert!(super::MAX_VERTICES < MARK as usize && super::MAX_SLOTS < MARK as usize);
 use crate::geometry::{dist2, in_circle, orient, Orientation, Point};
 use crate::mesh::NONE;
 
@@ -134,16 +141,13 @@ impl Triangulation {
     pub fn open_cavity(&mut self, p: Point, seeds: &[u32], crossable: u32, cav: &mut Cavity) -> bool {
         cav.triangles.clear();
         cav.boundary.clear();
-        self.generation = self.generation.wrapping_add(1);
-        if self.generation == 0 {
-            self.stamp.iter_mut().for_each(|s| *s = 0);
-            self.fan_stamp.iter_mut().for_each(|s| *s = 0);
-            self.generation = 1;
-        }
-        let g = self.generation;
+        // Membership is marked in each cavity triangle's first corner entry ([`MARK`]), which the
+        // search reads anyway, and cleared before the fan is checked.
         for &t in seeds {
-            if self.stamp[t as usize] != g {
-                self.stamp[t as usize] = g;
+            debug_assert!(self.alive(t));
+            let first = &mut self.tri[3 * t as usize];
+            if *first & MARK == 0 {
+                *first |= MARK;
                 cav.triangles.push(t);
             }
         }
@@ -166,12 +170,12 @@ impl Triangulation {
                     continue;
                 }
                 let u = (raw & !FIXED) / 3;
-                if self.stamp[u as usize] == g {
+                let [a, b, c] = self.corners(u);
+                if a & MARK != 0 {
                     continue;
                 }
-                let [a, b, c] = self.corners(u);
                 if in_circle(self.p(a), self.p(b), self.p(c), p) {
-                    self.stamp[u as usize] = g;
+                    self.tri[3 * u as usize] = a | MARK;
                     cav.triangles.push(u);
                 } else {
                     cav.boundary.push(e);
@@ -182,13 +186,16 @@ impl Triangulation {
         // A boundary entry whose twin triangle is in the cavity can only be a fixed edge (the
         // in-circle test of a triangle does not change, so one found outside stays outside): such
         // an edge would be lost inside the cavity, which is then refused.
-        if fixed_boundary {
-            for &e in &cav.boundary {
+        let swallows_fixed_edge = fixed_boundary
+            && cav.boundary.iter().any(|&e| {
                 let f = self.twin(e);
-                if f != NONE && self.stamp[(f / 3) as usize] == g {
-                    return false;
-                }
-            }
+                f != NONE && self.tri[3 * (f / 3) as usize] & MARK != 0
+            });
+        for &t in &cav.triangles {
+            self.tri[3 * t as usize] &= !MARK;
+        }
+        if swallows_fixed_edge {
+            return false;
         }
         // A disk triangulated without interior vertices has two more boundary edges than
         // triangles; anything else would orphan a vertex or leave a hole.
@@ -196,25 +203,32 @@ impl Triangulation {
             return false;
         }
         // The fan must be valid: every new triangle (origin, destination, p) strictly CCW, and
-        // every boundary vertex the origin of exactly one boundary edge.
-        for &e in &cav.boundary {
-            let a = self.tri[e as usize];
-            let b = self.tri[next(e) as usize];
-            if orient(self.p(a), self.p(b), p) != Orientation::Ccw {
-                return false;
-            }
-            if self.fan_stamp[a as usize] == g {
-                return false;
-            }
-            self.fan_stamp[a as usize] = g;
+        // every boundary vertex the origin of exactly one boundary edge. The origins are marked
+        // in their fan slots (`fan_of`, which every commit writes before it reads them), and
+        // the marks cleared again.
+        if cav.boundary.iter().any(|&e| {
+            let (a, b) = (self.tri[e as usize], self.tri[next(e) as usize]);
+            orient(self.p(a), self.p(b), p) != Orientation::Ccw
+        }) {
+            return false;
         }
+        let mut marked = 0;
+        let mut valid = true;
         for &e in &cav.boundary {
-            let b = self.tri[next(e) as usize];
-            if self.fan_stamp[b as usize] != g {
-                return false;
+            let a = self.tri[e as usize] as usize;
+            if self.fan_of[a] == MARK {
+                valid = false;
+                break;
             }
+            self.fan_of[a] = MARK;
+            marked += 1;
         }
-        true
+        valid =
+            valid && cav.boundary.iter().all(|&e| self.fan_of[self.tri[next(e) as usize] as usize] == MARK);
+        for &e in &cav.boundary[..marked] {
+            self.fan_of[self.tri[e as usize] as usize] = NONE;
+        }
+        valid
     }
 
     /// The distance from `p` to the nearest vertex of the cavity boundary: the shortest edge the
@@ -242,7 +256,6 @@ impl Triangulation {
         // The fan reuses the cavity's slots, last first (as if they had gone through the free
         // list), then free or new ones; a fan always has two triangles more than its cavity, so
         // no cavity slot is left over to free (and none needs clearing first).
-        // Their cavity stamps stay: every cavity search starts a new generation.
         let (m, n) = (cav.triangles.len(), edges.len());
         for &t in &cav.triangles[..m.saturating_sub(n)] {
             let i = 3 * t as usize;

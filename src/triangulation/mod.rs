@@ -117,11 +117,8 @@ pub struct Triangulation {
     pub vert_edge: Vec<u32>,
     pub subsegs: Vec<Subsegment>,
     free: Vec<u32>,
-    // Scratch for cavities: per-triangle visit stamp, per-vertex fan slot.
-    stamp: Vec<u32>,
-    generation: u32,
+    // Scratch for cavities: per-vertex fan slot.
     fan_of: Vec<u32>,
-    fan_stamp: Vec<u32>,
     walk_seed: u32,
     /// Deterministic work done so far (walk steps, cavity triangles, flips), for the work budget.
     pub work: u64,
@@ -141,10 +138,7 @@ impl Triangulation {
             vert_edge: vec![0, 1, 2],
             subsegs: Vec::new(),
             free: Vec::new(),
-            stamp: vec![0],
-            generation: 0,
             fan_of: vec![NONE; 3],
-            fan_stamp: vec![0; 3],
             walk_seed: 0x9E37_79B9,
             work: 0,
         }
@@ -155,11 +149,9 @@ impl Triangulation {
         self.pts.try_reserve(extra)?;
         self.vert_edge.try_reserve(extra)?;
         self.fan_of.try_reserve(extra)?;
-        self.fan_stamp.try_reserve(extra)?;
         self.tri.try_reserve(6 * extra)?;
         self.twin.try_reserve(6 * extra)?;
         self.inside.try_reserve(2 * extra)?;
-        self.stamp.try_reserve(2 * extra)?;
         Ok(())
     }
 
@@ -168,7 +160,6 @@ impl Triangulation {
         self.pts.push(p);
         self.vert_edge.push(NONE);
         self.fan_of.push(NONE);
-        self.fan_stamp.push(0);
         (self.pts.len() - 1) as u32
     }
 
@@ -285,7 +276,6 @@ impl Triangulation {
             self.tri.extend_from_slice(&[NONE; 3]);
             self.twin.extend_from_slice(&[NONE; 3]);
             self.inside.push(false);
-            self.stamp.push(0);
             t
         }
     }

@@ -27,9 +27,8 @@ impl Triangulation {
 
         by_vertex(&mut self.pts, &vertices.old, Vec::new(), |p| p);
         let spent = by_vertex(&mut self.vert_edge, &vertices.old, Vec::new(), halfedge);
-        // The cavity scratch is not carried over: a fan slot is written before it is read in
-        // every commit (and `fan_edge_to` checks what it finds), and every stamp is older than
-        // the next cavity search's generation, whichever vertex or slot it ends up on.
+        // The fan slots are not carried over: one is written before it is read in every commit
+        // (and `fan_edge_to` checks what it finds).
         self.fan_of.fill(NONE);
         for s in &mut self.subsegs {
             *s = Subsegment { a: new_vertex[s.a as usize], b: new_vertex[s.b as usize], ..*s };
@@ -53,22 +52,19 @@ impl Triangulation {
         self.twin = twin;
         self.seg = seg;
         per_triangle(&mut self.inside, old_slot);
-        self.stamp.truncate(old_slot.len());
         self.free.clear();
         spent
     }
 }
 
 impl Triangulation {
-    /// Frees the per-vertex arrays (coordinates included) and the cavity stamps, keeping the
+    /// Frees the per-vertex arrays (coordinates included) and the fan slots, keeping the
     /// triangles, their adjacency and the subsegments: what an output still reads. Nothing else
     /// may be called afterwards.
     pub fn release_vertex_arrays(&mut self) {
         self.pts = Vec::new();
         self.vert_edge = Vec::new();
         self.fan_of = Vec::new();
-        self.fan_stamp = Vec::new();
-        self.stamp = Vec::new();
     }
 }
 

@@ -158,8 +158,8 @@ fn permuting_vertices_and_slots_keeps_the_triangulation() {
     assert_eq!((s.a, s.b), (new_vertex[a as usize], new_vertex[b as usize]));
     let e = t.find_edge(s.a, s.b).expect("the fixed edge survives");
     assert_eq!(t.seg(e), 0);
-    // Insertion still works on the renumbered arrays, whose cavity scratch (fan slots, stamps)
-    // was reset or kept rather than permuted: every later cavity is still the exact one.
+    // Insertion still works on the renumbered arrays, whose fan slots were reset rather than
+    // permuted: every later cavity is still the exact one.
     let Located::In(home) = t.locate(0, [0.25, 0.75]) else { panic!("lost") };
     t.insert_with([0.25, 0.75], &[home], &mut cav).unwrap();
     t.sanity_check().unwrap();
