@@ -338,11 +338,11 @@ mod tests {
         }
     }
 
-    /// Giving the generator up, the output compacts the elements and their neighbours in place
-    /// over the generator's own arrays; kept, it copies them out. Both give the same mesh, here
-    /// on a plate with a hole large enough to have been renumbered.
+    /// The output of a generator kept (for curved repairs) and of one given up (which frees its
+    /// per-vertex arrays on the way) are the same mesh as the public one, here on a plate with a
+    /// hole large enough to have been renumbered.
     #[test]
-    fn the_output_in_place_equals_the_copied_one() {
+    fn the_kept_and_the_given_up_generator_give_the_same_output() {
         let d = Domain::from_json(
             r#"{ "boundary": ["M0 0 H4 V4 H0 Z", "M3 2 A1 1 0 1 0 1 2 A1 1 0 1 0 3 2 Z"], "h": 0.025 }"#,
         )
@@ -351,11 +351,10 @@ mod tests {
         let boundary = crate::domain::discretize(&d, options.max_nodes).unwrap();
         let mut g = Generator::start(&boundary, &d.sizes, d.size_field.as_ref(), &options, None).unwrap();
         assert!(g.tri.slots() >= reorder::REORDER_FROM);
-        let copied = g.output().unwrap();
-        let in_place = g.into_output().unwrap();
-        in_place.validate().unwrap();
-        assert_eq!(in_place.elements.len(), copied.elements.len());
-        assert_eq!(in_place, copied);
-        assert_eq!(in_place, mesh(&d, &options).unwrap());
+        let kept = g.output().unwrap();
+        let given_up = g.into_output().unwrap();
+        given_up.validate().unwrap();
+        assert_eq!(given_up, kept);
+        assert_eq!(given_up, mesh(&d, &options).unwrap());
     }
 }

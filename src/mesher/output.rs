@@ -63,23 +63,19 @@ impl Generator<'_> {
             self.sharp = Vec::new();
             self.tri.release_vertex_arrays();
         }
-        // Given up, the generator's own corner and twin arrays become the elements and their
-        // neighbours, compacted in place (element ids never exceed slot ids); otherwise they
-        // are copied out.
-        let (mut elements, mut neighbors) = (Vec::new(), Vec::new());
-        if !release {
-            elements.try_reserve(3 * ne as usize).map_err(|_| too_large(nv))?;
-            neighbors.try_reserve(3 * ne as usize).map_err(|_| too_large(nv))?;
-        }
+        let tri = &self.tri;
+        let mut elements = Vec::new();
+        elements.try_reserve(3 * ne as usize).map_err(|_| too_large(nv))?;
+        let mut neighbors = Vec::with_capacity(3 * ne as usize);
         let mut boundary_edges = Vec::new();
         let mut boundary_markers = Vec::new();
         let mut boundary_spans = Vec::new();
-        for t in 0..self.tri.slots() as u32 {
-            let id = elem_id[t as usize];
-            if id == NONE {
+        for t in 0..tri.slots() as u32 {
+            if elem_id[t as usize] == NONE {
                 continue;
             }
-            let tri = &self.tri;
+            let corners = tri.corners(t);
+            elements.extend_from_slice(&corners.map(|v| node_id[v as usize]));
             let nbs = [0, 1, 2].map(|k| {
                 let f = tri.twin(3 * t + k);
                 if f == NONE {
@@ -88,6 +84,7 @@ impl Generator<'_> {
                     elem_id[(f / 3) as usize]
                 }
             });
+            neighbors.extend_from_slice(&nbs);
             for (i, &nb) in (0..3).zip(&nbs) {
                 let e = 3 * t + i;
                 if nb == NONE {
@@ -107,16 +104,6 @@ impl Generator<'_> {
                     boundary_markers.push(self.markers.get(sub.curve as usize).copied().unwrap_or(0));
                 }
             }
-            let corners = tri.corners(t).map(|v| node_id[v as usize]);
-            if release {
-                self.tri.overwrite_slot(id, corners, nbs);
-            } else {
-                elements.extend_from_slice(&corners);
-                neighbors.extend_from_slice(&nbs);
-            }
-        }
-        if release {
-            (elements, neighbors) = self.tri.take_compacted(ne as usize);
         }
         // Translated back, every element must still turn counter-clockwise (exactly).
         for e in elements.chunks_exact(3) {

@@ -15,9 +15,9 @@ pub struct Renumbering {
 impl Triangulation {
     /// Renumbers the vertices (a permutation that keeps the enclosing vertices 0, 1, 2) and the
     /// triangle slots (every live triangle exactly once; free slots are dropped), keeping the
-    /// triangulation the same. The arrays are rebuilt one at a time, each halfedge array into
-    /// the one rebuilt before it, so the extra memory stays at about one of them. Returns a spent
-    /// `u32` array as long as the vertex arrays, for the caller's next gather.
+    /// triangulation the same. The arrays are rebuilt one at a time, so the extra memory stays at
+    /// about one of them. Returns a spent `u32` array as long as the vertex arrays, for the
+    /// caller's next gather.
     pub fn permute(&mut self, vertices: &Renumbering, slots: &Renumbering) -> Vec<u32> {
         debug_assert_eq!(vertices.new.len(), self.pts.len());
         debug_assert_eq!(vertices.old.len(), self.pts.len());
@@ -33,14 +33,14 @@ impl Triangulation {
         for s in &mut self.subsegs {
             *s = Subsegment { a: new_vertex[s.a as usize], b: new_vertex[s.b as usize], ..*s };
         }
-        let tri = per_halfedge(&self.tri, old_slot, Vec::with_capacity(self.tri.capacity()), |_, _, v| {
-            new_vertex[v as usize]
-        });
-        let spare = std::mem::replace(&mut self.tri, tri);
+        self.tri = per_halfedge(&self.tri, old_slot, |_, _, v| new_vertex[v as usize]);
         // (The fixed flag stays with its halfedge.) The subsegments of the fixed halfedges are
         // listed during this pass under their new ids.
         let mut seg = super::SegMap::default();
-        let twin = per_halfedge(&self.twin, old_slot, spare, |old, new, raw| {
+        // (Gathering the twins into the spent corner array saves its pages here, but keeps glibc
+        // from seeing a large free, and later calls in the process then get fresh pages for their
+        // big arrays each time: bench/PROFILE.md, eighth round.)
+        let twin = per_halfedge(&self.twin, old_slot, |old, new, raw| {
             if raw == NONE {
                 return NONE;
             }
@@ -65,30 +65,6 @@ impl Triangulation {
         self.pts = Vec::new();
         self.vert_edge = Vec::new();
         self.fan_of = Vec::new();
-    }
-}
-
-impl Triangulation {
-    /// Output compaction in place: slot `to` gets an element's corner ids and neighbour ids
-    /// (plain values: no fixed flag is read from them). Compacting in slot order, with `to` at
-    /// most the slot just read, overwrites only slots already read.
-    pub fn overwrite_slot(&mut self, to: u32, corners: [u32; 3], neighbours: [u32; 3]) {
-        let i = 3 * to as usize;
-        self.tri[i..i + 3].copy_from_slice(&corners);
-        self.twin[i..i + 3].copy_from_slice(&neighbours);
-    }
-
-    /// The corner and neighbour arrays of the first `n` slots written by
-    /// [`Triangulation::overwrite_slot`], handed over (an output reuses them rather than
-    /// allocating its own). Nothing else may be called afterwards.
-    pub fn take_compacted(&mut self, n: usize) -> (Vec<u32>, Vec<u32>) {
-        let mut arrays = [std::mem::take(&mut self.tri), std::mem::take(&mut self.twin)];
-        for a in &mut arrays {
-            a.truncate(3 * n);
-            a.shrink_to_fit();
-        }
-        let [corners, neighbours] = arrays;
-        (corners, neighbours)
     }
 }
 
@@ -117,16 +93,11 @@ pub(crate) fn by_vertex<T: Copy>(
     std::mem::replace(values, spare)
 }
 
-/// The three halfedge values of each slot in `old_slot`, in that order, written into `out` (whose
-/// contents are dropped; reusing a spent array saves the fresh pages a new one costs); `map` gets
-/// the old halfedge id, the new one and the value.
-fn per_halfedge(
-    values: &[u32],
-    old_slot: &[u32],
-    mut out: Vec<u32>,
-    mut map: impl FnMut(u32, u32, u32) -> u32,
-) -> Vec<u32> {
-    out.clear();
+/// The three halfedge values of each slot in `old_slot`, in that order (mapped), in an array with
+/// the capacity `values` has (the room reserved for later triangles); `map` gets the old halfedge
+/// id, the new one and the value.
+fn per_halfedge(values: &Vec<u32>, old_slot: &[u32], mut map: impl FnMut(u32, u32, u32) -> u32) -> Vec<u32> {
+    let mut out = Vec::with_capacity(values.capacity());
     for (n, &o) in old_slot.iter().enumerate() {
         let (old, new) = (3 * o, 3 * n as u32);
         let v = &values[old as usize..old as usize + 3];
