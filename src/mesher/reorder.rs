@@ -2,7 +2,7 @@
 //!
 //! Density insertion creates nodes and reuses triangle slots in the order of its queue, which
 //! sweeps the domain several times; refinement, smoothing and the output then walk the arrays in
-//! id order and, once the mesh outgrows the caches, miss on nearly every access. Renumbering the
+//! id order and, once the mesh outgrows the caches, miss on nearly every access. IdMap the
 //! interior nodes along a Hilbert curve, and the triangles in the order of their nodes, once makes those stages walk memory in
 //! order. The boundary nodes (and the user's density points) keep their ids, first.
 
@@ -11,7 +11,7 @@ use crate::delaunay::radix_sort_high32;
 use crate::error::Result;
 use crate::geometry::{hilbert_index, max, min, Point};
 use crate::mesh::NONE;
-use crate::triangulation::{by_vertex, inverse, Renumbering};
+use crate::triangulation::{by_vertex, inverse, IdMap};
 
 /// Meshes with fewer triangles fit the caches as they are: renumbering them buys nothing.
 pub(super) const REORDER_FROM: usize = 1 << 15;
@@ -55,7 +55,7 @@ impl Generator<'_> {
         radix_sort_high32(&mut keys, &mut tmp, 2 * bits)?;
         let old: Vec<u32> = (0..first as u32).chain(keys.iter().map(|&k| k as u32)).collect();
         drop((keys, tmp));
-        let vertices = Renumbering { new: inverse(&old, n), old };
+        let vertices = IdMap { new: inverse(&old, n), old };
 
         // Triangles by the new id of their lowest corner (ties by slot), a counting sort: the
         // fans follow the nodes' order. Each live slot's key is found once (NONE: a free slot),
@@ -80,7 +80,7 @@ impl Generator<'_> {
         drop(start);
 
         // Each gather fills the array the one before it spent.
-        let spent = self.tri.permute(&vertices, &Renumbering { old: old_slot, new: new_slot });
+        let spent = self.tri.permute(&vertices, &IdMap { old: old_slot, new: new_slot });
         let old_vertex = &vertices.old;
         by_vertex(&mut self.vcurve, old_vertex, spent, |x| x);
         let spent = by_vertex(&mut self.h, old_vertex, Vec::new(), |x| x);

@@ -3,15 +3,15 @@
 //! and connect the node to the boundary of the opened block).
 
 use super::{next, tagged_fixed, untag, Triangulation, FIXED};
-
-/// Bit 31 of a slot's first corner entry while an open cavity holds the triangle (vertex ids stay
-/// below it: [`super::MAX_VERTICES`]); as a whole value, the mark of a fan origin in `fan_of`
-/// (slot ids stay below it too).
-const MARK: u32 = 1 << 31;
-
-const _: () = assert!(super::MAX_VERTICES < MARK as usize && super::MAX_SLOTS < MARK as usize);
 use crate::geometry::{dist2, in_circle, orient, Orientation, Point};
 use crate::mesh::NONE;
+
+/// Bit 31 of a slot's first corner entry while an open cavity holds the triangle; as a whole
+/// value, the mark of a fan origin in `fan_of`. Slot ids stay below it, and vertex ids below them
+/// ([`super::MAX_VERTICES`]).
+const MARK: u32 = 1 << 31;
+
+const _: () = assert!(super::MAX_SLOTS < MARK as usize);
 
 /// Where a walk ended.
 #[derive(Clone, Copy, Debug, PartialEq)]

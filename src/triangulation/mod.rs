@@ -24,7 +24,7 @@ mod permute;
 
 pub use constrain::ConstrainError;
 pub use insert::{Cavity, Located};
-pub(crate) use permute::{by_vertex, inverse, Renumbering};
+pub(crate) use permute::{by_vertex, inverse, IdMap};
 
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};

@@ -4,10 +4,10 @@
 use super::{Subsegment, Triangulation, FIXED};
 use crate::mesh::NONE;
 
-/// A renumbering of ids, both ways: `old[new]` is the old id of new id `new` (for gathers),
-/// `new[old]` the new id of old id `old` (for the ids the arrays hold; [`NONE`] for an id the
-/// renumbering drops).
-pub struct Renumbering {
+/// A renumbering of vertex or slot ids, both ways: `old[new]` is the old id of new id `new` (for
+/// gathers), `new[old]` the new id of old id `old` (for the ids the arrays hold; [`NONE`] for an
+/// id the renumbering drops).
+pub struct IdMap {
     pub old: Vec<u32>,
     pub new: Vec<u32>,
 }
@@ -18,7 +18,7 @@ impl Triangulation {
     /// triangulation the same. The arrays are rebuilt one at a time, so the extra memory stays at
     /// about one of them. Returns a spent `u32` array as long as the vertex arrays, for the
     /// caller's next gather.
-    pub fn permute(&mut self, vertices: &Renumbering, slots: &Renumbering) -> Vec<u32> {
+    pub fn permute(&mut self, vertices: &IdMap, slots: &IdMap) -> Vec<u32> {
         debug_assert_eq!(vertices.new.len(), self.pts.len());
         debug_assert_eq!(vertices.old.len(), self.pts.len());
         debug_assert_eq!(slots.new.len(), self.slots());

@@ -147,8 +147,8 @@ fn permuting_vertices_and_slots_keeps_the_triangulation() {
     let new_vertex: Vec<u32> = (0..n).map(|v| if v < 3 { v } else { n + 2 - v }).collect();
     let old_slot: Vec<u32> = (0..t.slots() as u32).rev().filter(|&x| t.alive(x)).collect();
     let live = old_slot.len();
-    let slots = Renumbering { new: inverse(&old_slot, t.slots()), old: old_slot };
-    let vertices = Renumbering { old: inverse(&new_vertex, n as usize), new: new_vertex };
+    let slots = IdMap { new: inverse(&old_slot, t.slots()), old: old_slot };
+    let vertices = IdMap { old: inverse(&new_vertex, n as usize), new: new_vertex };
     t.permute(&vertices, &slots);
     let new_vertex = vertices.new;
     t.sanity_check().unwrap();
