@@ -240,7 +240,10 @@ impl Generator<'_> {
         let mut nonfinite = Pair::splat(0.0);
         for (&[numerator, product], _) in angles.iter().zip(inside).filter(|&(_, &inside)| inside) {
             let cos = numerator / (Pair::splat(2.0) * product.sqrt());
-            nonfinite += cos - cos;
+            #[allow(clippy::eq_op)] // x − x: the finiteness test above, not a zero.
+            {
+                nonfinite += cos - cos;
+            }
             sharpest = sharpest.max(cos);
         }
         let [sharpest_cos, new_sharpest_cos] = sharpest.lanes();
