@@ -62,6 +62,9 @@ pub struct Report {
     pub refinement_nodes: u32,
     /// Candidates rejected by the space test.
     pub space_rejections: u32,
+    /// Tiles density insertion refined one after the other (0: the whole domain generation by
+    /// generation; see the `mesher::density` module).
+    pub density_tiles: u32,
     /// False when the node budget ran out before every element met the quality bounds.
     pub refinement_complete: bool,
     /// Centroids of elements left worse than the angle bound because they sit in a small input

@@ -734,6 +734,7 @@ fn report_json(m: &Mesh) -> String {
     j.begin_object();
     j.key("boundaryNodes").uint(r.boundary_nodes.into());
     j.key("curvedRepairs").uint(r.curved_repairs.into());
+    j.key("densityTiles").uint(r.density_tiles.into());
     j.key("densityNodes").uint(r.density_nodes.into());
     j.key("refinementComplete").bool(r.refinement_complete);
     j.key("refinementNodes").uint(r.refinement_nodes.into());
@@ -1065,6 +1066,8 @@ export type RenumberMethod = "paper" | "rcm" | "sloan" | "best" | "none";
 export interface MeshReport {
   boundaryNodes: number;
   densityNodes: number;
+  /** Tiles density insertion refined one after the other (0: the whole domain at once). */
+  densityTiles: number;
   refinementNodes: number;
   spaceRejections: number;
   refinementComplete: boolean;

@@ -231,3 +231,67 @@ fn identical_input_gives_identical_bytes() {
 fn min_angle(m: &p2mesh::Mesh) -> f64 {
     p2mesh::quality_stats(m).min_angle
 }
+
+#[test]
+fn density_insertion_tile_by_tile_leaves_no_seams() {
+    // Past 32 768 expected nodes of a uniform spacing, density insertion refines the domain tile
+    // by tile (square tiles along a Hilbert curve; here 4 × 4 of them, so their sides lie on the
+    // 16 × 16 cells' lines below). A seam would show as cells whose edges are shorter or longer
+    // than the others', or that hold more or fewer nodes.
+    let h = 0.005;
+    let m = mesh(&square(h), &Options::default().with_renumber(p2mesh::Method::None)).unwrap();
+    assert_eq!(m.report.density_tiles, 16);
+    m.validate().unwrap();
+    assert!((m.linear_area() - 1.0).abs() < 1e-9, "area {}", m.linear_area());
+    assert!(min_angle(&m) >= 25.0 - 1e-9, "min angle {}", min_angle(&m));
+    const CELLS: usize = 16;
+    let cell = |p: [f64; 2]| {
+        let k = |x: f64| ((x * CELLS as f64) as usize).min(CELLS - 1);
+        k(p[0]) * CELLS + k(p[1])
+    };
+    let (mut length, mut edges, mut nodes) =
+        (vec![0.0; CELLS * CELLS], vec![0u32; CELLS * CELLS], vec![0u32; CELLS * CELLS]);
+    for e in 0..m.element_count() {
+        let v = m.element(e);
+        for k in 0..3 {
+            let (a, b) = (m.point(v[k]), m.point(v[(k + 1) % 3]));
+            let c = cell([0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])]);
+            length[c] += ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
+            edges[c] += 1;
+        }
+    }
+    for n in 0..m.node_count() {
+        nodes[cell(m.point(n as u32))] += 1;
+    }
+    // (The outer ring of cells holds the boundary's edges, of the boundary's own spacing.)
+    let interior: Vec<usize> = (0..CELLS * CELLS)
+        .filter(|c| (1..CELLS - 1).contains(&(c / CELLS)) && (1..CELLS - 1).contains(&(c % CELLS)))
+        .collect();
+    let mean_edge = interior.iter().map(|&c| length[c]).sum::<f64>()
+        / interior.iter().map(|&c| edges[c] as f64).sum::<f64>();
+    let mean_nodes = interior.iter().map(|&c| nodes[c] as f64).sum::<f64>() / interior.len() as f64;
+    let (mut worst_length, mut worst_nodes) = (0.0f64, 0.0f64);
+    for &c in &interior {
+        worst_length = worst_length.max((length[c] / edges[c] as f64 / mean_edge - 1.0).abs());
+        worst_nodes = worst_nodes.max((nodes[c] as f64 / mean_nodes - 1.0).abs());
+    }
+    // (The generator's edges average about 0.93 h. Without tiles the worst interior cells are
+    // 3 % and 7 % off.)
+    assert!((mean_edge / h - 0.93).abs() < 0.03, "mean edge {mean_edge}");
+    assert!(worst_length < 0.06, "a cell's mean edge is {worst_length:.3} off the mean");
+    assert!(worst_nodes < 0.12, "a cell's node count is {worst_nodes:.3} off the mean");
+}
+
+#[test]
+fn graded_and_small_meshes_are_refined_as_one_domain() {
+    // A density point makes the spacing vary: the spacing new nodes inherit would then depend on
+    // the order of the tiles, so the whole domain goes generation by generation.
+    let mut d = square(0.005);
+    d.sizes.push(p2mesh::SizePoint { at: [0.5, 0.5], h: 0.002 });
+    let m = mesh(&d, &Options::default().with_renumber(p2mesh::Method::None)).unwrap();
+    m.validate().unwrap();
+    assert!(m.node_count() > 40_000, "{} nodes", m.node_count());
+    assert_eq!(m.report.density_tiles, 0);
+    // Too small for tiles to pay.
+    assert_eq!(mesh(&square(0.01), &Options::default()).unwrap().report.density_tiles, 0);
+}

@@ -20,6 +20,21 @@
 //! dd(q) is also capped by a gradation limit ([`GRADING`]).
 //! Accepted nodes carry dd(q) as their own density value, so the field keeps interpolating from
 //! the boundary spacings and the density points as the mesh fills in.
+//!
+//! **Order.** The queue is taken in generations (the elements pending when the previous one
+//! ended), each in Hilbert order once the mesh is large. Each generation then sweeps all of the
+//! mesh's arrays, which past the caches costs a miss on nearly every access. So where the spacing
+//! is uniform and the mesh is expected to have [`TILES_FROM_NODES`] nodes or more, the domain's
+//! bounding square is cut into square *tiles* of about [`NODES_PER_TILE`] nodes, taken along a
+//! Hilbert curve. Once the elements are small against a tile, each tile is refined to the end,
+//! in generations of its own, before the next one starts. A candidate created in a tile not yet
+//! reached waits in that tile's list; one in a tile already done is taken at once. A tile's
+//! nodes and elements are then created together, close in memory, and the later stages walk the
+//! arrays in that order without a renumbering. Where the spacing varies this is not done: the
+//! spacing a node inherits (eq. 2 over its element, the gradation cap) depends on how far its
+//! neighbours have been refined, so a tile refined after a finer neighbour would come out finer
+//! than one refined before it. In the graded fixtures that gave tile-sized patches of ±30 % in
+//! node density.
 
 use super::Generator;
 use crate::error::{Error, Result};
@@ -50,9 +65,62 @@ const QUEUED: u8 = 3;
 const SORTED_FROM_SLOTS: usize = 1 << 15;
 const SORTED_GENERATION: usize = 1 << 12;
 
+/// Nodes per tile (about 100 bytes of arrays each: a tile's arrays stay in a core's cache while
+/// it is refined).
+const NODES_PER_TILE: f64 = 8192.0;
+/// Smaller meshes fit the caches as they are.
+const TILES_FROM_NODES: f64 = 32768.0;
+/// The tiles take over once the mesh has this many triangle slots per tile (its elements are
+/// then small against a tile).
+const SWITCH_PER_TILE: usize = 64;
+
+/// The density loop's per-slot states and the domain's box for the generation sorts.
+struct Sweep<'s> {
+    state: &'s mut Vec<u8>,
+    lo: Point,
+    scale: f64,
+}
+
+/// The domain's box cut into a grid of square tiles, taken in Hilbert order, each with the
+/// density queue entries waiting for it.
+struct Tiles {
+    lo: Point,
+    /// Grid cells per unit length.
+    scale: f64,
+    bits: u32,
+    lists: Vec<Vec<u32>>,
+}
+
+impl Tiles {
+    /// Tiles for a mesh of about `nodes` nodes in the square of side `side` from `lo`; `None`
+    /// below [`TILES_FROM_NODES`].
+    fn new(lo: Point, side: f64, nodes: f64) -> Option<Tiles> {
+        if !(nodes >= TILES_FROM_NODES) {
+            return None;
+        }
+        let mut bits = 0;
+        while bits < 8 && f64::from(1u32 << (2 * bits)) * NODES_PER_TILE < nodes {
+            bits += 1;
+        }
+        if bits == 0 || !(side > 0.0) {
+            return None;
+        }
+        let lists = (0..1usize << (2 * bits)).map(|_| Vec::new()).collect();
+        Some(Tiles { lo, scale: f64::from(1u32 << bits) / side, bits, lists })
+    }
+
+    /// The tile of point `p` (its rank along the curve).
+    fn of(&self, p: Point) -> u32 {
+        let cells = f64::from((1u32 << self.bits) - 1);
+        let x = ((p[0] - self.lo[0]) * self.scale).clamp(0.0, cells) as u32;
+        let y = ((p[1] - self.lo[1]) * self.scale).clamp(0.0, cells) as u32;
+        crate::geometry::hilbert_index(x, y, self.bits)
+    }
+}
+
 impl Generator<'_> {
-    pub(super) fn density(&mut self) -> Result<()> {
-        let alpha = self.options.alpha;
+    /// Places the interior nodes; true when it went tile by tile (see the module's doc).
+    pub(super) fn density(&mut self) -> Result<bool> {
         let mut queue: Vec<u32> = (0..self.tri.slots() as u32)
             .filter(|&t| self.tri.alive(t) && self.tri.inside[t as usize])
             .collect();
@@ -70,15 +138,6 @@ impl Generator<'_> {
             what: "memory for the density candidates (triangles)",
         })?;
         state.resize(self.tri.slots(), UNKNOWN);
-        let mut head = 0usize;
-        // The queue is processed in generations (the elements pending when the previous one
-        // ended), each first reduced to its distinct candidates ([`distinct_candidates`]) and,
-        // when long, sorted along a Hilbert curve of the elements' first corners: consecutive
-        // insertions then touch neighbouring nodes and slots, which keeps the time per element
-        // flat as meshes grow past the caches (a plain FIFO sweeps the whole domain per
-        // generation and misses the cache on almost every access beyond ~10^5 elements). One
-        // corner locates an element as well as its centroid at this grid's resolution, for one
-        // scattered point read instead of three.
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
         for p in &self.tri.pts[3..] {
             for k in 0..2 {
@@ -88,13 +147,76 @@ impl Generator<'_> {
         }
         let side = (hi[0] - lo[0]).max(hi[1] - lo[1]);
         let scale = if side > 0.0 { 65535.0 / side } else { 0.0 };
+        // Tile by tile only where the spacing is uniform: elsewhere the spacings the new nodes
+        // inherit would depend on the order of the tiles (see the module's doc). The nodes so far
+        // are the boundary's and the density points'.
+        let uniform = self.size_field.is_none() && self.h[3..].windows(2).all(|w| w[0] == w[1]);
+        let tiles = if uniform { Tiles::new(lo, side, self.node_estimate) } else { None };
+        // First the whole domain generation by generation, while its elements are large against
+        // the tiles (all of it without tiles), then the tiles one after the other.
+        let until = tiles.as_ref().map_or(usize::MAX, |t| SWITCH_PER_TILE * t.lists.len());
+        let mut sweep = Sweep { state: &mut state, lo, scale };
+        self.generations(&mut queue, &mut sweep, until, None)?;
+        let Some(mut tiles) = tiles else { return Ok(false) };
+        for &t in &queue {
+            let first = self.tri.tri[3 * t as usize];
+            let tile = if first == NONE { 0 } else { tiles.of(self.tri.p(first)) };
+            tiles.lists[tile as usize].push(t);
+        }
+        let mut spare = queue;
+        for tile in 0..tiles.lists.len() {
+            spare.clear();
+            let mut local = std::mem::replace(&mut tiles.lists[tile], spare);
+            self.report.density_tiles += u32::from(!local.is_empty());
+            self.generations(&mut local, &mut sweep, usize::MAX, Some((&mut tiles, tile as u32)))?;
+            spare = local;
+        }
+        Ok(true)
+    }
+
+    /// Runs the density queue `queue` generation by generation (see [`density`]): until it is
+    /// empty, or until a generation would start with at least `until` triangle slots (then the
+    /// queue holds that generation's entries). With `tiles`, tile `current` of them is being
+    /// processed: a candidate an insertion creates in a later tile goes to that tile's list,
+    /// the others to `queue`.
+    fn generations(
+        &mut self,
+        queue: &mut Vec<u32>,
+        sweep: &mut Sweep,
+        until: usize,
+        mut tiles: Option<(&mut Tiles, u32)>,
+    ) -> Result<()> {
+        let alpha = self.options.alpha;
+        let state = &mut *sweep.state;
+        let mut head = 0usize;
+        // The queue is processed in generations (the elements pending when the previous one
+        // ended), each first reduced to its distinct candidates ([`distinct_candidates`]) and,
+        // when long, sorted along a Hilbert curve of the elements' first corners: consecutive
+        // insertions then touch neighbouring nodes and slots, which keeps the time per element
+        // flat as meshes grow past the caches (a plain FIFO sweeps the whole domain per
+        // generation and misses the cache on almost every access beyond ~10^5 elements). One
+        // corner locates an element as well as its centroid at this grid's resolution, for one
+        // scattered point read instead of three.
         let mut generation_end = 0usize;
         // Each element is visited once per creation; the queue cannot outgrow the node cap.
         while head < queue.len() {
             if head >= generation_end {
-                distinct_candidates(&mut queue, head, &mut state);
-                if queue.len() - head >= SORTED_GENERATION && self.tri.slots() >= SORTED_FROM_SLOTS {
-                    sort_generation(&mut queue[head..], &mut self.sort_buffers, &self.tri, lo, scale)?;
+                if self.tri.slots() >= until {
+                    queue.drain(..head);
+                    return Ok(());
+                }
+                distinct_candidates(queue, head, state);
+                if tiles.is_none()
+                    && queue.len() - head >= SORTED_GENERATION
+                    && self.tri.slots() >= SORTED_FROM_SLOTS
+                {
+                    sort_generation(
+                        &mut queue[head..],
+                        &mut self.sort_buffers,
+                        &self.tri,
+                        sweep.lo,
+                        sweep.scale,
+                    )?;
                 }
                 generation_end = queue.len();
                 if head == generation_end {
@@ -164,7 +286,17 @@ impl Generator<'_> {
                 let candidate = self.tri.inside[t as usize] && self.is_candidate(t, alpha);
                 state[t as usize] = if candidate { CANDIDATE } else { NOT_CANDIDATE };
                 if candidate {
-                    queue.push(t);
+                    match &mut tiles {
+                        Some((tiles, current)) => {
+                            let tile = tiles.of(self.tri.p(self.tri.tri[3 * t as usize]));
+                            if tile > *current {
+                                tiles.lists[tile as usize].push(t);
+                            } else {
+                                queue.push(t);
+                            }
+                        }
+                        None => queue.push(t),
+                    }
                 }
             }
             if head > 1 << 16 && head * 2 > queue.len() {
@@ -173,6 +305,7 @@ impl Generator<'_> {
                 head = 0;
             }
         }
+        queue.clear();
         Ok(())
     }
 

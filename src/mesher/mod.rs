@@ -91,6 +91,7 @@ impl<'a> Generator<'a> {
             size_field,
             options,
             report: Report { refinement_complete: true, ..Report::default() },
+            node_estimate: 0.0,
             cav: Cavity::new(),
             sort_buffers: [Vec::new(), Vec::new()],
             output_edges: Vec::new(),
@@ -101,11 +102,13 @@ impl<'a> Generator<'a> {
         g.record_stage(Stage::Density);
         g.check_budget_estimate()?;
         let built = g.tri.pts.len();
-        g.density()?;
+        let tile_wise = g.density()?;
         g.check_stage("density insertion")?;
-        // The recorder names triangles by slot, so a traced run is never renumbered (traces are
-        // capped far below the size from which renumbering pays; see `reorder`).
-        if g.trace.is_none() {
+        // Density insertion tile by tile leaves the arrays in runs of neighbouring nodes and
+        // elements already (see `density`). The recorder names triangles by slot, so a traced
+        // run is never renumbered (traces are capped far below the size from which renumbering
+        // pays; see `reorder`).
+        if !tile_wise && g.trace.is_none() {
             g.reorder(built)?;
             g.check_stage("spatial renumbering")?;
         }
@@ -153,6 +156,8 @@ pub(crate) struct Generator<'a> {
     pub size_field: Option<&'a SizeGrid>,
     pub options: &'a Options,
     pub report: Report,
+    /// The node count the spacing implies (estimated before density insertion).
+    pub node_estimate: f64,
     pub cav: Cavity,
     /// Sort keys and their radix scratch, shared by density insertion's generation sorts and the
     /// spatial renumbering, which frees them (fresh arrays would cost their pages again).
@@ -262,6 +267,7 @@ impl Generator<'_> {
             }
         }
         let cap = node_cap(self.options) as f64;
+        self.node_estimate = estimate;
         if !(estimate <= cap) {
             return Err(Error::TooLarge {
                 requested: if estimate.is_finite() { estimate as u64 } else { u64::MAX },
