@@ -35,43 +35,71 @@ const ready = import(pkgUrl)
     postMessage({ type: "fatal", error: { code: "LOAD", message: `the p2mesh WebAssembly module did not load: ${e && e.message ? e.message : e}` } });
   });
 
-// Three small runs of what a slider step does (mesh with the demo's defaults, picture, analysis,
-// the deferred renumbering by the default method and its analysis; the other renumbering methods
-// once) before the worker reports ready, while the page loads: V8 compiles wasm functions on first
-// call with its baseline compiler and optimises one only after it has run a while (a budget per
-// function), on a background thread, so the user's first step would otherwise run on slow code
-// (2–4× the later steps). One run at this size leaves the functions that run once per step with
-// loops over the elements (the picture's passes, the mesher's setup, the renumbering) short of
-// their budget, so the first real step would start their optimisation instead; the second run
-// reaches it for most, the third for the rest (tiny-skia's fill and stroke, the domain's contact
-// checks), and costs little, most of its code being optimised by then (bench/PROFILE.md, demo
-// step, sixth round). About 7 000 elements, drawn at the demo's canvas size in its default style:
-// with more than 6 000 sides the picture takes the path of the first real step (the sides as gaps
-// between slab fills), which a smaller run would leave uncompiled. `?warmup=0` on the worker's URL
-// skips it. Returns its duration in ms.
+// The warm-up's picture style: the one www/app.js sends for the default view at device pixel
+// ratio 1 (and bench/page/index.html with it).
+const WARM_UP_STYLE = {
+  fill: "quality",
+  nodes: false,
+  boundary: true,
+  markerColors: ["#64748b", "#2563eb", "#dc2626", "#16a34a", "#9333ea", "#ea580c", "#0891b2", "#db2777"],
+  pixelRatio: 1,
+  zoom: 1,
+  center: null,
+  padding: 8,
+  minSidePixels: 3,
+};
+
+// Slider steps of the plate with a hole, made as the page's requests make them (mesh with the
+// demo's defaults and a progress callback, picture at the demo's canvas size in its default style,
+// analysis, the deferred renumbering by the default method and its analysis; the other
+// renumbering methods once), before the worker reports ready, while the page loads. V8 compiles
+// wasm functions on first call with its baseline compiler (Liftoff) and optimises one (TurboFan)
+// only after it has run a while (a budget per function), on a background thread, and a call
+// already running stays on the baseline code, so the user's first step would otherwise run on
+// slow code (2–4× the later steps). First three runs of about 7 000 elements (more than 6 000
+// sides, so that the picture takes the path of a real step: the sides as gaps between slab
+// fills): one leaves the functions that run once per step with loops over the elements short of
+// their budget, the second reaches it for most, the third for the rest (bench/PROFILE.md, demo
+// step, sixth round). Then two runs of about 22 000 elements, a little more than the demo
+// benchmark's 20 000-element step: the wasm memory such a step needs is grown (4 → 8 MB), and the
+// code whose work grows with the mesh uses more of its budget (the second run took ~6 ms more off
+// the first real step in A/B runs, bench/page/cold-ab.mjs). Then 7 000-element runs until one is no more than
+// 10 % faster than the one before (at most six, usually two or three): the optimising compiles
+// that the earlier runs started have then finished, instead of running in the background through
+// the first real step and taking the core it needs on a busy two-core machine.
+// `?warmup=0` on the worker's URL skips it. Returns its duration in ms.
 function warmUp() {
   const t0 = performance.now();
-  const domain = { boundary: ["M0 0 H4 V4 H0 Z", "M3 2 A1 1 0 1 0 1 2 A1 1 0 1 0 3 2 Z"], h: 0.07 };
+  const boundary = ["M0 0 H4 V4 H0 Z", "M3 2 A1 1 0 1 0 1 2 A1 1 0 1 0 3 2 Z"];
   const methods = features().methods.filter((method) => method !== "none");
-  for (let run = 0; run < 3; run++) {
-    let m = null;
+  // One step at spacing h; with `allMethods` every renumbering method once (each has its own code,
+  // compiled on its first call), else the demo's default ("paper", the first of the list). Its ms.
+  const step = (h, allMethods) => {
+    const t = performance.now();
+    const m = lib.mesh({ boundary, h }, { order: 1, minAngle: 25, smooth: 3, alpha: Math.SQRT2, renumber: "none" }, () => {});
     try {
-      m = lib.mesh(domain, { order: 1, minAngle: 25, smooth: 3, alpha: Math.SQRT2, renumber: "none" });
-      if (typeof m.render === "function") m.render(800, 600, { fill: "quality", boundary: true, minSidePixels: 3 });
+      if (typeof m.render === "function") m.render(800, 600, WARM_UP_STYLE);
       analyse(m, 0);
-      // The demo's default ("paper", the first of the list) in every run, every other method once:
-      // each has its own code, compiled on its first call.
-      for (const method of run === 0 ? methods : methods.slice(0, 1)) {
+      for (const method of allMethods ? methods : methods.slice(0, 1)) {
         const r = lib.renumber(m, method);
         if (method === methods[0]) analyse(r, 0);
         r.free?.();
       }
-    } catch (e) {
-      // A build without some of these still works; the first request then runs cold.
-      break;
     } finally {
-      m?.free?.();
+      m.free?.();
     }
+    return performance.now() - t;
+  };
+  try {
+    for (let run = 0; run < 3; run++) step(0.07, run === 0);
+    for (let run = 0; run < 2; run++) step(0.04, false);
+    for (let run = 0, last = Infinity; run < 6; run++) {
+      const ms = step(0.07, false);
+      if (ms > 0.9 * last) break;
+      last = ms;
+    }
+  } catch (e) {
+    // A build without some of these still works; the first request then runs cold.
   }
   return performance.now() - t0;
 }
