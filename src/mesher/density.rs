@@ -64,6 +64,9 @@ const QUEUED: u8 = 3;
 /// decides whether it misses the caches, not the generation's length.
 const SORTED_FROM_SLOTS: usize = 1 << 15;
 const SORTED_GENERATION: usize = 1 << 12;
+/// A tile's generations are sorted from this length on: in the caches already, they still gain,
+/// because nodes and elements created in curve order are in that order in memory for smoothing.
+const SORTED_TILE_GENERATION: usize = 512;
 
 /// Nodes per tile (about 100 bytes of arrays each: a tile's arrays stay in a core's cache while
 /// it is refined).
@@ -206,12 +209,17 @@ impl Generator<'_> {
                     return Ok(());
                 }
                 distinct_candidates(queue, head, state);
-                if tiles.is_none()
-                    && queue.len() - head >= SORTED_GENERATION
-                    && self.tri.slots() >= SORTED_FROM_SLOTS
-                {
+                // (A tile's generation is sorted on a grid as fine, within the tile, as a
+                // whole-domain generation of its length would get over the domain.)
+                let (shortest, spread) = tiles
+                    .as_ref()
+                    .map_or((SORTED_GENERATION, 1), |(t, _)| (SORTED_TILE_GENERATION, t.lists.len()));
+                if queue.len() - head >= shortest && self.tri.slots() >= SORTED_FROM_SLOTS {
+                    let generation = &mut queue[head..];
+                    let grid = generation.len() * spread;
                     sort_generation(
-                        &mut queue[head..],
+                        generation,
+                        grid,
                         &mut self.sort_buffers,
                         &self.tri,
                         sweep.lo,
@@ -380,18 +388,18 @@ fn distinct_candidates(queue: &mut Vec<u32>, head: usize, state: &mut [u8]) {
 }
 
 /// Sorts a generation of the density queue along a Hilbert curve of its elements' first
-/// corners, on a grid of about four cells per element (finer buys no locality) over the box
-/// from `lo` (`scale`: 16-bit grid units per unit length); the buffers (keys, radix scratch) are
-/// scratch.
+/// corners, on a grid of about four cells per `grid` elements (finer buys no locality) over the
+/// box from `lo` (`scale`: 16-bit grid units per unit length); the buffers (keys, radix scratch)
+/// are scratch.
 fn sort_generation(
     generation: &mut [u32],
+    grid: usize,
     [keyed, tmp]: &mut [Vec<u64>; 2],
     tri: &Triangulation,
     lo: Point,
     scale: f64,
 ) -> Result<()> {
-    let len = generation.len();
-    let bits = ((usize::BITS - len.leading_zeros()) / 2 + 1).clamp(1, 16);
+    let bits = ((usize::BITS - grid.leading_zeros()) / 2 + 1).clamp(1, 16);
     let cells = f64::from((1u32 << bits) - 1);
     let scale = scale * cells / 65535.0;
     // In three passes (first corners, their cells, the cells' curve positions), so that the
