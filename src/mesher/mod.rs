@@ -160,7 +160,8 @@ pub(crate) struct Generator<'a> {
     pub node_estimate: f64,
     pub cav: Cavity,
     /// Sort keys and their radix scratch, shared by density insertion's generation sorts and the
-    /// spatial renumbering, which frees them (fresh arrays would cost their pages again).
+    /// spatial renumbering, which frees them when it runs (fresh arrays would cost their pages
+    /// again).
     pub sort_buffers: [Vec<u64>; 2],
     /// Per boundary edge of the last output: its halfedge.
     pub output_edges: Vec<u32>,

@@ -1,10 +1,12 @@
 //! Spatial renumbering between density insertion and refinement.
 //!
-//! Density insertion creates nodes and reuses triangle slots in the order of its queue, which
-//! sweeps the domain several times; refinement, smoothing and the output then walk the arrays in
-//! id order and, once the mesh outgrows the caches, miss on nearly every access. IdMap the
-//! interior nodes along a Hilbert curve, and the triangles in the order of their nodes, once makes those stages walk memory in
-//! order. The boundary nodes (and the user's density points) keep their ids, first.
+//! Density insertion over the whole domain creates nodes and reuses triangle slots in the order
+//! of its queue, which sweeps the domain several times; refinement, smoothing and the output then
+//! walk the arrays in id order and, once the mesh outgrows the caches, miss on nearly every
+//! access. Renumbering the interior nodes along a Hilbert curve, and the triangles in the order of
+//! their nodes, once makes those stages walk memory in order. The boundary nodes (and the user's
+//! density points) keep their ids, first. After density insertion tile by tile (see `density`)
+//! the arrays are in order already, and this is skipped.
 
 use super::Generator;
 use crate::delaunay::radix_sort_high32;
