@@ -734,8 +734,8 @@ fn report_json(m: &Mesh) -> String {
     j.begin_object();
     j.key("boundaryNodes").uint(r.boundary_nodes.into());
     j.key("curvedRepairs").uint(r.curved_repairs.into());
-    j.key("densityTiles").uint(r.density_tiles.into());
     j.key("densityNodes").uint(r.density_nodes.into());
+    j.key("densityTiles").uint(r.density_tiles.into());
     j.key("refinementComplete").bool(r.refinement_complete);
     j.key("refinementNodes").uint(r.refinement_nodes.into());
     j.key("smoothingFlips").uint(r.smoothing_flips.into());
