@@ -3,6 +3,7 @@
 // with canvas 2D on top of the tiny-skia pixels, the charts and the downloads.
 
 import { PRESETS, exactTorsion } from "./presets.js";
+import { MARKER_COLORS, PADDING, viewStyle } from "./view.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -14,8 +15,6 @@ const QUALITY_STOPS = [
   [0.75, [166, 217, 106]],
   [1.0, [26, 152, 80]],
 ];
-const MARKER_COLORS = ["#64748b", "#2563eb", "#dc2626", "#16a34a", "#9333ea", "#ea580c", "#0891b2", "#db2777"];
-const PADDING = 8; // CSS px, the renderer's default
 const markerColor = (m) => MARKER_COLORS[((m % MARKER_COLORS.length) + MARKER_COLORS.length) % MARKER_COLORS.length];
 
 const state = {
@@ -398,18 +397,14 @@ function viewRequest() {
   const rect = canvas.getBoundingClientRect();
   const width = Math.max(1, Math.min(8192, Math.round(rect.width * dpr)));
   const height = Math.max(1, Math.min(8192, Math.round(rect.height * dpr)));
-  const style = {
+  const style = viewStyle({
     fill: state.fill,
     nodes: state.overlays.nodes,
     boundary: state.overlays.markers || state.fill === "marker",
-    markerColors: MARKER_COLORS,
     pixelRatio: dpr,
     zoom: state.view.zoom,
     center: state.view.center,
-    padding: PADDING,
-    // Where elements are only a few pixels wide their sides would just grey the colours out.
-    minSidePixels: 3 * dpr,
-  };
+  });
   return { width, height, style };
 }
 

@@ -17,6 +17,8 @@
 // Messages out: { id, type: "progress", stage } … then { id, type: "result", … } or
 //               { id, type: "error", error: { code, message, at } }.
 
+import { viewStyle } from "./view.js";
+
 const params = new URL(self.location.href).searchParams;
 const pkgUrl = params.get("pkg") || "./pkg/p2mesh.js";
 
@@ -34,20 +36,6 @@ const ready = import(pkgUrl)
   .catch((e) => {
     postMessage({ type: "fatal", error: { code: "LOAD", message: `the p2mesh WebAssembly module did not load: ${e && e.message ? e.message : e}` } });
   });
-
-// The warm-up's picture style: the one www/app.js sends for the default view at device pixel
-// ratio 1 (and bench/page/index.html with it).
-const WARM_UP_STYLE = {
-  fill: "quality",
-  nodes: false,
-  boundary: true,
-  markerColors: ["#64748b", "#2563eb", "#dc2626", "#16a34a", "#9333ea", "#ea580c", "#0891b2", "#db2777"],
-  pixelRatio: 1,
-  zoom: 1,
-  center: null,
-  padding: 8,
-  minSidePixels: 3,
-};
 
 // Slider steps of the plate with a hole, made as the page's requests make them (mesh with the
 // demo's defaults and a progress callback, picture at the demo's canvas size in its default style,
@@ -78,7 +66,7 @@ function warmUp() {
     const t = performance.now();
     const m = lib.mesh({ boundary, h }, { order: 1, minAngle: 25, smooth: 3, alpha: Math.SQRT2, renumber: "none" }, () => {});
     try {
-      if (typeof m.render === "function") m.render(800, 600, WARM_UP_STYLE);
+      if (typeof m.render === "function") m.render(800, 600, viewStyle());
       analyse(m, 0);
       for (const method of allMethods ? methods : methods.slice(0, 1)) {
         const r = lib.renumber(m, method);
