@@ -33,8 +33,8 @@
 //! arrays in that order without a renumbering. Where the spacing varies this is not done: the
 //! spacing a node inherits (eq. 2 over its element, the gradation cap) depends on how far its
 //! neighbours have been refined, so a tile refined after a finer neighbour would come out finer
-//! than one refined before it. In the graded fixtures that gave tile-sized patches of ±30 % in
-//! node density.
+//! than one refined before it. In the graded fixtures that gave tile-sized patches up to a third
+//! denser or sparser.
 
 use super::Generator;
 use crate::error::{Error, Result};
@@ -166,13 +166,11 @@ impl Generator<'_> {
             let tile = if first == NONE { 0 } else { tiles.of(self.tri.p(first)) };
             tiles.lists[tile as usize].push(t);
         }
-        let mut spare = queue;
+        drop(queue);
         for tile in 0..tiles.lists.len() {
-            spare.clear();
-            let mut local = std::mem::replace(&mut tiles.lists[tile], spare);
+            let mut local = std::mem::take(&mut tiles.lists[tile]);
             self.report.density_tiles += u32::from(!local.is_empty());
             self.generations(&mut local, &mut sweep, usize::MAX, Some((&mut tiles, tile as u32)))?;
-            spare = local;
         }
         Ok(true)
     }
