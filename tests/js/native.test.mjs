@@ -6,7 +6,8 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { execFileSync, spawnSync } from "node:child_process";
-import { readFileSync, readdirSync } from "node:fs";
+import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
 import { fileURLToPath } from "node:url";
 import { join } from "node:path";
 import { p2 } from "./load.mjs";
@@ -70,4 +71,23 @@ test("native and wasm give the same mesh byte for byte (every fixture, orders 1 
   }
   // Most fixtures mesh (the torture set also holds inputs that must be refused).
   assert.ok(meshes >= 30, `${meshes} meshes compared`);
+});
+
+test("native and wasm give the same mesh byte for byte when density insertion goes tile by tile", () => {
+  // A uniform spacing and more than 32 768 expected nodes: the unit square at h = 0.005 is
+  // refined in 4 × 4 tiles (Report::density_tiles), a path no fixture takes.
+  const cli = nativeCli();
+  const dir = mkdtempSync(join(tmpdir(), "p2mesh-tiles-"));
+  const file = join(dir, "square.json");
+  writeFileSync(file, JSON.stringify({ boundary: ["M0 0 H1 V1 H0 Z"], h: 0.005 }));
+  try {
+    const m = p2.mesh(readFileSync(file, "utf8"), { order: 1, maxNodes: MAX_NODES });
+    assert.equal(m.report.densityTiles, 16);
+    const n = native(cli, file, 1);
+    assert.ok(n.msh, `native: ${n.code}`);
+    assert.ok(n.msh === m.toMsh(), "native and wasm differ on the tiled square");
+    m.free?.();
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
 });
