@@ -77,13 +77,6 @@ const TILES_FROM_NODES: f64 = 32768.0;
 /// then small against a tile).
 const SWITCH_PER_TILE: usize = 64;
 
-/// The density loop's per-slot states and the domain's box for the generation sorts.
-struct Sweep<'s> {
-    state: &'s mut Vec<u8>,
-    lo: Point,
-    scale: f64,
-}
-
 /// The domain's box cut into a grid of square tiles, taken in Hilbert order, each with the
 /// density queue entries waiting for it.
 struct Tiles {
@@ -124,6 +117,7 @@ impl Tiles {
 impl Generator<'_> {
     /// Places the interior nodes; true when it went tile by tile (see the module's doc).
     pub(super) fn density(&mut self) -> Result<bool> {
+        let alpha = self.options.alpha;
         let mut queue: Vec<u32> = (0..self.tri.slots() as u32)
             .filter(|&t| self.tri.alive(t) && self.tri.inside[t as usize])
             .collect();
@@ -154,78 +148,68 @@ impl Generator<'_> {
         // inherit would depend on the order of the tiles (see the module's doc). The nodes so far
         // are the boundary's and the density points'.
         let uniform = self.size_field.is_none() && self.h[3..].windows(2).all(|w| w[0] == w[1]);
-        let tiles = if uniform { Tiles::new(lo, side, self.node_estimate) } else { None };
-        // First the whole domain generation by generation, while its elements are large against
-        // the tiles (all of it without tiles), then the tiles one after the other.
+        let mut tiles = if uniform { Tiles::new(lo, side, self.node_estimate) } else { None };
+        // The whole domain goes generation by generation until the mesh has `until` slots (its
+        // elements are then small against a tile), then the tiles one after the other: `queue`
+        // is the current tile's, and `next_tile` the one after it.
         let until = tiles.as_ref().map_or(usize::MAX, |t| SWITCH_PER_TILE * t.lists.len());
-        let mut sweep = Sweep { state: &mut state, lo, scale };
-        self.generations(&mut queue, &mut sweep, until, None)?;
-        let Some(mut tiles) = tiles else { return Ok(false) };
-        for &t in &queue {
-            let first = self.tri.tri[3 * t as usize];
-            let tile = if first == NONE { 0 } else { tiles.of(self.tri.p(first)) };
-            tiles.lists[tile as usize].push(t);
-        }
-        drop(queue);
-        for tile in 0..tiles.lists.len() {
-            let mut local = std::mem::take(&mut tiles.lists[tile]);
-            self.report.density_tiles += u32::from(!local.is_empty());
-            self.generations(&mut local, &mut sweep, usize::MAX, Some((&mut tiles, tile as u32)))?;
-        }
-        Ok(true)
-    }
-
-    /// Runs the density queue `queue` generation by generation (see [`density`]): until it is
-    /// empty, or until a generation would start with at least `until` triangle slots (then the
-    /// queue holds that generation's entries). With `tiles`, tile `current` of them is being
-    /// processed: a candidate an insertion creates in a later tile goes to that tile's list,
-    /// the others to `queue`.
-    fn generations(
-        &mut self,
-        queue: &mut Vec<u32>,
-        sweep: &mut Sweep,
-        until: usize,
-        mut tiles: Option<(&mut Tiles, u32)>,
-    ) -> Result<()> {
-        let alpha = self.options.alpha;
-        let state = &mut *sweep.state;
+        let (mut tiled, mut next_tile) = (false, 0usize);
         let mut head = 0usize;
         // The queue is processed in generations (the elements pending when the previous one
         // ended), each first reduced to its distinct candidates ([`distinct_candidates`]) and,
         // when long, sorted along a Hilbert curve of the elements' first corners: consecutive
-        // insertions then touch neighbouring nodes and slots, which keeps the time per element
-        // flat as meshes grow past the caches (a plain FIFO sweeps the whole domain per
-        // generation and misses the cache on almost every access beyond ~10^5 elements). One
-        // corner locates an element as well as its centroid at this grid's resolution, for one
-        // scattered point read instead of three.
+        // insertions then touch neighbouring nodes and slots. One corner locates an element as
+        // well as its centroid at this grid's resolution, for one scattered point read instead
+        // of three.
         let mut generation_end = 0usize;
         // Each element is visited once per creation; the queue cannot outgrow the node cap.
-        while head < queue.len() {
+        loop {
             if head >= generation_end {
-                if self.tri.slots() >= until {
-                    queue.drain(..head);
-                    return Ok(());
+                if let Some(tiles) = tiles.as_mut() {
+                    if !tiled && head < queue.len() && self.tri.slots() >= until {
+                        tiled = true;
+                        for &t in &queue[head..] {
+                            let first = self.tri.tri[3 * t as usize];
+                            let tile = if first == NONE { 0 } else { tiles.of(self.tri.p(first)) };
+                            tiles.lists[tile as usize].push(t);
+                        }
+                        queue.clear();
+                        head = 0;
+                    }
+                    if tiled && head == queue.len() {
+                        // The tile is done: the next one with entries.
+                        while next_tile < tiles.lists.len() && tiles.lists[next_tile].is_empty() {
+                            next_tile += 1;
+                        }
+                        if next_tile == tiles.lists.len() {
+                            break;
+                        }
+                        queue = std::mem::take(&mut tiles.lists[next_tile]);
+                        head = 0;
+                        next_tile += 1;
+                        self.report.density_tiles += 1;
+                    }
                 }
-                distinct_candidates(queue, head, state);
+                if head == queue.len() {
+                    break;
+                }
+                distinct_candidates(&mut queue, head, &mut state);
                 // (A tile's generation is sorted on a grid as fine, within the tile, as a
                 // whole-domain generation of its length would get over the domain.)
-                let (shortest, spread) = tiles
-                    .as_ref()
-                    .map_or((SORTED_GENERATION, 1), |(t, _)| (SORTED_TILE_GENERATION, t.lists.len()));
+                let (shortest, spread) = match &tiles {
+                    Some(t) if tiled => (SORTED_TILE_GENERATION, t.lists.len()),
+                    _ => (SORTED_GENERATION, 1),
+                };
                 if queue.len() - head >= shortest && self.tri.slots() >= SORTED_FROM_SLOTS {
                     let generation = &mut queue[head..];
                     let grid = generation.len() * spread;
-                    sort_generation(
-                        generation,
-                        grid,
-                        &mut self.sort_buffers,
-                        &self.tri,
-                        sweep.lo,
-                        sweep.scale,
-                    )?;
+                    sort_generation(generation, grid, &mut self.sort_buffers, &self.tri, lo, scale)?;
                 }
                 generation_end = queue.len();
                 if head == generation_end {
+                    if tiled {
+                        continue;
+                    }
                     break;
                 }
             }
@@ -292,16 +276,17 @@ impl Generator<'_> {
                 let candidate = self.tri.inside[t as usize] && self.is_candidate(t, alpha);
                 state[t as usize] = if candidate { CANDIDATE } else { NOT_CANDIDATE };
                 if candidate {
-                    match &mut tiles {
-                        Some((tiles, current)) => {
-                            let tile = tiles.of(self.tri.p(self.tri.tri[3 * t as usize]));
-                            if tile > *current {
-                                tiles.lists[tile as usize].push(t);
+                    match tiles.as_mut() {
+                        // A candidate in a tile not reached yet waits in its list.
+                        Some(tiles) if tiled => {
+                            let tile = tiles.of(self.tri.p(self.tri.tri[3 * t as usize])) as usize;
+                            if tile >= next_tile {
+                                tiles.lists[tile].push(t);
                             } else {
                                 queue.push(t);
                             }
                         }
-                        None => queue.push(t),
+                        _ => queue.push(t),
                     }
                 }
             }
@@ -311,8 +296,7 @@ impl Generator<'_> {
                 head = 0;
             }
         }
-        queue.clear();
-        Ok(())
+        Ok(tiles.is_some())
     }
 
     /// The circumcentre of element `t` when the element is larger than the local spacing (a
