@@ -296,7 +296,7 @@ impl Generator<'_> {
                 head = 0;
             }
         }
-        Ok(tiles.is_some())
+        Ok(tiled)
     }
 
     /// The circumcentre of element `t` when the element is larger than the local spacing (a
