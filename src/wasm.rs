@@ -164,9 +164,10 @@ fn number(x: f64, path: &[String]) -> Result<JsonValue, Error> {
         false => {
             let at = path.join("");
             let message = format!("{at} is {}, not a finite number", crate::float_text::Plain(x));
-            // Spacings have their own code; other numbers are coordinates or markers.
+            // Spacings have their own code; other numbers are coordinates or markers. (Bytes, not
+            // `str::contains`: that links core's char-boundary panic and its Unicode tables.)
             if path.last().is_some_and(|k| k == ".h" || k == "h")
-                || at.contains(".h[")
+                || at.as_bytes().windows(3).any(|w| w == b".h[")
                 || at.starts_with("h[")
             {
                 Err(Error::BadSpacing { message })

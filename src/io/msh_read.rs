@@ -88,11 +88,12 @@ impl<'a> Tokens<'a> {
             return None;
         }
         if bytes[start] == b'"' {
-            let close = self.text[start + 1..].find(['"', '\n']).map(|i| start + 1 + i);
+            let close =
+                bytes[start + 1..].iter().position(|&c| c == b'"' || c == b'\n').map(|i| start + 1 + i);
             match close {
                 Some(c) if bytes[c] == b'"' => {
                     self.pos = c + 1;
-                    return Some((&self.text[start..=c], line));
+                    return Some((self.slice(start, c + 1), line));
                 }
                 _ => {} // unterminated: fall through to a plain token
             }
@@ -103,7 +104,13 @@ impl<'a> Tokens<'a> {
             }
             self.pos += 1;
         }
-        Some((&self.text[start..self.pos], line))
+        Some((self.slice(start, self.pos), line))
+    }
+
+    /// `text[start..end]`. Tokens are cut at ASCII bytes only, so always at char boundaries: the
+    /// checked `get` spares the wasm file core's panic message for a bad cut (its Unicode tables).
+    fn slice(&self, start: usize, end: usize) -> &'a str {
+        self.text.get(start..end).unwrap_or_default()
     }
 
     /// The next token, or an error saying what was expected at the end of the file.
@@ -151,7 +158,7 @@ impl<'a> Tokens<'a> {
     #[inline(never)]
     fn skip_section(&mut self, name: &str, start_line: usize) -> Result<()> {
         let end = format!("$End{name}");
-        let rest = &self.text[self.pos..];
+        let rest = self.slice(self.pos, self.text.len());
         let mut offset = 0;
         for l in rest.split_inclusive('\n') {
             offset += l.len();
