@@ -7,8 +7,6 @@
 //! mid-node step draws the curved 6-node mesh; the renumbering step the sparsity patterns before
 //! (left) and after (right).
 
-use std::collections::HashSet;
-
 use tiny_skia::{Color, PathBuilder, Pixmap};
 
 use super::{
@@ -17,6 +15,7 @@ use super::{
 use crate::error::{Error, Result};
 use crate::geometry::Point;
 use crate::mesh::Mesh;
+use crate::sort::{pair_key, sort_keyed};
 use crate::trace::{Replay, Step, Trace, Tri};
 
 const BACKGROUND: Rgba = Rgba([255, 255, 255, 255]);
@@ -259,11 +258,18 @@ fn draw_domain(pixmap: &mut Pixmap, replay: &Replay, view: &View, r: f32) {
         triangle(&mut pb, view, replay, t);
     }
     stroke(pixmap, pb, EDGE, 0.8 * r, false);
-    let sides: HashSet<(u32, u32)> =
-        inside.iter().flat_map(|t| (0..3).map(move |k| (t.nodes[k], t.nodes[(k + 1) % 3]))).collect();
+    // The directed sides as sorted keys (the crate's shared sort rather than a hash set, whose
+    // hasher would be code of its own in the wasm file); a side without its reverse is boundary.
+    let mut sides: Vec<(u64, u32)> = inside
+        .iter()
+        .flat_map(|t| (0..3).map(move |k| (pair_key(t.nodes[k], t.nodes[(k + 1) % 3]), 0)))
+        .collect();
+    sort_keyed(&mut sides);
+    sides.dedup();
     let mut pb = PathBuilder::new();
-    for &(a, b) in &sides {
-        if !sides.contains(&(b, a)) {
+    for &(key, _) in &sides {
+        let (a, b) = ((key >> 32) as u32, key as u32);
+        if sides.binary_search(&(pair_key(b, a), 0)).is_err() {
             let (pa, pb_) = (view.px(replay.points[a as usize]), view.px(replay.points[b as usize]));
             pb.move_to(pa.0, pa.1);
             pb.line_to(pb_.0, pb_.1);
