@@ -300,3 +300,48 @@ fn bad_input_is_an_error_not_a_panic() {
         Mesh { order: 2, elements: vec![5, 9, 1, 2, 3, 4], coords: vec![0.0; 4], ..Default::default() };
     assert!(linearize(&garbage).validate().is_err());
 }
+
+/// Every way a neighbour can fail to name its element back is an error that says which, on the
+/// 3- and the 6-node mesh, however far into the mesh the fault is.
+#[test]
+fn validate_names_each_adjacency_fault() {
+    let m3 = disk(8, true);
+    let m6 = to_quadratic(&m3).unwrap();
+    let msg = |m: &Mesh| m.validate().unwrap_err().to_string();
+    for m in [&m3, &m6] {
+        m.validate().unwrap();
+        let k = m.nodes_per_element();
+        // The first side whose neighbour comes later (so the fault is reported at e), well into
+        // the mesh.
+        let half = m.element_count() / 2;
+        let (e, i) = (half..m.element_count())
+            .flat_map(|e| (0..3).map(move |i| (e, i)))
+            .find(|&(e, i)| m.neighbors[3 * e + i] != NONE && m.neighbors[3 * e + i] as usize > e)
+            .unwrap();
+        let f = m.neighbors[3 * e + i] as usize;
+        let j = (0..3).find(|&j| m.neighbors[3 * f + j] == e as u32).unwrap();
+        // Named back, but on another side of f (the first fault may be at f's other neighbour).
+        let mut bad = m.clone();
+        bad.neighbors.swap(3 * f + j, 3 * f + (j + 1) % 3);
+        assert!(msg(&bad).contains("not symmetric"), "{}", msg(&bad));
+        // e names an element that does not share the side.
+        let mut bad = m.clone();
+        bad.neighbors[3 * e + i] = (0..m.element_count() as u32)
+            .find(|&g| m.elements[k * g as usize..k * g as usize + 3].iter().all(|v| !m.element(e).contains(v)))
+            .unwrap();
+        assert!(msg(&bad).contains(&format!("element {e} side {i}")), "{}", msg(&bad));
+        assert!(msg(&bad).contains("does not share it"), "{}", msg(&bad));
+        // f shares the side but names another element there.
+        let mut bad = m.clone();
+        bad.neighbors[3 * f + j] = NONE;
+        assert!(msg(&bad).contains(&format!("element {e} side {i}")), "{}", msg(&bad));
+        assert!(msg(&bad).contains("not symmetric"), "{}", msg(&bad));
+        if k == 6 {
+            // The same side with different mid-nodes.
+            let mut bad = m.clone();
+            bad.elements[6 * f + 3 + j] = bad.elements[6 * e + 3 + i] ^ 1;
+            assert!(msg(&bad).contains(&format!("element {e} side {i}")), "{}", msg(&bad));
+            assert!(msg(&bad).contains("mid-node differs"), "{}", msg(&bad));
+        }
+    }
+}

@@ -97,21 +97,26 @@ for (const [plat, name] of [['native', 'delaunay/p2mesh'], ['wasm', 'delaunay/p2
 }
 L.push('');
 
-L.push('## Post-processing at 10^6 (native)');
+L.push('## Post-processing at 10^6');
 L.push('');
-L.push('| step | input | time | target |');
-L.push('|---|---|---|---|');
-const q = get('native', 'quadratic/p2mesh', 1e6), v = get('native', 'validate/p2mesh', 1e6);
-const r1 = get('native', 'renumber-rcm/p2mesh', 1e6), r2 = get('native', 'renumber-sloan/p2mesh', 1e6);
+L.push('The input: the unit square\'s quality mesh of the rows above (one sweep, no renumbering: the generator\'s order), made once and untimed; about 2 elements per node for the renumbering rows. wasm: the same calls in wasm under Node (`BenchMesh` in bench/wasm), warm after the same untimed warm-up as above, the cold first call in brackets. Natively every call gets its output arrays as fresh pages from the kernel (glibc hands memory this large back when it is freed), which costs about 1.4 µs per 4 KiB page here; wasm memory, once grown, is reused (bench/PROFILE.md, tenth round).');
+L.push('');
+L.push('| step | input | native | wasm warm (cold) | target |');
+L.push('|---|---|---|---|---|');
+const post = (c) => [get('native', `${c}/p2mesh`, 1e6), get('wasm', `${c}/p2mesh-wasm`, 1e6)];
+const [q, qw] = post('quadratic'), [v, vw] = post('validate');
+const [r1, r1w] = post('renumber-rcm'), [r2, r2w] = post('renumber-sloan');
 const o1 = get('native', 'order-rcm/p2mesh', 1e6), o2 = get('native', 'order-sloan/p2mesh', 1e6);
 const nodes = (r) => (r ? `${r.count} nodes` : '—');
-L.push(`| 6-node conversion (\`to_quadratic\`, input check included) | ${q ? `${q.count} elements` : '—'} | ${ms(q?.median_s)} | ≤ 50 ms |`);
-L.push(`| · of which the input check (\`Mesh::validate\`; the pipeline skips it) | ${v ? `${v.count} elements` : '—'} | ${ms(v?.median_s)} | |`);
-L.push(`| · the conversion alone (difference) | | ${q && v ? ms(q.median_s - v.median_s) : '—'} | ≤ 50 ms |`);
-L.push(`| renumber, RCM (\`renumber(…, Method::Rcm)\`: graph, order, metrics before and after, element order and front, permuted mesh) | ${nodes(r1)} | ${ms(r1?.median_s)} | ≤ 0.3 s |`);
-L.push(`| · RCM node order alone (\`node_order\` on a built graph) | ${nodes(o1)} | ${ms(o1?.median_s)} | |`);
-L.push(`| renumber, Sloan (as above) | ${nodes(r2)} | ${ms(r2?.median_s)} | ≤ 1 s |`);
-L.push(`| · Sloan node order alone | ${nodes(o2)} | ${ms(o2?.median_s)} | |`);
+const warmCold = (r) => (r ? `${ms(r.median_s)} (${ms(r.cold_s)})` : '—');
+const diff = (a, b) => (a && b ? ms(a.median_s - b.median_s) : '—');
+L.push(`| 6-node conversion (\`to_quadratic\`, input check included) | ${q ? `${q.count} elements` : '—'} | ${ms(q?.median_s)} | ${warmCold(qw)} | ≤ 50 ms |`);
+L.push(`| · of which the input check (\`Mesh::validate\`; the pipeline skips it) | ${v ? `${v.count} elements` : '—'} | ${ms(v?.median_s)} | ${warmCold(vw)} | |`);
+L.push(`| · the conversion alone (difference) | | ${diff(q, v)} | ${diff(qw, vw)} | ≤ 50 ms |`);
+L.push(`| renumber, RCM (\`renumber(…, Method::Rcm)\`: graph, order, metrics before and after, element order and front, permuted mesh) | ${nodes(r1)} | ${ms(r1?.median_s)} | ${warmCold(r1w)} | ≤ 0.3 s |`);
+L.push(`| · RCM node order alone (\`node_order\` on a built graph) | ${nodes(o1)} | ${ms(o1?.median_s)} | | |`);
+L.push(`| renumber, Sloan (as above) | ${nodes(r2)} | ${ms(r2?.median_s)} | ${warmCold(r2w)} | ≤ 1 s |`);
+L.push(`| · Sloan node order alone | ${nodes(o2)} | ${ms(o2?.median_s)} | | |`);
 L.push('');
 
 const sz = rows.filter((r) => r.platform === 'size');

@@ -22,6 +22,12 @@ async function runCase(name, n, reps) {
   if (name === 'delaunay/delaunator-js') {
     const Delaunator = (await import('delaunator')).default;
     f = (c) => new Delaunator(c).triangles.length / 3;
+  } else if (POST[name]) {
+    // Post-processing: the mesh is made once, untimed (2 elements per node for the renumbering,
+    // as natively), and the step runs on it.
+    const w = require('./pkg/p2mesh_bench_wasm.js');
+    input = w.BenchMesh.square(hFor(name.startsWith('renumber') ? 2 * n : n));
+    f = POST[name];
   } else {
     const w = require('./pkg/p2mesh_bench_wasm.js');
     f = {
@@ -52,6 +58,14 @@ async function runCase(name, n, reps) {
   return { platform: 'wasm', case: name, size: n, count, cold_s: cold, times, median_s: median(times), min_s: Math.min(...times), reps, peak_bytes: peak };
 }
 
+/** The post-processing cases on a `BenchMesh`: what each returns is the count of its record. */
+const POST = {
+  'quadratic/p2mesh-wasm': (m) => (m.quadratic(), m.elements()),
+  'validate/p2mesh-wasm': (m) => m.validate(),
+  'renumber-rcm/p2mesh-wasm': (m) => m.renumber('rcm'),
+  'renumber-sloan/p2mesh-wasm': (m) => m.renumber('sloan'),
+};
+
 /** Untimed calls between the cold one and the timed ones (see runCase). */
 const WARMUP = (n) => (n <= 1e4 ? 20 : n <= 1e5 ? 4 : 1);
 const WARMUP_CPU_S = 1.0;
@@ -67,6 +81,7 @@ if (mode === 'case') {
     for (const k of ['delaunay/p2mesh-wasm', 'delaunay/delaunator-js', 'delaunay/spade-wasm']) cases.push([k, n, reps(n)]);
   for (const n of [1e4, 1e5, 1e6])
     for (const k of ['mesh/p2mesh-wasm', 'mesh/spade-wasm']) cases.push([k, n, n >= 1e6 ? 3 : Math.min(7, reps(n))]);
+  for (const k of Object.keys(POST)) cases.push([k, 1e6, k.startsWith('renumber') ? 3 : 6]);
   // Cases of one size run round-robin in ROUNDS fresh processes each, so that a change in the
   // machine's load hits every tool alike; the median is over all warm runs, the cold time is the
   // median of the rounds' first calls.

@@ -61,3 +61,53 @@ pub fn spade_refine_square(max_area: f64) -> u32 {
     );
     (cdt.num_inner_faces() - r.excluded_faces.len()) as u32
 }
+
+/// A mesh held in wasm memory for the post-processing cases: made once (untimed), then converted,
+/// checked or renumbered as often as the harness asks, as the native cases do.
+#[wasm_bindgen]
+pub struct BenchMesh(p2mesh::Mesh);
+
+#[wasm_bindgen]
+impl BenchMesh {
+    /// The unit square's quality mesh at spacing `h`, as `p2mesh_mesh_square` makes it.
+    pub fn square(h: f64) -> Result<BenchMesh, JsError> {
+        use p2mesh::{Curve, Domain, Loop, Options, Segment};
+        let pts = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        let segments = (0..4)
+            .map(|i| Segment { curve: Curve::Line { a: pts[i], b: pts[(i + 1) % 4] }, marker: 1, h_start: h, h_end: h })
+            .collect();
+        let d = Domain { loops: vec![Loop { segments }], ..Default::default() };
+        let options = Options { smooth: 1, renumber: p2mesh::Method::None, ..Options::default() };
+        p2mesh::mesh(&d, &options).map(BenchMesh).map_err(|e| JsError::new(&e.to_string()))
+    }
+
+    /// Elements.
+    pub fn elements(&self) -> u32 {
+        self.0.element_count() as u32
+    }
+
+    /// Nodes.
+    pub fn nodes(&self) -> u32 {
+        self.0.node_count() as u32
+    }
+
+    /// `to_quadratic` (input check included); the 6-node mesh's node count.
+    pub fn quadratic(&self) -> Result<u32, JsError> {
+        p2mesh::to_quadratic(&self.0).map(|q| q.node_count() as u32).map_err(|e| JsError::new(&e.to_string()))
+    }
+
+    /// The input check `to_quadratic` runs; the element count.
+    pub fn validate(&self) -> Result<u32, JsError> {
+        self.0.validate().map(|_| self.0.element_count() as u32).map_err(|e| JsError::new(&e.to_string()))
+    }
+
+    /// `renumber` with "rcm" or "sloan"; the node count.
+    pub fn renumber(&self, method: &str) -> Result<u32, JsError> {
+        let method = match method {
+            "rcm" => p2mesh::Method::Rcm,
+            "sloan" => p2mesh::Method::Sloan,
+            _ => return Err(JsError::new("method: rcm or sloan")),
+        };
+        p2mesh::renumber(&self.0, method).map(|(m, _)| m.node_count() as u32).map_err(|e| JsError::new(&e.to_string()))
+    }
+}
