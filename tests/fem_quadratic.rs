@@ -327,7 +327,9 @@ fn validate_names_each_adjacency_fault() {
         // e names an element that does not share the side.
         let mut bad = m.clone();
         bad.neighbors[3 * e + i] = (0..m.element_count() as u32)
-            .find(|&g| m.elements[k * g as usize..k * g as usize + 3].iter().all(|v| !m.element(e).contains(v)))
+            .find(|&g| {
+                m.elements[k * g as usize..k * g as usize + 3].iter().all(|v| !m.element(e).contains(v))
+            })
             .unwrap();
         assert!(msg(&bad).contains(&format!("element {e} side {i}")), "{}", msg(&bad));
         assert!(msg(&bad).contains("does not share it"), "{}", msg(&bad));
