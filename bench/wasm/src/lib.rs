@@ -24,9 +24,8 @@ pub fn spade_delaunay(coords: &[f64]) -> u32 {
     DelaunayTriangulation::<Point2<f64>>::bulk_load(p).map_or(0, |t| t.num_inner_faces() as u32)
 }
 
-/// p2mesh's quality mesh of the unit square (25°, one smoothing sweep) at spacing `h`.
-#[wasm_bindgen]
-pub fn p2mesh_mesh_square(h: f64) -> u32 {
+/// The unit square's quality mesh at spacing `h` (25°, one smoothing sweep, no renumbering).
+fn square_mesh(h: f64) -> Result<p2mesh::Mesh, p2mesh::Error> {
     use p2mesh::{Curve, Domain, Loop, Options, Segment};
     let pts = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
     let segments = (0..4)
@@ -38,7 +37,13 @@ pub fn p2mesh_mesh_square(h: f64) -> u32 {
         })
         .collect();
     let d = Domain { loops: vec![Loop { segments }], ..Default::default() };
-    p2mesh::mesh(&d, &Options { smooth: 1, renumber: p2mesh::Method::None, ..Options::default() }).map_or(0, |m| m.element_count() as u32)
+    p2mesh::mesh(&d, &Options { smooth: 1, renumber: p2mesh::Method::None, ..Options::default() })
+}
+
+/// p2mesh's quality mesh of the unit square at spacing `h` ([`square_mesh`]); its element count.
+#[wasm_bindgen]
+pub fn p2mesh_mesh_square(h: f64) -> u32 {
+    square_mesh(h).map_or(0, |m| m.element_count() as u32)
 }
 
 /// Spade's CDT refinement of the unit square at 20° with the given maximum triangle area.
@@ -69,16 +74,9 @@ pub struct BenchMesh(p2mesh::Mesh);
 
 #[wasm_bindgen]
 impl BenchMesh {
-    /// The unit square's quality mesh at spacing `h`, as `p2mesh_mesh_square` makes it.
+    /// The unit square's quality mesh at spacing `h` ([`square_mesh`]).
     pub fn square(h: f64) -> Result<BenchMesh, JsError> {
-        use p2mesh::{Curve, Domain, Loop, Options, Segment};
-        let pts = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
-        let segments = (0..4)
-            .map(|i| Segment { curve: Curve::Line { a: pts[i], b: pts[(i + 1) % 4] }, marker: 1, h_start: h, h_end: h })
-            .collect();
-        let d = Domain { loops: vec![Loop { segments }], ..Default::default() };
-        let options = Options { smooth: 1, renumber: p2mesh::Method::None, ..Options::default() };
-        p2mesh::mesh(&d, &options).map(BenchMesh).map_err(|e| JsError::new(&e.to_string()))
+        square_mesh(h).map(BenchMesh).map_err(|e| JsError::new(&e.to_string()))
     }
 
     /// Elements.
