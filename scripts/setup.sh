@@ -34,6 +34,11 @@ if [ "$DEMO_ONLY" = 0 ] && ! rustup component list --installed | grep -q '^rustf
   rustup component add rustfmt
 fi
 
+if [ "$DEMO_ONLY" = 0 ] && ! rustup component list --installed | grep -q '^clippy'; then
+  say "adding clippy (the test command lints the crate)"
+  rustup component add clippy
+fi
+
 if [ "$(wasm-pack --version 2>/dev/null || true)" != "wasm-pack $WASM_PACK_VERSION" ]; then
   say "installing wasm-pack $WASM_PACK_VERSION (several minutes)"
   cargo install wasm-pack --version "=$WASM_PACK_VERSION" --locked

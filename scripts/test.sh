@@ -3,6 +3,7 @@
 #   bash scripts/test.sh
 # Sets up the toolchain (idempotent), then runs every test, building the wasm package once:
 #      format        cargo fmt --check (rustfmt.toml)
+#      lint          cargo clippy -D warnings, native and wasm32, every target (Cargo.toml [lints])
 #   1. native        cargo test (profile `ci`: optimised, overflow checks and debug assertions on)
 #      no-render     the wasm library without the renderer feature still compiles
 #      wasm-unit     the unit tests of wasm's own SIMD arithmetic, run in wasm32 under Node
@@ -49,6 +50,11 @@ if [ "${P2MESH_SKIP_SETUP:-0}" != 1 ]; then
 fi
 
 step format cargo fmt --check
+lint() {
+  cargo clippy --quiet --all-targets -- -D warnings &&
+    cargo clippy --quiet --all-targets --target wasm32-unknown-unknown -- -D warnings
+}
+step lint lint
 step native cargo test --profile ci
 # The package without the renderer (cargo feature `render` off) must keep compiling for wasm.
 step no-render cargo check --quiet --lib --no-default-features --target wasm32-unknown-unknown

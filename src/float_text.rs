@@ -234,7 +234,10 @@ mod tests {
         assert_eq!(Sci(1.5e21).to_string(), "1.5e21");
         // Halfway ties, where zmij alone would take the even digit: 2^-25 = 2.98023223876953125e-8.
         assert_eq!(Plain(2f64.powi(-25)).to_string(), "0.000000029802322387695313");
-        assert_eq!(Plain(1690060720831323.25).to_string(), "1690060720831323.3");
+        // (Exactly representable: the spacing of f64 there is 0.25.)
+        #[allow(clippy::excessive_precision)]
+        let quarter = 1690060720831323.25;
+        assert_eq!(Plain(quarter).to_string(), "1690060720831323.3");
         assert_eq!(Sci(-2f64.powi(-25)).to_string(), "-2.9802322387695313e-8");
     }
 

@@ -42,8 +42,9 @@ use crate::triangulation::{Cavity, Triangulation};
 pub const TRACE_MAX_NODES: u32 = 4000;
 
 /// The generator's stages, in the paper's order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Stage {
+    #[default]
     BoundaryNodes,
     BoundaryTriangulation,
     Density,
@@ -249,12 +250,6 @@ pub(crate) struct Recorder {
     trace: Trace,
     slots: Vec<Option<Tri>>,
     points: Vec<Point>,
-}
-
-impl Default for Stage {
-    fn default() -> Self {
-        Stage::BoundaryNodes
-    }
 }
 
 fn too_many(n: usize) -> Error {

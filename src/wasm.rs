@@ -347,12 +347,12 @@ impl JsMesh {
         j.key("elements").uint(q.elements.into());
         if let Some(m) = &current {
             j.key("envelope").uint(m.envelope);
-            j.key("halfBandwidth").uint(m.half_bandwidth.into());
+            j.key("halfBandwidth").uint(m.half_bandwidth);
         }
         j.key("histogram").u32s(&q.histogram);
         j.key("maxAngle").f64(q.max_angle);
         if let Some(m) = &current {
-            j.key("maxWavefront").uint(m.max_wavefront.into());
+            j.key("maxWavefront").uint(m.max_wavefront);
         }
         j.key("minAngle").f64(q.min_angle);
         j.key("nodes").uint(q.nodes.into());
@@ -365,7 +365,7 @@ impl JsMesh {
                 j.begin_object();
                 metrics_json(j.key("after"), &r.after);
                 metrics_json(j.key("before"), &r.before);
-                j.key("maxFront").uint(r.max_front.into());
+                j.key("maxFront").uint(r.max_front);
                 j.key("method").str(r.method.as_str());
                 j.key("rmsFront").f64(r.rms_front);
                 j.end_object();
@@ -393,8 +393,8 @@ fn metrics_json(j: &mut Json, m: &crate::Metrics) {
     j.begin_object();
     j.key("averageProfile").f64(m.average_profile);
     j.key("envelope").uint(m.envelope);
-    j.key("halfBandwidth").uint(m.half_bandwidth.into());
-    j.key("maxWavefront").uint(m.max_wavefront.into());
+    j.key("halfBandwidth").uint(m.half_bandwidth);
+    j.key("maxWavefront").uint(m.max_wavefront);
     j.key("rmsWavefront").f64(m.rms_wavefront);
     j.key("totalProfile").uint(m.total_profile);
     j.end_object();

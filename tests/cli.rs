@@ -190,12 +190,9 @@ fn renumber_prints_metrics_and_writes_the_mesh() {
         // Without -o only the metrics are printed; -o - is refused.
         let o = p2mesh(&["renumber", input.to_str().unwrap()]);
         assert!(o.status.success());
-        assert_eq!(
-            serde_json::from_str::<serde_json::Value>(&stdout(&o)).unwrap()["before"]["totalProfile"]
-                .as_u64()
-                .is_some(),
-            true
-        );
+        assert!(serde_json::from_str::<serde_json::Value>(&stdout(&o)).unwrap()["before"]["totalProfile"]
+            .as_u64()
+            .is_some());
         let o = p2mesh(&["renumber", input.to_str().unwrap(), "-o", "-"]);
         assert_eq!(o.status.code(), Some(2));
         let o = p2mesh(&["renumber", input.to_str().unwrap(), "--method", "gps"]);

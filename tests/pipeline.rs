@@ -89,9 +89,7 @@ fn paper_renumbering_reproduces_the_papers_reductions() {
 
 #[test]
 fn sliding_boundary_nodes_stay_on_their_curves() {
-    let mut o = Options::default();
-    o.smooth_boundary = true;
-    o.smooth = 5;
+    let o = Options { smooth_boundary: true, smooth: 5, ..Options::default() };
     let d = plate();
     let m = mesh(&d, &o).unwrap();
     m.validate().unwrap();

@@ -65,8 +65,8 @@ fn brute(adj: &[Vec<u32>], new_to_old: &[u32]) -> Metrics {
         pos[v as usize] = i;
     }
     let (mut b, mut e) = (0u64, 0u64);
-    for i in 0..n {
-        let v = new_to_old[i] as usize;
+    for (i, &v) in new_to_old.iter().enumerate().take(n) {
+        let v = v as usize;
         let f = adj[v].iter().map(|&u| pos[u as usize]).chain([i]).min().unwrap();
         b = b.max((i - f) as u64);
         e += (i - f) as u64;
@@ -549,8 +549,8 @@ fn check_renumbered(mesh: &Mesh, out: &Mesh) {
     let key = |m: &Mesh, v: usize| (m.coords[2 * v].to_bits(), m.coords[2 * v + 1].to_bits());
     let by_point: BTreeMap<_, usize> = (0..n).map(|v| (key(mesh, v), v)).collect();
     let new_to_old: Vec<usize> = (0..n).map(|v| by_point[&key(out, v)]).collect();
-    for v in 0..n {
-        assert_eq!(out.node_markers[v], mesh.node_markers[new_to_old[v]]);
+    for (v, &old) in new_to_old.iter().enumerate() {
+        assert_eq!(out.node_markers[v], mesh.node_markers[old]);
     }
     // Each new element is an old one, node for node in the same positions (CCW, mid-nodes).
     let mut old_of: BTreeMap<Vec<u32>, usize> = BTreeMap::new();
@@ -558,9 +558,9 @@ fn check_renumbered(mesh: &Mesh, out: &Mesh) {
         old_of.insert(mesh.element(e).to_vec(), e);
     }
     let mut elem_new_to_old = vec![0usize; ne];
-    for e in 0..ne {
+    for (e, old) in elem_new_to_old.iter_mut().enumerate() {
         let mapped: Vec<u32> = out.element(e).iter().map(|&v| new_to_old[v as usize] as u32).collect();
-        elem_new_to_old[e] = *old_of.get(&mapped).expect("element kept with its node order");
+        *old = *old_of.get(&mapped).expect("element kept with its node order");
     }
     let mut seen = elem_new_to_old.clone();
     seen.sort_unstable();

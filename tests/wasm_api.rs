@@ -143,7 +143,7 @@ fn exports_and_pixels_in_the_browser() {
     assert_eq!(back.elements().to_vec(), m.elements().to_vec());
     let px = m.render(40.0, 30.0, JsValue::UNDEFINED).unwrap_or_else(|_| panic!("render"));
     assert_eq!(px.length(), 40 * 30 * 4);
-    let bad = m.render(40.0, 30.0, js(r#"{ "zoom": 2, "edgeColour": "red" }"#)).err().expect("a bad key");
+    let bad = m.render(40.0, 30.0, js(r#"{ "zoom": 2, "edgeColour": "red" }"#)).expect_err("a bad key");
     assert_eq!(code_of(bad), "UNKNOWN_OPTION");
     let json = m.to_json().unwrap_or_else(|_| panic!("toJSON"));
     assert_eq!(get(&json, "order").as_f64(), Some(2.0));

@@ -195,8 +195,8 @@ pub(crate) fn overlapping_boxes(boxes: &[[f64; 4]], mut visit: impl FnMut(usize,
         let (ix, iy) = (key % gx, key / gx);
         for p in s..e {
             let i = regs[p].1 as usize;
-            for q in p + 1..e {
-                let j = regs[q].1 as usize;
+            for r in &regs[p + 1..e] {
+                let j = r.1 as usize;
                 let (bi, bj) = (boxes[i], boxes[j]);
                 if bi[0] > bj[2] || bj[0] > bi[2] || bi[1] > bj[3] || bj[1] > bi[3] {
                     continue;
@@ -233,7 +233,7 @@ mod tests {
     #[test]
     fn simple_polygon_has_no_contacts_bowtie_has_one() {
         let sq = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
-        assert!(find_contacts(&[sq.clone()], 10).is_empty());
+        assert!(find_contacts(std::slice::from_ref(&sq), 10).is_empty());
         let bow = vec![[0.0, 0.0], [2.0, 2.0], [2.0, 0.0], [0.0, 2.0]];
         let c = find_contacts(&[bow], 10);
         assert_eq!(c.len(), 1);

@@ -333,7 +333,7 @@ mod tests {
         assert_eq!(node_cap(&Options::default().with_max_nodes(u32::MAX)), MAX_NODES);
         // Fewer than two triangle slots per vertex (the enclosing three included), three
         // halfedges each: all ids stay below bit 31.
-        assert!(3 * 2 * (MAX_NODES + 3) <= 1 << 31);
+        const _: () = assert!(3 * 2 * (MAX_NODES + 3) <= 1 << 31);
         // A request beyond it is refused, whatever `max_nodes` allows.
         let d = Domain::from_json(r#"{ "boundary": ["M0 0 L1 0 L1 1 L0 1 Z"], "h": 1e-5 }"#).unwrap();
         match mesh(&d, &Options::default().with_max_nodes(u32::MAX)) {

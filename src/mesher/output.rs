@@ -41,14 +41,14 @@ impl Generator<'_> {
         let mut coords = Vec::new();
         coords.try_reserve(2 * nv).map_err(|_| too_large(nv))?;
         let mut node_markers = Vec::with_capacity(nv);
-        for v in 0..nv {
-            if node_id[v] == 0 {
+        for (v, id) in node_id.iter_mut().enumerate() {
+            if *id == 0 {
                 if v < 3 {
                     return Err(Error::Internal {
                         message: "an enclosing vertex is part of the domain".into(),
                     });
                 }
-                node_id[v] = nn;
+                *id = nn;
                 nn += 1;
                 let p = tri.pts[v];
                 coords.push(p[0] + self.shift[0]);

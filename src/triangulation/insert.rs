@@ -160,9 +160,8 @@ impl Triangulation {
             let i = 3 * t as usize;
             // The stored twins carry the fixed flags: no `seg` read.
             let twins = &self.twin[i..i + 3];
-            for j in 0..3 {
+            for (j, &raw) in twins.iter().enumerate() {
                 let e = i as u32 + j as u32;
-                let raw = twins[j];
                 let fixed = tagged_fixed(raw) && e != crossable && e != crossable_twin;
                 if raw == NONE || fixed {
                     fixed_boundary |= fixed;

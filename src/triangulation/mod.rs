@@ -44,7 +44,7 @@ const MAX_SLOTS: usize = (FIXED as usize - 1) / 3;
 /// left free), which keeps the slots within [`MAX_SLOTS`].
 pub const MAX_VERTICES: usize = MAX_SLOTS / 2 - 1;
 
-const _: () = assert!(3 * (2 * MAX_VERTICES) <= FIXED as usize - 1);
+const _: () = assert!(3 * (2 * MAX_VERTICES) < FIXED as usize);
 
 /// `next(e)`: the following halfedge in the same triangle.
 #[inline]
