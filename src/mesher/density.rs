@@ -29,8 +29,9 @@
 //! Hilbert curve. Once the elements are small against a tile, each tile is refined to the end,
 //! in generations of its own, before the next one starts. A candidate created in a tile not yet
 //! reached waits in that tile's list; one in a tile already done is taken at once. A tile's
-//! nodes and elements are then created together, close in memory, and the later stages walk the
-//! arrays in that order without a renumbering. Where the spacing varies this is not done: the
+//! nodes and elements are then created together, close in memory (within the tile in the order
+//! of its generations), and the generator's later stages walk the arrays in that order without a
+//! renumbering. Where the spacing varies this is not done: the
 //! spacing a node inherits (eq. 2 over its element, the gradation cap) depends on how far its
 //! neighbours have been refined, so a tile refined after a finer neighbour would come out finer
 //! than one refined before it. In the graded fixtures that gave tile-sized patches up to a third

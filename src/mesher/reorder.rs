@@ -6,7 +6,8 @@
 //! access. Renumbering the interior nodes along a Hilbert curve, and the triangles in the order of
 //! their nodes, once makes those stages walk memory in order. The boundary nodes (and the user's
 //! density points) keep their ids, first. After density insertion tile by tile (see `density`)
-//! the arrays are in order already, and this is skipped.
+//! the arrays are in runs of one tile each, and this is skipped: it would cost more than it saves
+//! in the stages after it.
 
 use super::Generator;
 use crate::delaunay::radix_sort_high32;

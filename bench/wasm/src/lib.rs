@@ -84,11 +84,6 @@ impl BenchMesh {
         self.0.element_count() as u32
     }
 
-    /// Nodes.
-    pub fn nodes(&self) -> u32 {
-        self.0.node_count() as u32
-    }
-
     /// `to_quadratic` (input check included); the 6-node mesh's node count.
     pub fn quadratic(&self) -> Result<u32, JsError> {
         p2mesh::to_quadratic(&self.0).map(|q| q.node_count() as u32).map_err(|e| JsError::new(&e.to_string()))
