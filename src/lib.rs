@@ -73,8 +73,8 @@ pub use mesher::generate;
 pub use options::{Options, DEFAULT_MAX_WORK, WASM_DEFAULT_MAX_NODES, WASM_DEFAULT_MAX_NODES_ORDER2};
 pub use pipeline::mesh;
 pub use quadratic::{
-    curved_element_ok, jacobian_bezier_coeffs, linearize, to_quadratic, to_quadratic_with_repairs,
-    MIN_JACOBIAN_RATIO,
+    curved_element_ok, jacobian_bezier_coeffs, linearize, make_quadratic, to_quadratic,
+    to_quadratic_with_repairs, MIN_JACOBIAN_RATIO,
 };
 pub use quality::{
     element_angle_range, element_quality, quality_stats, triangle_angles, triangle_quality, QualityStats,

@@ -5,7 +5,7 @@ use crate::error::Result;
 use crate::mesh::Mesh;
 use crate::mesher::Generator;
 use crate::options::Options;
-use crate::quadratic::to_quadratic_of_generated;
+use crate::quadratic::make_quadratic_of_generated;
 use crate::renumber::{renumber_with_orders, Method};
 use crate::trace::{Recorder, Stage};
 
@@ -59,7 +59,8 @@ fn curved(generator: &mut Generator<'_>) -> Result<Mesh> {
     let mut m = generator.output()?;
     let mut splits = 0;
     for round in 0.. {
-        let (q, failed) = to_quadratic_of_generated(&m)?;
+        // In place: a mesh that must be rebuilt is made again from the generator.
+        let failed = make_quadratic_of_generated(&mut m)?;
         let split = if failed.is_empty() || round >= CURVED_REPAIR_ROUNDS {
             0
         } else {
@@ -71,9 +72,8 @@ fn curved(generator: &mut Generator<'_>) -> Result<Mesh> {
         if split == 0 {
             if let Some(r) = generator.trace.as_deref_mut() {
                 r.sync(&generator.tri);
-                r.mid_nodes(&q);
+                r.mid_nodes(&m);
             }
-            m = q;
             break;
         }
         splits += split;

@@ -55,39 +55,77 @@ pub fn to_quadratic(mesh: &Mesh) -> Result<Mesh> {
 /// `boundary_spans` do not match its boundary edges and curves; [`Error::TooLarge`] when the node
 /// ids would not fit in `u32`. The input is checked with [`Mesh::validate`] (linear time).
 pub fn to_quadratic_with_repairs(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
-    if mesh.order != 1 {
-        return Err(invalid(format!("to_quadratic needs a 3-node mesh, this one has order {}", mesh.order)));
-    }
+    check_order(mesh)?;
     check_input(mesh)?;
-    let (out, repaired) = convert(mesh)?;
-    if cfg!(debug_assertions) {
-        // A valid input gives a valid output by construction; the tests (debug assertions on)
-        // check it every time, release builds skip the second full check.
-        out.validate()?;
-    }
+    let mut out = with_room(mesh, sizes(mesh)?)?;
+    let repaired = convert(&mut out)?;
+    debug_check_output(&out)?;
     Ok((out, repaired))
 }
 
-/// [`to_quadratic_with_repairs`] for a mesh the generator has just made (valid by construction):
-/// the full structural checks on input and output, an edge sort that costs more than the
-/// conversion itself, run only in debug builds.
-pub(crate) fn to_quadratic_of_generated(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
+/// [`to_quadratic_with_repairs`] in place: `mesh` becomes its 6-node mesh, and the boundary edges
+/// whose curved mid-node went back on the chord are returned. The arrays grow where they are
+/// (the corners keep their coordinates, the adjacency is not copied), so it needs less memory
+/// and, for large meshes, less time than the copy: fewer fresh pages to fault in. On an error
+/// the mesh is left as it was (errors as for [`to_quadratic_with_repairs`]).
+pub fn make_quadratic(mesh: &mut Mesh) -> Result<Vec<u32>> {
+    check_order(mesh)?;
+    check_input(mesh)?;
+    let repaired = convert(mesh)?;
+    debug_check_output(mesh)?;
+    Ok(repaired)
+}
+
+/// [`make_quadratic`] for a mesh the generator has just made (valid by construction): the full
+/// structural checks on input and output, an edge sort that costs more than the conversion
+/// itself, run only in debug builds.
+pub(crate) fn make_quadratic_of_generated(mesh: &mut Mesh) -> Result<Vec<u32>> {
     if cfg!(debug_assertions) {
-        return to_quadratic_with_repairs(mesh);
+        return make_quadratic(mesh);
     }
-    if mesh.order != 1 {
-        return Err(invalid(format!("to_quadratic needs a 3-node mesh, this one has order {}", mesh.order)));
-    }
+    check_order(mesh)?;
     convert(mesh)
 }
 
-fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
-    let n0 = mesh.node_count();
+fn check_order(mesh: &Mesh) -> Result<()> {
+    match mesh.order {
+        1 => Ok(()),
+        o => Err(invalid(format!("to_quadratic needs a 3-node mesh, this one has order {o}"))),
+    }
+}
+
+/// A valid input gives a valid output by construction; the tests (debug assertions on) check it
+/// every time, release builds skip the second full check.
+fn debug_check_output(out: &Mesh) -> Result<()> {
+    if cfg!(debug_assertions) {
+        out.validate()?;
+    }
+    Ok(())
+}
+
+/// The lengths of the 6-node arrays.
+#[derive(Clone, Copy)]
+struct Sizes {
+    /// Nodes, corners and mid-nodes.
+    nodes: usize,
+    /// Coordinates, with room for the one spare node of the conversion loop.
+    coords: usize,
+    /// Element ids (6 per element).
+    ids: usize,
+}
+
+/// The 6-node array lengths of a 3-node mesh, after the checks that need no pass over the
+/// elements: the arrays that must match the elements do, every span names a curve, and the node
+/// ids fit in `u32` (else [`Error::TooLarge`]).
+fn sizes(mesh: &Mesh) -> Result<Sizes> {
     let ne = mesh.element_count();
     let nb = mesh.boundary_edges.len() / 2;
     let spans = &mesh.boundary_spans;
     if mesh.neighbors.len() != 3 * ne || mesh.boundary_markers.len() != nb {
         return Err(invalid("neighbors or boundary_markers do not match the elements".into()));
+    }
+    if mesh.node_markers.len() != mesh.node_count() {
+        return Err(invalid("node_markers do not match the nodes".into()));
     }
     if !spans.is_empty() {
         if spans.len() != nb {
@@ -103,27 +141,91 @@ fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     }
     // Every interior edge is seen twice and every boundary edge once.
     let new_nodes = (3 * ne + nb) / 2;
-    let total = n0 as u64 + new_nodes as u64;
+    let total = mesh.node_count() as u64 + new_nodes as u64;
     if total >= NONE as u64 {
         return Err(Error::TooLarge { requested: total, limit: NONE as u64 - 1, what: "6-node mesh nodes" });
     }
-    let mut coords = Vec::new();
-    let mut node_markers = Vec::new();
-    let mut elements = Vec::new();
-    let too_large = |what| Error::TooLarge { requested: total, limit: total, what };
-    let nodes = usize::try_from(total).map_err(|_| too_large("node count"))?;
-    let doubles = nodes.checked_mul(2).ok_or_else(|| too_large("coordinate memory"))?;
-    let ids = ne.checked_mul(6).ok_or_else(|| too_large("element memory"))?;
+    let nodes = usize::try_from(total).map_err(|_| too_large(total, "node count"))?;
     // One spare node: every interior side writes its midpoint, and a side that turns out not to
     // own it takes the write back (no branch on which case it is).
-    let spare = doubles.checked_add(2).ok_or_else(|| too_large("coordinate memory"))?;
-    coords.try_reserve_exact(spare).map_err(|_| too_large("coordinate memory"))?;
-    node_markers.try_reserve_exact(nodes).map_err(|_| too_large("node marker memory"))?;
-    elements.try_reserve_exact(ids).map_err(|_| too_large("element memory"))?;
-    coords.extend_from_slice(&mesh.coords);
+    let coords = nodes
+        .checked_mul(2)
+        .and_then(|d| d.checked_add(2))
+        .ok_or_else(|| too_large(total, "coordinate memory"))?;
+    let ids = ne.checked_mul(6).ok_or_else(|| too_large(total, "element memory"))?;
+    Ok(Sizes { nodes, coords, ids })
+}
+
+fn too_large(total: u64, what: &'static str) -> Error {
+    Error::TooLarge { requested: total, limit: total, what }
+}
+
+/// Room for the 6-node arrays in `mesh`'s own (capacity only: nothing is changed, also when it
+/// fails).
+fn reserve(mesh: &mut Mesh, sizes: Sizes) -> Result<()> {
+    let total = sizes.nodes as u64;
+    let room = |len: usize, want: usize| want.saturating_sub(len);
+    mesh.coords
+        .try_reserve_exact(room(mesh.coords.len(), sizes.coords))
+        .map_err(|_| too_large(total, "coordinate memory"))?;
+    mesh.node_markers
+        .try_reserve_exact(room(mesh.node_markers.len(), sizes.nodes))
+        .map_err(|_| too_large(total, "node marker memory"))?;
+    mesh.elements
+        .try_reserve_exact(room(mesh.elements.len(), sizes.ids))
+        .map_err(|_| too_large(total, "element memory"))
+}
+
+/// A copy of `mesh` whose arrays have the room of `sizes` (for the conversion of a borrowed mesh).
+fn with_room(mesh: &Mesh, sizes: Sizes) -> Result<Mesh> {
+    let total = sizes.nodes as u64;
+    let copy = |src: &[f64], room: usize, what| -> Result<Vec<f64>> {
+        let mut v = Vec::new();
+        v.try_reserve_exact(room).map_err(|_| too_large(total, what))?;
+        v.extend_from_slice(src);
+        Ok(v)
+    };
+    let coords = copy(&mesh.coords, sizes.coords, "coordinate memory")?;
+    let mut node_markers = Vec::new();
+    node_markers.try_reserve_exact(sizes.nodes).map_err(|_| too_large(total, "node marker memory"))?;
     node_markers.extend_from_slice(&mesh.node_markers);
-    // Interior mid-nodes are unmarked; boundary ones get their edge's marker below.
-    node_markers.resize(nodes, 0);
+    let mut elements = Vec::new();
+    elements.try_reserve_exact(sizes.ids).map_err(|_| too_large(total, "element memory"))?;
+    elements.extend_from_slice(&mesh.elements);
+    Ok(Mesh {
+        coords,
+        order: mesh.order,
+        elements,
+        neighbors: mesh.neighbors.clone(),
+        node_markers,
+        boundary_edges: mesh.boundary_edges.clone(),
+        boundary_markers: mesh.boundary_markers.clone(),
+        boundary_spans: mesh.boundary_spans.clone(),
+        curves: mesh.curves.clone(),
+        report: mesh.report.clone(),
+    })
+}
+
+/// The 3-node elements of a conversion that failed half-way, put back: each element's corners
+/// are the first three ids of its 6-node record if the loop wrote it (`done` elements), else at
+/// `3 ne + 3 e`, where the loop keeps the corners it has not read yet. Forward, each read is at
+/// or past the write.
+fn restore_elements(elements: &mut Vec<u32>, ne: usize, done: usize) {
+    for e in 0..ne {
+        let from = if e < done { 6 * e } else { 3 * ne + 3 * e };
+        elements.copy_within(from..from + 3, 3 * e);
+    }
+    elements.truncate(3 * ne);
+}
+
+/// The conversion proper, in place, on a 3-node mesh with room for its 6-node arrays ([`sizes`]):
+/// [`make_quadratic`] without the input check. On an error the mesh is put back as it was.
+fn convert(mesh: &mut Mesh) -> Result<Vec<u32>> {
+    let n0 = mesh.node_count();
+    let ne = mesh.element_count();
+    let nb = mesh.boundary_edges.len() / 2;
+    let sizes = sizes(mesh)?;
+    reserve(mesh, sizes)?;
 
     // Directed boundary side (a, b) → boundary edge id, for binary search.
     let mut lookup: Vec<(u32, u32, u32)> =
@@ -139,6 +241,13 @@ fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     // (element, side, boundary edge) of the sides whose mid-node went onto a curve, in element order.
     let mut curved_sides: Vec<(usize, usize, usize)> = Vec::new();
 
+    // The 6-node records are written over the 3-node ones, front to back: the corners are first
+    // copied to the upper half (`3 ne + 3 e` for element e), which record e, at `6 e..6 e + 6`,
+    // never reaches before element e has been read.
+    let Mesh { coords, elements, neighbors, node_markers, .. } = mesh;
+    elements.extend_from_within(..);
+    let corners_at = 3 * ne;
+
     // A side whose neighbour f has the larger id (or is NONE, the boundary) gets the next new
     // node; otherwise f, already written, gave it one, at the position of e in f's adjacency.
     // Which of the two is data, not a branch: the pattern of larger and smaller neighbours defeats
@@ -148,36 +257,52 @@ fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     let mut next = n0 as u32;
     let mut unmatched = false; // a side's neighbour does not name it back
     let mut boundary_sides: Vec<(u32, u32, u8)> = Vec::with_capacity(nb); // (mid-node, element, side)
-    for (e, (v, nbrs)) in mesh.elements.chunks_exact(3).zip(mesh.neighbors.chunks_exact(3)).enumerate() {
-        let corner = [mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2])];
+    for (e, nbrs) in neighbors.chunks_exact(3).enumerate() {
+        let at = corners_at + 3 * e;
+        let v = [elements[at], elements[at + 1], elements[at + 2]];
+        let point = |i: u32| [coords[2 * i as usize], coords[2 * i as usize + 1]];
+        let corner = [point(v[0]), point(v[1]), point(v[2])];
         let e32 = e as u32;
-        let (ns, es) = (&mesh.neighbors[..], &elements[..]);
-        let m0 = side_mid(nbrs[0], e, ns, es, (corner[0], corner[1]), &mut coords, &mut next, &mut unmatched);
-        let m1 = side_mid(nbrs[1], e, ns, es, (corner[1], corner[2]), &mut coords, &mut next, &mut unmatched);
-        let m2 = side_mid(nbrs[2], e, ns, es, (corner[2], corner[0]), &mut coords, &mut next, &mut unmatched);
-        elements.extend_from_slice(&[v[0], v[1], v[2], m0, m1, m2]);
+        let (ns, es) = (&neighbors[..], &elements[..6 * e]);
+        let m0 = side_mid(nbrs[0], e, ns, es, (corner[0], corner[1]), coords, &mut next, &mut unmatched);
+        let m1 = side_mid(nbrs[1], e, ns, es, (corner[1], corner[2]), coords, &mut next, &mut unmatched);
+        let m2 = side_mid(nbrs[2], e, ns, es, (corner[2], corner[0]), coords, &mut next, &mut unmatched);
+        elements[6 * e..6 * e + 6].copy_from_slice(&[v[0], v[1], v[2], m0, m1, m2]);
         if nbrs.contains(&NONE) {
             for i in (0..3).filter(|&i| nbrs[i] == NONE) {
                 boundary_sides.push(([m0, m1, m2][i], e32, i as u8));
             }
         }
     }
+    // Interior mid-nodes are unmarked; boundary ones get their edge's marker below.
+    node_markers.resize(sizes.nodes, 0);
+    let undo = |mesh: &mut Mesh, error: Error| -> Result<Vec<u32>> {
+        mesh.coords.truncate(2 * n0);
+        mesh.node_markers.truncate(n0);
+        restore_elements(&mut mesh.elements, ne, ne);
+        Err(error)
+    };
     if unmatched {
-        return Err(Error::Internal { message: "a side's neighbour does not name it back".into() });
+        let error = Error::Internal { message: "a side's neighbour does not name it back".into() };
+        return undo(mesh, error);
     }
     for &(id, e, i) in &boundary_sides {
         let (e, i, id) = (e as usize, usize::from(i), id as usize);
-        let (a, b) = (mesh.elements[3 * e + i], mesh.elements[3 * e + (i + 1) % 3]);
-        let j = find_edge(a, b)?;
-        let chord = [coords[2 * id], coords[2 * id + 1]];
-        let (p, on_curve) = boundary_mid_node(&mesh.curves, spans.get(j), chord);
+        let (a, b) = (mesh.elements[6 * e + i], mesh.elements[6 * e + (i + 1) % 3]);
+        let j = match find_edge(a, b) {
+            Ok(j) => j,
+            Err(error) => return undo(mesh, error),
+        };
+        let chord = [mesh.coords[2 * id], mesh.coords[2 * id + 1]];
+        let (p, on_curve) = boundary_mid_node(&mesh.curves, mesh.boundary_spans.get(j), chord);
         if on_curve {
             curved_sides.push((e, i, j));
         }
-        coords[2 * id..2 * id + 2].copy_from_slice(&p);
-        node_markers[id] = mesh.boundary_markers[j];
+        mesh.coords[2 * id..2 * id + 2].copy_from_slice(&p);
+        mesh.node_markers[id] = mesh.boundary_markers[j];
         boundary_mid[j] = id as u32;
     }
+    let (coords, elements) = (&mut mesh.coords, &mesh.elements);
 
     // Curved-element check and repair, on the elements with a curved side only.
     let mut repaired: Vec<u32> = Vec::new();
@@ -231,21 +356,10 @@ fn convert(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     for (j, c) in mesh.boundary_edges.chunks_exact(2).enumerate() {
         boundary_edges.extend_from_slice(&[c[0], c[1], boundary_mid[j]]);
     }
-    let mut report = mesh.report.clone();
-    report.curved_repairs = repairs;
-    let out = Mesh {
-        coords,
-        order: 2,
-        elements,
-        neighbors: mesh.neighbors.clone(),
-        node_markers,
-        boundary_edges,
-        boundary_markers: mesh.boundary_markers.clone(),
-        boundary_spans: mesh.boundary_spans.clone(),
-        curves: mesh.curves.clone(),
-        report,
-    };
-    Ok((out, repaired))
+    mesh.boundary_edges = boundary_edges;
+    mesh.order = 2;
+    mesh.report.curved_repairs = repairs;
+    Ok(repaired)
 }
 
 /// The mid-node of the side (a, b) of element `e` whose neighbour is `f`: a new node (`next`,
@@ -407,7 +521,8 @@ mod tests {
 
     #[test]
     fn mid_nodes_numbered_in_element_and_side_order_shared_side_once() {
-        let (q, repaired) = convert(&Mesh::two_triangle_square()).unwrap();
+        let mut q = Mesh::two_triangle_square();
+        let repaired = convert(&mut q).unwrap();
         // Element 0: sides 0–1, 1–2, 2–0 get 4, 5, 6; element 1 takes 6 for 0–2, then 7, 8.
         assert_eq!(q.elements, [0, 1, 2, 4, 5, 6, 0, 2, 3, 6, 7, 8]);
         assert_eq!(q.boundary_edges, [0, 1, 4, 1, 2, 5, 2, 3, 7, 3, 0, 8]);
@@ -419,13 +534,38 @@ mod tests {
     }
 
     #[test]
-    fn neighbour_that_does_not_name_the_side_back_is_an_error() {
+    fn neighbour_that_does_not_name_the_side_back_is_an_error_and_changes_nothing() {
         let mut m = Mesh::two_triangle_square();
         m.neighbors[2] = NONE; // element 1 names element 0, which does not name it back
-        assert!(matches!(convert(&m), Err(Error::Internal { .. })));
-        let mut m = Mesh::two_triangle_square();
-        m.neighbors = vec![NONE, NONE, 1, 1, NONE, NONE]; // element 1 names itself
-        assert!(matches!(convert(&m), Err(Error::Internal { .. })));
+        let mut n = Mesh::two_triangle_square();
+        n.neighbors = vec![NONE, NONE, 1, 1, NONE, NONE]; // element 1 names itself
+        let mut o = Mesh::two_triangle_square();
+        o.boundary_edges[..2].copy_from_slice(&[1, 0]); // a boundary side missing from the list
+        for m in [m, n, o] {
+            let mut q = m.clone();
+            assert!(matches!(convert(&mut q), Err(Error::Internal { .. })), "{m:?}");
+            // The conversion wrote over the elements and grew the node arrays before it found
+            // out: all put back.
+            assert_eq!(q, m);
+        }
+    }
+
+    /// A conversion that stops half-way puts every element back, whether the loop wrote it
+    /// already or not (corners moved to the upper half or over-written by their 6-node record).
+    #[test]
+    fn elements_are_put_back_from_any_point_of_the_loop() {
+        let ne = 5;
+        let corners: Vec<u32> = (0..3 * ne as u32).map(|i| 100 + i).collect();
+        for done in 0..=ne {
+            let mut elements = corners.clone();
+            elements.extend_from_within(..);
+            for e in 0..done {
+                let v = [corners[3 * e], corners[3 * e + 1], corners[3 * e + 2]];
+                elements[6 * e..6 * e + 6].copy_from_slice(&[v[0], v[1], v[2], 7, 8, 9]);
+            }
+            restore_elements(&mut elements, ne, done);
+            assert_eq!(elements, corners, "{done} written");
+        }
     }
 
     #[test]

@@ -6,8 +6,8 @@ mod fem_meshes;
 
 use fem_meshes::{assemble, disk, rectangle, triangle};
 use p2mesh::{
-    curved_element_ok, jacobian_bezier_coeffs, linearize, to_quadratic, to_quadratic_with_repairs, Curve,
-    CurveSpan, Mesh, Point, NONE,
+    curved_element_ok, jacobian_bezier_coeffs, linearize, make_quadratic, to_quadratic,
+    to_quadratic_with_repairs, Curve, CurveSpan, Mesh, Point, NONE,
 };
 use std::f64::consts::PI;
 
@@ -254,7 +254,15 @@ fn a_folding_curved_side_goes_back_to_the_chord_and_is_reported() {
 
 #[test]
 fn bad_input_is_an_error_not_a_panic() {
-    let code = |m: &Mesh| to_quadratic(m).unwrap_err().code();
+    // The copy and the conversion in place refuse alike, and the one in place leaves the mesh
+    // as it was.
+    let code = |m: &Mesh| {
+        let code = to_quadratic(m).unwrap_err().code();
+        let mut in_place = m.clone();
+        assert_eq!(make_quadratic(&mut in_place).unwrap_err().code(), code);
+        assert_eq!(&in_place, m);
+        code
+    };
     assert_eq!(code(&Mesh::default()), "INVALID_MESH");
     let m3 = disk(3, true);
     assert_eq!(code(&to_quadratic(&m3).unwrap()), "INVALID_MESH", "already 6-node");
@@ -299,6 +307,39 @@ fn bad_input_is_an_error_not_a_panic() {
     let garbage =
         Mesh { order: 2, elements: vec![5, 9, 1, 2, 3, 4], coords: vec![0.0; 4], ..Default::default() };
     assert!(linearize(&garbage).validate().is_err());
+}
+
+/// In place or as a copy, the same 6-node mesh and the same repairs: on the curved disk, a
+/// rectangle, the triangle whose curved side folds it, and generated meshes with holes, curves
+/// and a sharp corner.
+#[test]
+fn in_place_conversion_is_the_copy() {
+    let (a, b, c) = ([0.0, 0.0], [1.0, 0.0], [0.5, 0.8]);
+    let folding = one_triangle(
+        [a, b, c],
+        vec![arc_through(a, [0.5, 0.9], b), Curve::Line { a: b, b: c }, Curve::Line { a: c, b: a }],
+    );
+    let generated = |json: &str| {
+        let options = p2mesh::Options { renumber: p2mesh::Method::None, ..Default::default() };
+        p2mesh::mesh(&p2mesh::Domain::from_json(json).unwrap(), &options).unwrap()
+    };
+    let meshes = [
+        disk(6, true),
+        rectangle(2.0, 1.0, 5, 3, true),
+        folding,
+        generated(
+            r#"{ "boundary": ["M0 0 H4 V3 H0 Z", "M1 1.5 A0.6 0.6 0 1 0 2.2 1.5 A0.6 0.6 0 1 0 1 1.5 Z", "M3 1 L3.5 2 L2.9 2.2 Z"], "h": 0.08 }"#,
+        ),
+        generated(r#"{ "boundary": ["M0 0 L2 0 L0.05 0.3 Z"], "h": 0.05 }"#),
+    ];
+    for m3 in meshes {
+        let (copy, repaired) = to_quadratic_with_repairs(&m3).unwrap();
+        let mut in_place = m3.clone();
+        assert_eq!(make_quadratic(&mut in_place).unwrap(), repaired);
+        assert_eq!(in_place, copy);
+        in_place.validate().unwrap();
+        assert_eq!(linearize(&in_place), m3);
+    }
 }
 
 /// Every way a neighbour can fail to name its element back is an error that says which, on the

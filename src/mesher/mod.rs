@@ -366,4 +366,26 @@ mod tests {
         assert_eq!(given_up, kept);
         assert_eq!(given_up, mesh(&d, &options).unwrap());
     }
+
+    /// The kept generator's mesh has the room its 6-node arrays need: the conversion in place
+    /// moves none of them (curves, holes, a sharp corner; with and without refinement of the
+    /// curved sides).
+    #[test]
+    fn the_kept_generators_mesh_becomes_six_node_without_moving() {
+        for json in [
+            r#"{ "boundary": ["M0 0 H4 V4 H0 Z", "M3 2 A1 1 0 1 0 1 2 A1 1 0 1 0 3 2 Z"], "h": 0.1 }"#,
+            r#"{ "boundary": ["M0 0 L3 0 L0.1 0.4 Z", "M1 0.1 L1.2 0.1 L1.1 0.15 Z"], "h": 0.03 }"#,
+            r#"{ "boundary": ["M0 0 C1 2 3 -2 4 0 L4 1 L0 1 Z"], "h": 0.2 }"#,
+        ] {
+            let d = Domain::from_json(json).unwrap();
+            let options = Options { order: 2, ..Options::default() };
+            let boundary = crate::domain::discretize(&d, options.max_nodes).unwrap();
+            let mut g = Generator::start(&boundary, &d.sizes, d.size_field.as_ref(), &options, None).unwrap();
+            let mut m = g.output().unwrap();
+            let at = (m.coords.as_ptr(), m.elements.as_ptr(), m.node_markers.as_ptr());
+            crate::quadratic::make_quadratic_of_generated(&mut m).unwrap();
+            assert_eq!((m.coords.as_ptr(), m.elements.as_ptr(), m.node_markers.as_ptr()), at, "{json}");
+            m.validate().unwrap();
+        }
+    }
 }

@@ -7,7 +7,9 @@ use crate::mesh::{CurveSpan, Mesh, NONE};
 use crate::triangulation::next;
 
 impl Generator<'_> {
-    /// The mesh; the generator stays usable (for [`Generator::split_output_edges`]).
+    /// The mesh, for conversion to 6 nodes in place: its node and element arrays come with
+    /// room for the mid-nodes (reserved, not touched), so they grow without a copy. The generator
+    /// stays usable (for [`Generator::split_output_edges`]).
     pub(crate) fn output(&mut self) -> Result<Mesh> {
         self.build_output(false)
     }
@@ -38,9 +40,14 @@ impl Generator<'_> {
             return Err(Error::InvalidDomain { message: "the domain has no interior".into() });
         }
         let mut nn = 0u32;
+        // A kept generator's mesh is converted to 6 nodes in place: one mid-node per edge, at
+        // most (3 elements + boundary edges) / 2 of them, and every boundary edge is a
+        // subsegment (one spare node for the conversion loop).
+        let mids = if release { 0 } else { (3 * ne as usize + tri.subsegs.len()) / 2 + 1 };
         let mut coords = Vec::new();
-        coords.try_reserve(2 * nv).map_err(|_| too_large(nv))?;
-        let mut node_markers = Vec::with_capacity(nv);
+        coords.try_reserve(2 * (nv + mids)).map_err(|_| too_large(nv))?;
+        let mut node_markers = Vec::new();
+        node_markers.try_reserve(nv + mids).map_err(|_| too_large(nv))?;
         for (v, id) in node_id.iter_mut().enumerate() {
             if *id == 0 {
                 if v < 3 {
@@ -65,7 +72,8 @@ impl Generator<'_> {
         }
         let tri = &self.tri;
         let mut elements = Vec::new();
-        elements.try_reserve(3 * ne as usize).map_err(|_| too_large(nv))?;
+        let per_element = if release { 3 } else { 6 };
+        elements.try_reserve(per_element * ne as usize).map_err(|_| too_large(nv))?;
         let mut neighbors = Vec::with_capacity(3 * ne as usize);
         let mut boundary_edges = Vec::new();
         let mut boundary_markers = Vec::new();

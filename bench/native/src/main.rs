@@ -121,6 +121,25 @@ fn time<I, F: FnMut(&I) -> usize>(input: I, reps: usize, mut f: F) -> (Vec<f64>,
     (times, count, vm_hwm().saturating_sub(base))
 }
 
+/// [`time`] for a call that consumes its input: `setup` makes each run's input, untimed.
+fn time_each<I, J, S: FnMut(&I) -> J, F: FnMut(J) -> usize>(
+    input: I,
+    reps: usize,
+    mut setup: S,
+    mut f: F,
+) -> (Vec<f64>, usize, u64) {
+    let base = vm_hwm();
+    let mut times = Vec::new();
+    let mut count = 0;
+    for _ in 0..reps {
+        let j = setup(&input);
+        let t = cpu_time();
+        count = f(j);
+        times.push(cpu_time() - t);
+    }
+    (times, count, vm_hwm().saturating_sub(base))
+}
+
 fn spade_refine(max_area: f64) -> usize {
     use spade::{AngleLimit, ConstrainedDelaunayTriangulation, Point2, RefinementParameters, Triangulation};
     let v = vec![Point2::new(0.0, 0.0), Point2::new(1.0, 0.0), Point2::new(1.0, 1.0), Point2::new(0.0, 1.0)];
@@ -175,6 +194,23 @@ fn run_case(name: &str, size: usize, reps: usize) -> String {
         "quadratic/p2mesh" => {
             let m = p2mesh::mesh(&square(h_for(size)), &bench_options()).unwrap();
             time(m, reps, |m| p2mesh::to_quadratic(m).unwrap().element_count())
+        }
+        "quadratic-in-place/p2mesh" => {
+            // The conversion the pipeline does: the mesh's own arrays grow (a fresh copy, untimed,
+            // for each run; its pages touched, as a mesh just made has them).
+            let m = p2mesh::mesh(&square(h_for(size)), &bench_options()).unwrap();
+            let room = |m: &p2mesh::Mesh| {
+                let mut c = m.clone();
+                let mids = (3 * m.element_count() + m.boundary_edges.len() / 2) / 2;
+                c.coords.reserve_exact(2 * mids + 2);
+                c.node_markers.reserve_exact(mids);
+                c.elements.reserve_exact(c.elements.len());
+                c
+            };
+            time_each(m, reps, room, |mut m| {
+                p2mesh::make_quadratic(&mut m).unwrap();
+                m.element_count()
+            })
         }
         "render/p2mesh" => {
             // The page benchmark's view natively: the plate with a hole (`size` ≈ elements),
@@ -356,6 +392,7 @@ fn main() {
                 cases.push(("mesh/spade", n, r));
             }
             cases.push(("quadratic/p2mesh", 1_000_000, 7));
+            cases.push(("quadratic-in-place/p2mesh", 1_000_000, 7));
             cases.push(("validate/p2mesh", 1_000_000, 7));
             cases.push(("renumber-rcm/p2mesh", 1_000_000, 3));
             cases.push(("renumber-sloan/p2mesh", 1_000_000, 3));
