@@ -1,6 +1,6 @@
 //! Position along a Hilbert curve, for sorting points so that neighbours in the order are
 //! neighbours in the plane (the points-only Delaunay's insertion order, the mesher's spatial
-//! renumbering and density queue), two levels per table step (half the dependent steps).
+//! renumbering and density queue), four levels per table step (a quarter of the dependent steps).
 
 /// One level of the curve. The state says how the current sub-square is drawn: bit 0 set when
 /// it is transposed, bit 1 when it is also reflected through its centre. From the state and the
@@ -17,17 +17,23 @@ const fn one_level(state: u32, bx: u32, by: u32) -> (u32, u32) {
     (digit, swap | (flip << 1))
 }
 
-/// Two levels at once, indexed by `16 * state + 4 * x2 + y2` with the cell's two bits of x and
-/// of y at these levels (upper level first): the two digits (bits 0–3) and the next state
-/// (bits 4–5).
-const TWO_LEVELS: [u8; 64] = {
-    let mut table = [0u8; 64];
+/// Four levels at once, indexed by `256 * state + 16 * x4 + y4` with the cell's four bits of x
+/// and of y at these levels (upper level first): the four digits (bits 0–7) and the next state
+/// (bits 8–9). 2 KiB, so it stays in the L1 cache.
+const FOUR_LEVELS: [u16; 1024] = {
+    let mut table = [0u16; 1024];
     let mut i = 0;
-    while i < 64 {
-        let (state, x2, y2) = (i as u32 / 16, (i as u32 / 4) % 4, i as u32 % 4);
-        let (upper, mid) = one_level(state, x2 >> 1, y2 >> 1);
-        let (lower, next) = one_level(mid, x2 & 1, y2 & 1);
-        table[i] = ((upper << 2) | lower | (next << 4)) as u8;
+    while i < 1024 {
+        let (mut state, x4, y4) = (i as u32 / 256, (i as u32 / 16) % 16, i as u32 % 16);
+        let mut digits = 0u32;
+        let mut level = 4;
+        while level > 0 {
+            level -= 1;
+            let (digit, next) = one_level(state, (x4 >> level) & 1, (y4 >> level) & 1);
+            digits = (digits << 2) | digit;
+            state = next;
+        }
+        table[i] = (digits | (state << 8)) as u16;
         i += 1;
     }
     table
@@ -37,17 +43,19 @@ const TWO_LEVELS: [u8; 64] = {
 /// the Hilbert curve that starts at (0, 0), first step along y.
 #[inline]
 pub fn hilbert_index(x: u32, y: u32, bits: u32) -> u32 {
-    // An odd number of levels starts one level higher, in the transposed state: the cell lies
-    // in that level's lower-left quadrant, whose digit is 0 and whose sub-square is drawn in
-    // state 0, exactly where the even count starts.
-    let (mut level, mut state) = if bits % 2 == 1 { (bits + 1, 1) } else { (bits, 0) };
+    // The levels are taken four at a time from the first multiple of four at or above `bits`.
+    // The cell lies in the lower-left quadrant of every level above `bits` (digit 0), and each
+    // such level toggles the state between 0 and 1, so an odd number of them starts in the
+    // transposed state 1 and reaches the top real level in state 0, as an even number does.
+    let mut level = (bits + 3) & !3;
+    let mut state = (level - bits) % 2;
     let mut d = 0u32;
     while level > 0 {
-        level -= 2;
-        let cell = (((x >> level) & 3) << 2) | ((y >> level) & 3);
-        let step = u32::from(TWO_LEVELS[(16 * state + cell) as usize]);
-        d = (d << 4) | (step & 15);
-        state = step >> 4;
+        level -= 4;
+        let cell = (((x >> level) & 15) << 4) | ((y >> level) & 15);
+        let step = u32::from(FOUR_LEVELS[(256 * state + cell) as usize]);
+        d = (d << 8) | (step & 255);
+        state = step >> 8;
     }
     d
 }
