@@ -113,9 +113,12 @@ const warmCold = (r) => (r ? `${ms(r.median_s)} (${ms(r.cold_s)})` : '—');
 const diff = (a, b) => (a && b ? ms(a.median_s - b.median_s) : '—');
 L.push(`| 6-node conversion (\`to_quadratic\`, input check included) | ${q ? `${q.count} elements` : '—'} | ${ms(q?.median_s)} | ${warmCold(qw)} | ≤ 50 ms |`);
 L.push(`| · of which the input check (\`Mesh::validate\`; the pipeline skips it) | ${v ? `${v.count} elements` : '—'} | ${ms(v?.median_s)} | ${warmCold(vw)} | |`);
-L.push(`| · the conversion alone (difference) | | ${diff(q, v)} | ${diff(qw, vw)} | ≤ 50 ms |`);
-L.push(`| 6-node conversion in place (\`make_quadratic\`, input check included; what \`mesh()\` does for 6-node meshes, without the check) | ${qi ? `${qi.count} elements` : '—'} | ${ms(qi?.median_s)} | | |`);
-L.push(`| · the conversion alone (difference) | | ${diff(qi, v)} | | ≤ 50 ms |`);
+// Natively each conversion call comes with the input check timed just before it on the same
+// mesh: the conversion alone is the median of the differences of those pairs (seconds apart).
+const alone = (r) => (r && r.alone_median_s != null ? ms(r.alone_median_s) : '—');
+L.push(`| · the conversion alone (native: each call less the input check timed just before it; wasm: the difference of the two rows) | | ${alone(q)} | ${diff(qw, vw)} | ≤ 50 ms |`);
+L.push(`| 6-node conversion in place (\`make_quadratic\`, input check included; each call on a copy with the room the generator's output reserves, made untimed: what \`mesh()\` does for 6-node meshes, there without the check) | ${qi ? `${qi.count} elements` : '—'} | ${ms(qi?.median_s)} | | |`);
+L.push(`| · the conversion alone (each call less the input check timed just before it) | | ${alone(qi)} | | ≤ 50 ms |`);
 L.push(`| renumber, RCM (\`renumber(…, Method::Rcm)\`: graph, order, metrics before and after, element order and front, permuted mesh) | ${nodes(r1)} | ${ms(r1?.median_s)} | ${warmCold(r1w)} | ≤ 0.3 s |`);
 L.push(`| · RCM node order alone (\`node_order\` on a built graph) | ${nodes(o1)} | ${ms(o1?.median_s)} | | |`);
 L.push(`| renumber, Sloan (as above) | ${nodes(r2)} | ${ms(r2?.median_s)} | ${warmCold(r2w)} | ≤ 1 s |`);

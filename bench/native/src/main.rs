@@ -55,6 +55,12 @@ fn run_child(exe: &std::path::Path, name: &str, size: usize, reps: usize) -> Opt
 /// Rounds of the growth measurement (each: 10^4, 10^5 and 10^6 of one case, back to back).
 const GROWTH_ROUNDS: usize = 7;
 
+/// The median of each call's time less the input check timed just before it (JSON arrays).
+fn alone_median(times: &serde_json::Value, checks: &serde_json::Value) -> f64 {
+    let (Some(t), Some(c)) = (times.as_array(), checks.as_array()) else { return f64::NAN };
+    median(t.iter().zip(c).filter_map(|(t, c)| Some(t.as_f64()? - c.as_f64()?)).collect())
+}
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(|a, b| a.partial_cmp(b).unwrap());
     v[v.len() / 2]
@@ -165,6 +171,14 @@ fn spade_area_for(elements: usize) -> f64 {
 }
 
 fn run_case(name: &str, size: usize, reps: usize) -> String {
+    // The conversion cases also time `Mesh::validate` on the same input just before each call
+    // (seconds apart, so a slow spell hits both): the conversion alone is the difference.
+    let mut check_times: Vec<f64> = Vec::new();
+    let mut checked = |m: &p2mesh::Mesh| {
+        let t = cpu_time();
+        m.validate().unwrap();
+        check_times.push(cpu_time() - t);
+    };
     let (times, count, mem) = match name {
         "delaunay/p2mesh" => time(points(size), reps, |c| p2mesh::delaunay(c).unwrap().triangles.len() / 3),
         "delaunay/delaunator-rs" => {
@@ -193,7 +207,16 @@ fn run_case(name: &str, size: usize, reps: usize) -> String {
         "mesh/spade" => time(spade_area_for(size), reps, |&a| spade_refine(a)),
         "quadratic/p2mesh" => {
             let m = p2mesh::mesh(&square(h_for(size)), &bench_options()).unwrap();
-            time(m, reps, |m| p2mesh::to_quadratic(m).unwrap().element_count())
+            let base = vm_hwm();
+            let mut times = Vec::new();
+            let mut count = 0;
+            for _ in 0..reps {
+                checked(&m);
+                let t = cpu_time();
+                count = p2mesh::to_quadratic(&m).unwrap().element_count();
+                times.push(cpu_time() - t);
+            }
+            (times, count, vm_hwm().saturating_sub(base))
         }
         "quadratic-in-place/p2mesh" => {
             // The conversion the pipeline does: the mesh's own arrays grow (a fresh copy, untimed,
@@ -206,6 +229,10 @@ fn run_case(name: &str, size: usize, reps: usize) -> String {
                 c.node_markers.reserve_exact(mids);
                 c.elements.reserve_exact(c.elements.len());
                 c
+            };
+            let room = |m: &p2mesh::Mesh| {
+                checked(m);
+                room(m)
             };
             time_each(m, reps, room, |mut m| {
                 p2mesh::make_quadratic(&mut m).unwrap();
@@ -252,12 +279,16 @@ fn run_case(name: &str, size: usize, reps: usize) -> String {
         }
         _ => panic!("unknown case {name}"),
     };
-    serde_json::json!({
+    let mut record = serde_json::json!({
         "platform": "native", "case": name, "size": size, "count": count, "times": times,
         "median_s": median(times.clone()), "min_s": times.iter().cloned().fold(f64::INFINITY, f64::min),
         "reps": reps, "peak_bytes": mem,
-    })
-    .to_string()
+    });
+    if !check_times.is_empty() {
+        record["alone_median_s"] = alone_median(&record["times"], &check_times.clone().into()).into();
+        record["check_times"] = check_times.into();
+    }
+    record.to_string()
 }
 
 /// FNV-1a over the mesh's coordinates (bits) and elements: equal hashes = identical output.
@@ -429,6 +460,12 @@ fn main() {
                                     .filter_map(|x| x.as_f64())
                                     .collect();
                                 t.extend(v["times"].as_array().unwrap().iter().filter_map(|x| x.as_f64()));
+                                if let (Some(mut c), Some(more)) =
+                                    (a["check_times"].as_array().cloned(), v["check_times"].as_array())
+                                {
+                                    c.extend(more.iter().cloned());
+                                    a["check_times"] = c.into();
+                                }
                                 a["peak_bytes"] =
                                     a["peak_bytes"].as_u64().max(v["peak_bytes"].as_u64()).into();
                                 a["times"] = t.clone().into();
@@ -441,6 +478,9 @@ fn main() {
                     let t: Vec<f64> =
                         a["times"].as_array().unwrap().iter().filter_map(|x| x.as_f64()).collect();
                     a["median_s"] = median(t.clone()).into();
+                    if a["check_times"].is_array() {
+                        a["alone_median_s"] = alone_median(&a["times"], &a["check_times"]).into();
+                    }
                     a["min_s"] = t.iter().cloned().fold(f64::INFINITY, f64::min).into();
                     a["reps"] = t.len().into();
                     let line = a.to_string();
