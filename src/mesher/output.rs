@@ -4,7 +4,7 @@
 use super::Generator;
 use crate::error::{Error, Result};
 use crate::mesh::{CurveSpan, Mesh, NONE};
-use crate::triangulation::next;
+use crate::triangulation::{next, Halfedges};
 
 impl Generator<'_> {
     /// The mesh, for conversion to 6 nodes in place: its node and element arrays come with
@@ -70,36 +70,34 @@ impl Generator<'_> {
             self.sharp = Vec::new();
             self.tri.release_vertex_arrays();
         }
-        let tri = &self.tri;
-        let mut elements = Vec::new();
+        // The elements and their neighbours are written over the triangulation's own corner and
+        // twin arrays (a given-up generator's; copies for a kept one), slot t's record moving to
+        // element elem_id[t] <= t: no fresh arrays for the largest output, and one pass.
         let per_element = if release { 3 } else { 6 };
-        elements.try_reserve(per_element * ne as usize).map_err(|_| too_large(nv))?;
-        let mut neighbors = Vec::with_capacity(3 * ne as usize);
+        let Halfedges { corners: mut elements, twins: mut neighbors } =
+            self.tri.halfedges(release, per_element * ne as usize).map_err(|_| too_large(nv))?;
+        let tri = &self.tri;
         let mut boundary_edges = Vec::new();
         let mut boundary_markers = Vec::new();
         let mut boundary_spans = Vec::new();
-        for t in 0..tri.slots() as u32 {
-            if elem_id[t as usize] == NONE {
+        for (t, &id) in elem_id.iter().enumerate() {
+            if id == NONE {
                 continue;
             }
-            let corners = tri.corners(t);
-            elements.extend_from_slice(&corners.map(|v| node_id[v as usize]));
-            let nbs = [0, 1, 2].map(|k| {
-                let f = tri.twin(3 * t + k);
-                if f == NONE {
-                    NONE
-                } else {
-                    elem_id[(f / 3) as usize]
-                }
+            let at = 3 * t;
+            let corners = [elements[at], elements[at + 1], elements[at + 2]];
+            let raw = [neighbors[at], neighbors[at + 1], neighbors[at + 2]];
+            let nbs = raw.map(|r| match Halfedges::twin(r) {
+                NONE => NONE,
+                f => elem_id[(f / 3) as usize],
             });
-            neighbors.extend_from_slice(&nbs);
-            for (i, &nb) in (0..3).zip(&nbs) {
-                let e = 3 * t + i;
+            for (i, &nb) in nbs.iter().enumerate() {
                 if nb == NONE {
-                    let (a, b) = (tri.tri[e as usize], tri.tri[next(e) as usize]);
+                    let e = (at + i) as u32;
+                    let (a, b) = (corners[i], corners[(i + 1) % 3]);
                     boundary_edges.push(node_id[a as usize]);
                     boundary_edges.push(node_id[b as usize]);
-                    let s = tri.seg(e);
+                    let s = tri.seg_of(e, raw[i]);
                     if s == NONE {
                         return Err(Error::Internal {
                             message: "a domain side without neighbour is not a boundary edge".into(),
@@ -112,6 +110,17 @@ impl Generator<'_> {
                     boundary_markers.push(self.markers.get(sub.curve as usize).copied().unwrap_or(0));
                 }
             }
+            let to = 3 * id as usize;
+            elements[to..to + 3].copy_from_slice(&corners.map(|v| node_id[v as usize]));
+            neighbors[to..to + 3].copy_from_slice(&nbs);
+        }
+        elements.truncate(3 * ne as usize);
+        neighbors.truncate(3 * ne as usize);
+        if release {
+            // The triangulation's arrays had room for more triangles (a kept generator's
+            // elements keep the room for the 6-node conversion).
+            elements.shrink_to_fit();
+            neighbors.shrink_to_fit();
         }
         // Translated back, every element must still turn counter-clockwise (exactly).
         for e in elements.chunks_exact(3) {

@@ -24,7 +24,7 @@ mod permute;
 
 pub use constrain::ConstrainError;
 pub use insert::{Cavity, Located};
-pub(crate) use permute::{by_vertex, inverse, IdMap};
+pub(crate) use permute::{by_vertex, inverse, Halfedges, IdMap};
 
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};

@@ -66,6 +66,53 @@ impl Triangulation {
         self.vert_edge = Vec::new();
         self.fan_of = Vec::new();
     }
+
+    /// The corner and twin arrays as [`Halfedges`]: taken out (`take`; the triangulation is then
+    /// done for, as after [`Triangulation::release_vertex_arrays`], but its subsegment lookup
+    /// still answers) or copied, the corners with room for `corner_room` entries.
+    pub fn halfedges(
+        &mut self,
+        take: bool,
+        corner_room: usize,
+    ) -> Result<Halfedges, std::collections::TryReserveError> {
+        if take {
+            return Ok(Halfedges {
+                corners: std::mem::take(&mut self.tri),
+                twins: std::mem::take(&mut self.twin),
+            });
+        }
+        let (mut corners, mut twins) = (Vec::new(), Vec::new());
+        corners.try_reserve_exact(corner_room.max(self.tri.len()))?;
+        twins.try_reserve_exact(self.twin.len())?;
+        corners.extend_from_slice(&self.tri);
+        twins.extend_from_slice(&self.twin);
+        Ok(Halfedges { corners, twins })
+    }
+
+    /// The subsegment of halfedge `e` when its stored twin entry `raw` (from [`Halfedges`])
+    /// carries the fixed flag, else NONE.
+    pub fn seg_of(&self, e: u32, raw: u32) -> u32 {
+        if super::tagged_fixed(raw) {
+            self.fixed_seg(e)
+        } else {
+            NONE
+        }
+    }
+}
+
+/// A triangulation's corner and twin arrays, three entries per slot, for an output that rewrites
+/// them in place: the twins as stored (read them with [`Halfedges::twin`]).
+pub struct Halfedges {
+    pub corners: Vec<u32>,
+    pub twins: Vec<u32>,
+}
+
+impl Halfedges {
+    /// The twin in stored entry `raw`, or NONE on the hull.
+    #[inline]
+    pub fn twin(raw: u32) -> u32 {
+        super::untag(raw)
+    }
 }
 
 /// The old-to-new map of a new-to-old `order` over `n` ids (`order[new] = old`, each old id at
