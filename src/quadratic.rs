@@ -57,8 +57,9 @@ pub fn to_quadratic(mesh: &Mesh) -> Result<Mesh> {
 pub fn to_quadratic_with_repairs(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
     check_order(mesh)?;
     check_input(mesh)?;
-    let mut out = with_room(mesh, sizes(mesh)?)?;
-    let repaired = convert(&mut out)?;
+    let sizes = sizes(mesh)?;
+    let mut out = with_room(mesh, sizes)?;
+    let repaired = convert(&mut out, sizes)?;
     debug_check_output(&out)?;
     Ok((out, repaired))
 }
@@ -71,7 +72,9 @@ pub fn to_quadratic_with_repairs(mesh: &Mesh) -> Result<(Mesh, Vec<u32>)> {
 pub fn make_quadratic(mesh: &mut Mesh) -> Result<Vec<u32>> {
     check_order(mesh)?;
     check_input(mesh)?;
-    let repaired = convert(mesh)?;
+    let sizes = sizes(mesh)?;
+    reserve(mesh, sizes)?;
+    let repaired = convert(mesh, sizes)?;
     debug_check_output(mesh)?;
     Ok(repaired)
 }
@@ -84,7 +87,9 @@ pub(crate) fn make_quadratic_of_generated(mesh: &mut Mesh) -> Result<Vec<u32>> {
         return make_quadratic(mesh);
     }
     check_order(mesh)?;
-    convert(mesh)
+    let sizes = sizes(mesh)?;
+    reserve(mesh, sizes)?;
+    convert(mesh, sizes)
 }
 
 fn check_order(mesh: &Mesh) -> Result<()> {
@@ -179,25 +184,18 @@ fn reserve(mesh: &mut Mesh, sizes: Sizes) -> Result<()> {
 /// A copy of `mesh` whose arrays have the room of `sizes` (for the conversion of a borrowed mesh).
 fn with_room(mesh: &Mesh, sizes: Sizes) -> Result<Mesh> {
     let total = sizes.nodes as u64;
-    let copy = |src: &[f64], room: usize, what| -> Result<Vec<f64>> {
+    fn copy<T: Copy>(src: &[T], room: usize, total: u64, what: &'static str) -> Result<Vec<T>> {
         let mut v = Vec::new();
         v.try_reserve_exact(room).map_err(|_| too_large(total, what))?;
         v.extend_from_slice(src);
         Ok(v)
-    };
-    let coords = copy(&mesh.coords, sizes.coords, "coordinate memory")?;
-    let mut node_markers = Vec::new();
-    node_markers.try_reserve_exact(sizes.nodes).map_err(|_| too_large(total, "node marker memory"))?;
-    node_markers.extend_from_slice(&mesh.node_markers);
-    let mut elements = Vec::new();
-    elements.try_reserve_exact(sizes.ids).map_err(|_| too_large(total, "element memory"))?;
-    elements.extend_from_slice(&mesh.elements);
+    }
     Ok(Mesh {
-        coords,
+        coords: copy(&mesh.coords, sizes.coords, total, "coordinate memory")?,
         order: mesh.order,
-        elements,
+        elements: copy(&mesh.elements, sizes.ids, total, "element memory")?,
         neighbors: mesh.neighbors.clone(),
-        node_markers,
+        node_markers: copy(&mesh.node_markers, sizes.nodes, total, "node marker memory")?,
         boundary_edges: mesh.boundary_edges.clone(),
         boundary_markers: mesh.boundary_markers.clone(),
         boundary_spans: mesh.boundary_spans.clone(),
@@ -206,26 +204,22 @@ fn with_room(mesh: &Mesh, sizes: Sizes) -> Result<Mesh> {
     })
 }
 
-/// The 3-node elements of a conversion that failed half-way, put back: each element's corners
-/// are the first three ids of its 6-node record if the loop wrote it (`done` elements), else at
-/// `3 ne + 3 e`, where the loop keeps the corners it has not read yet. Forward, each read is at
-/// or past the write.
-fn restore_elements(elements: &mut Vec<u32>, ne: usize, done: usize) {
+/// The 3-node elements of a conversion that failed after its element loop, put back: each
+/// element's corners are the first three ids of its 6-node record (forward, each read is at or
+/// past the write).
+fn restore_elements(elements: &mut Vec<u32>, ne: usize) {
     for e in 0..ne {
-        let from = if e < done { 6 * e } else { 3 * ne + 3 * e };
-        elements.copy_within(from..from + 3, 3 * e);
+        elements.copy_within(6 * e..6 * e + 3, 3 * e);
     }
     elements.truncate(3 * ne);
 }
 
-/// The conversion proper, in place, on a 3-node mesh with room for its 6-node arrays ([`sizes`]):
-/// [`make_quadratic`] without the input check. On an error the mesh is put back as it was.
-fn convert(mesh: &mut Mesh) -> Result<Vec<u32>> {
+/// The conversion proper, in place, on a 3-node mesh whose arrays have the room of its `sizes`:
+/// [`make_quadratic`] without the checks. On an error the mesh is put back as it was.
+fn convert(mesh: &mut Mesh, sizes: Sizes) -> Result<Vec<u32>> {
     let n0 = mesh.node_count();
     let ne = mesh.element_count();
     let nb = mesh.boundary_edges.len() / 2;
-    let sizes = sizes(mesh)?;
-    reserve(mesh, sizes)?;
 
     // Directed boundary side (a, b) → boundary edge id, for binary search.
     let mut lookup: Vec<(u32, u32, u32)> =
@@ -279,7 +273,7 @@ fn convert(mesh: &mut Mesh) -> Result<Vec<u32>> {
     let undo = |mesh: &mut Mesh, error: Error| -> Result<Vec<u32>> {
         mesh.coords.truncate(2 * n0);
         mesh.node_markers.truncate(n0);
-        restore_elements(&mut mesh.elements, ne, ne);
+        restore_elements(&mut mesh.elements, ne);
         Err(error)
     };
     if unmatched {
@@ -522,7 +516,8 @@ mod tests {
     #[test]
     fn mid_nodes_numbered_in_element_and_side_order_shared_side_once() {
         let mut q = Mesh::two_triangle_square();
-        let repaired = convert(&mut q).unwrap();
+        let sizes = sizes(&q).unwrap();
+        let repaired = convert(&mut q, sizes).unwrap();
         // Element 0: sides 0–1, 1–2, 2–0 get 4, 5, 6; element 1 takes 6 for 0–2, then 7, 8.
         assert_eq!(q.elements, [0, 1, 2, 4, 5, 6, 0, 2, 3, 6, 7, 8]);
         assert_eq!(q.boundary_edges, [0, 1, 4, 1, 2, 5, 2, 3, 7, 3, 0, 8]);
@@ -543,29 +538,22 @@ mod tests {
         o.boundary_edges[..2].copy_from_slice(&[1, 0]); // a boundary side missing from the list
         for m in [m, n, o] {
             let mut q = m.clone();
-            assert!(matches!(convert(&mut q), Err(Error::Internal { .. })), "{m:?}");
+            let sizes = sizes(&q).unwrap();
+            assert!(matches!(convert(&mut q, sizes), Err(Error::Internal { .. })), "{m:?}");
             // The conversion wrote over the elements and grew the node arrays before it found
             // out: all put back.
             assert_eq!(q, m);
         }
     }
 
-    /// A conversion that stops half-way puts every element back, whether the loop wrote it
-    /// already or not (corners moved to the upper half or over-written by their 6-node record).
+    /// The put-back after the loop takes each element's corners from its 6-node record.
     #[test]
-    fn elements_are_put_back_from_any_point_of_the_loop() {
+    fn elements_are_put_back_from_their_records() {
         let ne = 5;
         let corners: Vec<u32> = (0..3 * ne as u32).map(|i| 100 + i).collect();
-        for done in 0..=ne {
-            let mut elements = corners.clone();
-            elements.extend_from_within(..);
-            for e in 0..done {
-                let v = [corners[3 * e], corners[3 * e + 1], corners[3 * e + 2]];
-                elements[6 * e..6 * e + 6].copy_from_slice(&[v[0], v[1], v[2], 7, 8, 9]);
-            }
-            restore_elements(&mut elements, ne, done);
-            assert_eq!(elements, corners, "{done} written");
-        }
+        let mut elements: Vec<u32> = corners.chunks(3).flat_map(|v| [v[0], v[1], v[2], 7, 8, 9]).collect();
+        restore_elements(&mut elements, ne);
+        assert_eq!(elements, corners);
     }
 
     #[test]
