@@ -87,27 +87,19 @@ fn check_elements(elements: &[u32], nodes_per_element: usize, n_nodes: usize) ->
     check_entries(elements.len() as u64)
 }
 
-/// Whether element `f` names `e` as its neighbour on a side with the nodes of side `i` of `e`
-/// (nodes `ids`): corners reversed and, for 6 nodes, the same mid-node. Only the first side of
-/// `f` that names `e` is tried (a valid mesh has one); no branch on which it is, a coin flip.
-#[inline]
-fn same_side<const K: usize>(
-    elements: &[u32],
-    neighbors: &[u32],
-    ids: &[u32],
-    i: usize,
-    e: u32,
-    f: usize,
-) -> bool {
-    // `NONE` (or any id past the elements) first: `K * f` must not overflow a 32-bit usize.
-    if f >= neighbors.len() / 3 {
-        return false;
-    }
-    let (other, back) = (&elements[K * f..K * f + K], &neighbors[3 * f..3 * f + 3]);
-    let (a, b) = (ids[i], ids[(i + 1) % 3]);
-    let j = (back[0] != e) as usize * (1 + (back[1] != e) as usize);
-    const NEXT: [usize; 3] = [1, 2, 0];
-    (back[j] == e) & (other[j] == b) & (other[NEXT[j]] == a) & (K != 6 || other[3 + j] == ids[3 + i])
+/// The fingerprint of row entry `(a, b)` in the symmetry check of [`Graph::from_sides`]: a
+/// 64-bit mix of the unordered pair, positive for `a < b` and negated (mod 2^64) for `a > b`, so
+/// the entries of a symmetric graph sum to zero, whatever their order. An entry without its
+/// reverse leaves a random-looking 64-bit residue; for the sum to cancel by accident is a
+/// 2^-64 chance, not a certainty (the murmur3 finalizer mixes the pair).
+#[inline(always)]
+fn signed_pair_print(a: u32, b: u32) -> u64 {
+    let mut x = ((a.min(b) as u64) << 32 | a.max(b) as u64) ^ 0x9e37_79b9_7f4a_7c15;
+    x = (x ^ (x >> 33)).wrapping_mul(0xff51_afd7_ed55_8ccd);
+    x = (x ^ (x >> 33)).wrapping_mul(0xc4ce_b9fe_1a85_ec53);
+    x ^= x >> 33;
+    let negate = ((a > b) as u64).wrapping_neg();
+    (x ^ negate).wrapping_sub(negate)
 }
 
 /// The row entries `(row, entry)` one `K`-node triangle (3 or 6) with neighbours `nbrs`
@@ -217,13 +209,17 @@ impl Graph {
     /// other direction, so only a boundary side (no neighbour) is written both ways; a 6-node
     /// element also writes its six pairs that lie on no side, both ways. Row sizes therefore
     /// follow from the elements and the boundary flags alone (one counting pass with no
-    /// lookups), one pass fills the rows and checks that every neighbour names the element back
-    /// on the reversed side, then each row is sorted ([`RowOrder::Sorted`]) or only checked
-    /// (which gives the first columns, see [`first_columns_if_simple`]).
-    /// `None` when a neighbour does not (then a reverse half-edge may be missing) or a row holds
-    /// a repeat or its own node: the caller falls back to the incidence. Ids must be below
-    /// `n_nodes` and `neighbors` hold 3 entries per element, each [`crate::mesh::NONE`] or below
-    /// the element count.
+    /// lookups), one pass fills the rows, then each row is sorted ([`RowOrder::Sorted`]) or only
+    /// checked (which gives the first columns, see [`first_columns_if_simple`]).
+    ///
+    /// The neighbours are never read beyond "is there one": whatever they say, the rows hold
+    /// exactly the elements' pairs once the graph is symmetric and its rows free of repeats and
+    /// own nodes. Symmetry is checked by the entries' fingerprints ([`signed_pair_print`]),
+    /// summed as the rows are filled, with no loads from the neighbour elements (which, on a
+    /// large mesh, were the pass's cache misses); the row check catches the repeats.
+    /// `None` when either check fails (a side that calls itself a boundary has a twin, one with
+    /// a neighbour has none): the caller falls back to the incidence. Ids must be below
+    /// `n_nodes` and `neighbors` hold 3 entries per element.
     fn from_sides<const K: usize>(
         elements: &[u32],
         neighbors: &[u32],
@@ -245,20 +241,16 @@ impl Graph {
         }
         check_entries(total).ok()?;
         let mut adjacency = vec![0u32; total as usize];
-        let mut named_back = true;
-        for (e, (ids, nbrs)) in elements.chunks_exact(K).zip(neighbors.chunks_exact(3)).enumerate() {
-            for (i, &f) in nbrs.iter().enumerate() {
-                // `NONE` is past the elements: `same_side` is false there, and is not needed.
-                named_back &= (f == crate::mesh::NONE)
-                    | same_side::<K>(elements, neighbors, ids, i, e as u32, f as usize);
-            }
+        let mut residue = 0u64;
+        for (ids, nbrs) in elements.chunks_exact(K).zip(neighbors.chunks_exact(3)) {
             side_entries::<K>(ids, nbrs, |a, b| {
                 let slot = &mut end[a as usize];
                 *slot -= 1;
                 adjacency[*slot as usize] = b;
+                residue = residue.wrapping_add(signed_pair_print(a, b));
             });
         }
-        if !named_back {
+        if residue != 0 {
             return None;
         }
         let mut offsets = end;
@@ -982,6 +974,18 @@ pub(crate) mod tests {
             for (els, nb) in cases {
                 let expected = Graph::from_elements(&els, k, n).unwrap();
                 assert_eq!(Graph::of_mesh(&els, k, &nb, n).unwrap(), expected);
+            }
+            // The sides build itself: a boundary side that names a neighbour leaves its reverse
+            // entries out (the symmetry check turns it down); an interior side that names the
+            // wrong neighbour still has its twin, so the rows are the elements' as they are.
+            for e in 0..neighbors.len() {
+                let mut nb = neighbors.clone();
+                nb[e] = ((e * 7 + 3) % ne) as u32;
+                let built = from_sides(&nb);
+                match neighbors[e] == crate::mesh::NONE {
+                    true => assert_eq!(built, None, "side {e}"),
+                    false => assert_eq!(built.map(|(g, _)| g), Some(truth.clone()), "side {e}"),
+                }
             }
         }
     }
