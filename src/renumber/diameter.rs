@@ -1,19 +1,22 @@
 //! Pseudo-peripheral nodes: the two ends of a pseudo-diameter of one component (George & Liu
-//! 1979, with the shrinking and width rules of Gibbs, Poole & Stockmeyer 1976 and Reid & Scott).
+//! 1979, FNROOT).
 //!
-//! From a node of minimum degree, build its level structure; try as candidates the last-level
-//! nodes of smallest degree (one per distinct degree, at most [`CANDIDATES`]). A candidate whose
-//! level structure is deeper becomes the new root and the search restarts; otherwise the end is
-//! the candidate of narrowest level structure (later candidates stop as soon as a level is as
-//! wide as the best so far). Each round is a handful of breadth-first searches and the number of
-//! restarts is capped at [`MAX_RESTARTS`], so the cost is O(size of the component). The
-//! narrowest candidate's level structure is kept, so the end's comes with the ends: Sloan's
-//! distances, and for RCM (candidates built in Cuthill–McKee order) the numbering itself.
+//! From a node of minimum degree, build its level structure and take the node of smallest
+//! degree in its last level as the candidate. If the candidate's level structure is deeper, it
+//! becomes the root and the search goes on from it; otherwise the candidate is the end. Each
+//! round is one breadth-first search, and the rounds strictly deepen the root (on meshes one
+//! or two happen; they are capped at [`MAX_RESTARTS`]), so the cost is O(size of the
+//! component). The end's level structure is kept, so it comes with the ends: Sloan's
+//! distances, and for RCM (built in Cuthill–McKee order) the numbering itself.
+//!
+//! Gibbs, Poole & Stockmeyer and Reid & Scott try several last-level nodes (one per distinct
+//! degree) and keep the narrowest structure. Measured here on 54 generated meshes (3- and
+//! 6-node, 183 to 97 000 nodes), five such candidates gave RCM and Sloan envelopes 0.15 % smaller
+//! on average (from 0.4 % larger to 2.1 % smaller) at the price of most of a third search on a
+//! large mesh (0.7 of one on the square of 10^6 nodes, ~15 % of the RCM call): not worth it.
 
 use super::graph::{key_of, Components, Graph, Levels};
 
-/// Candidates tried per round (nodes of the last level with distinct degrees, smallest first).
-pub const CANDIDATES: usize = 5;
 /// Restarts allowed (each strictly deepens the root's level structure; on meshes 1–3 happen).
 pub const MAX_RESTARTS: usize = 32;
 
@@ -22,15 +25,12 @@ pub fn min_degree_node(graph: &Graph, key: &[u32], nodes: &[u32]) -> Option<u32>
     nodes.iter().copied().min_by_key(|&v| (graph.degree(v), key_of(key, v)))
 }
 
-/// The level structures a pseudo-diameter search works in: the current root's, the best
-/// candidate's so far (on return the end's) and the next candidate's. Reused from component to
-/// component.
+/// The level structures a pseudo-diameter search works in: the current root's and the
+/// candidate's (on return the end's). Reused from component to component.
 pub struct Search {
     pub root: Levels,
     /// After a search: the level structure of its end (in Cuthill–McKee order if `ordered`).
     pub end: Levels,
-    spare: Levels,
-    candidates: Vec<u32>,
     /// Whether candidates are built in Cuthill–McKee order.
     ordered: bool,
 }
@@ -40,22 +40,7 @@ impl Search {
     /// Cuthill–McKee order (what RCM numbers from the end), which costs a degree sort per node
     /// and gives the same levels, so the end's structure is its numbering.
     pub fn new(n: usize, ordered: bool) -> Search {
-        Search {
-            root: Levels::new(n),
-            end: Levels::new(n),
-            spare: Levels::new(0),
-            candidates: Vec::new(),
-            ordered,
-        }
-    }
-
-    /// Builds a candidate's level structure into `levels` (see [`Levels::build`]).
-    fn build(&self, levels: &mut Levels, graph: &Graph, key: &[u32], c: u32, width_limit: u32) -> bool {
-        if self.ordered {
-            levels.build_ordered(graph, c, width_limit, key)
-        } else {
-            levels.build(graph, c, width_limit)
-        }
+        Search { root: Levels::new(n), end: Levels::new(n), ordered }
     }
 
     /// The ends `(start, end)` of a pseudo-diameter of the component of `nodes` (which must be
@@ -64,54 +49,34 @@ impl Search {
     /// and `end` that of the end. `start == end` for a single node; `None` for no nodes.
     pub fn pseudo_diameter(&mut self, graph: &Graph, key: &[u32], nodes: &[u32]) -> Option<(u32, u32)> {
         let start = min_degree_node(graph, key, nodes)?;
-        self.root.build(graph, start, u32::MAX);
+        self.root.build(graph, start);
         Some(self.pseudo_diameter_from(graph, key, start))
     }
 
     /// [`Search::pseudo_diameter`] once `root` holds the level structure of the component's
     /// node of smallest degree, `start`.
     fn pseudo_diameter_from(&mut self, graph: &Graph, key: &[u32], mut start: u32) -> (u32, u32) {
-        let mut candidates = std::mem::take(&mut self.candidates);
-        let (mut end, mut spare) = (std::mem::take(&mut self.end), std::mem::take(&mut self.spare));
-        let mut found = None;
         for _ in 0..=MAX_RESTARTS {
-            shrink(graph, key, self.root.last(), &mut candidates);
-            let mut best: Option<(u32, u32)> = None; // (width, node), its structure in `end`
-            let mut deeper = false;
-            for &c in candidates.iter() {
-                // The first candidate is never cut short (there is no width to beat yet).
-                if !self.build(&mut spare, graph, key, c, best.map_or(u32::MAX, |b| b.0)) {
-                    continue;
-                }
-                if spare.depth() > self.root.depth() {
-                    std::mem::swap(&mut self.root, &mut spare);
-                    start = c;
-                    deeper = true;
-                    break;
-                }
-                let w = spare.width();
-                if best.map_or(true, |b| w < b.0) {
-                    best = Some((w, c));
-                    std::mem::swap(&mut end, &mut spare);
-                }
+            // The last level of a built structure is never empty (it holds the root at least).
+            let c = min_degree_node(graph, key, self.root.last()).unwrap_or(start);
+            if self.ordered {
+                self.end.build_ordered(graph, c, key);
+            } else {
+                self.end.build(graph, c);
             }
-            if !deeper {
-                // `best` is set unless the list is empty (it never is: the last level is not).
-                found = Some(best.map(|b| b.1));
-                break;
+            if self.end.depth() <= self.root.depth() {
+                return (start, c);
             }
+            std::mem::swap(&mut self.root, &mut self.end);
+            start = c;
         }
-        let e = match found {
-            Some(Some(e)) => e,
-            // No candidate (not on a real level structure): the root's first last-level node.
-            Some(None) => self.root.last().first().copied().unwrap_or(start),
-            // Restart cap reached: the deepest root found, and its smallest-degree last node.
-            None => min_degree_node(graph, key, self.root.last()).unwrap_or(start),
-        };
-        if !matches!(found, Some(Some(_))) {
-            self.build(&mut end, graph, key, e, u32::MAX);
+        // Restart cap reached: the deepest root found, and its smallest-degree last node.
+        let e = min_degree_node(graph, key, self.root.last()).unwrap_or(start);
+        if self.ordered {
+            self.end.build_ordered(graph, e, key);
+        } else {
+            self.end.build(graph, e);
         }
-        (self.candidates, self.end, self.spare) = (candidates, end, spare);
         (start, e)
     }
 }
@@ -157,7 +122,7 @@ impl ComponentEnds {
         let mut search = Search::new(n, ordered);
         // The node of smallest degree (ties: smallest key), as `min_degree_node` of all nodes.
         if let Some(start) = (0..n as u32).min_by_key(|&v| (graph.degree(v), key_of(key, v))) {
-            search.root.build(graph, start, u32::MAX);
+            search.root.build(graph, start);
             if search.root.reached() == n {
                 let components =
                     Components { nodes: search.root.reached_nodes().to_vec(), starts: vec![0, n as u32] };
@@ -190,16 +155,6 @@ impl ComponentEnds {
     pub fn iter(&self) -> impl Iterator<Item = (&[u32], Option<(u32, u32)>)> + '_ {
         self.components.iter().zip(self.ends.iter().copied())
     }
-}
-
-/// The last-level nodes of smallest degree, one per distinct degree, at most [`CANDIDATES`],
-/// in increasing degree (ties: smallest key).
-fn shrink(graph: &Graph, key: &[u32], last: &[u32], out: &mut Vec<u32>) {
-    out.clear();
-    out.extend_from_slice(last);
-    graph.sort_by_degree(out, key);
-    out.dedup_by_key(|v| graph.degree(*v));
-    out.truncate(CANDIDATES);
 }
 
 #[cfg(test)]

@@ -684,30 +684,22 @@ impl Levels {
         }
     }
 
-    /// Builds the level structure of `root` in `graph`. Stops early and returns false as soon
-    /// as a finished level holds `width_limit` nodes or more (pass `u32::MAX` for no limit);
-    /// then only the levels built so far are valid. A root out of range gives an empty
+    /// Builds the level structure of `root` in `graph`. A root out of range gives an empty
     /// structure.
-    pub fn build(&mut self, graph: &Graph, root: u32, width_limit: u32) -> bool {
-        self.build_as::<false>(graph, root, width_limit, &[])
+    pub fn build(&mut self, graph: &Graph, root: u32) {
+        self.build_as::<false>(graph, root, &[])
     }
 
     /// [`Levels::build`] with the nodes reached in Cuthill–McKee order: the new neighbours of
     /// each node in increasing degree (ties: smallest `key`), so after a full build
     /// [`Levels::reached_nodes`] is the forward Cuthill–McKee numbering of `root`'s component
     /// (levels are contiguous in it, as in any breadth-first order).
-    pub fn build_ordered(&mut self, graph: &Graph, root: u32, width_limit: u32, key: &[u32]) -> bool {
-        self.build_as::<true>(graph, root, width_limit, key)
+    pub fn build_ordered(&mut self, graph: &Graph, root: u32, key: &[u32]) {
+        self.build_as::<true>(graph, root, key)
     }
 
     /// [`Levels::build`], with each node's new neighbours put in degree order when `ORDERED`.
-    fn build_as<const ORDERED: bool>(
-        &mut self,
-        graph: &Graph,
-        root: u32,
-        width_limit: u32,
-        key: &[u32],
-    ) -> bool {
+    fn build_as<const ORDERED: bool>(&mut self, graph: &Graph, root: u32, key: &[u32]) {
         let n = graph.node_count();
         if self.mark.len() < n {
             self.mark.resize(n, 0);
@@ -729,7 +721,7 @@ impl Levels {
         self.work = 0;
         if root as usize >= n {
             self.starts.push(0);
-            return true;
+            return;
         }
         let base = self.base;
         let (mark, order) = (&mut self.mark[..], &mut self.order[..]);
@@ -742,17 +734,12 @@ impl Levels {
         loop {
             let end = len;
             self.starts.push(end as u32);
-            if end - head >= width_limit as usize && width_limit != u32::MAX {
-                self.reached = len;
-                self.top = base + k;
-                return false;
-            }
             if head == end {
                 // The last pushed start duplicates the previous one: drop the empty level.
                 self.starts.pop();
                 self.reached = len;
                 self.top = base + k;
-                return true;
+                return;
             }
             k += 1;
             let mut work = 0u64;
@@ -820,11 +807,6 @@ impl Levels {
     /// The last level.
     pub fn last(&self) -> &[u32] {
         self.level(self.depth())
-    }
-
-    /// The largest level size.
-    pub fn width(&self) -> u32 {
-        self.starts.windows(2).map(|w| w[1] - w[0]).max().unwrap_or(0)
     }
 
     /// The level of `v`, or `None` when the last build did not reach it.
@@ -1136,17 +1118,16 @@ pub(crate) mod tests {
     fn levels_of_a_path() {
         let g = Graph::from_edges(5, &[[0, 1], [1, 2], [2, 3], [3, 4]]).unwrap();
         let mut lv = Levels::new(5);
-        assert!(lv.build(&g, 2, u32::MAX));
+        lv.build(&g, 2);
         assert_eq!(lv.depth(), 2);
-        assert_eq!(lv.width(), 2);
         assert_eq!(lv.level(0), &[2]);
         assert_eq!(lv.level(1), &[1, 3]);
         assert_eq!(lv.last(), &[0, 4]);
         assert_eq!(lv.level_of(4), Some(2));
-        assert!(lv.build(&g, 0, u32::MAX));
+        lv.build(&g, 0);
         assert_eq!(lv.depth(), 4);
-        assert!(!lv.build(&g, 2, 2));
-        assert!(lv.build(&g, 4, 2));
+        lv.build(&g, 7);
+        assert_eq!((lv.depth(), lv.reached(), lv.last()), (0, 0, &[][..]));
     }
 
     #[test]
@@ -1155,16 +1136,16 @@ pub(crate) mod tests {
         let g = Graph::from_edges(5, &[[0, 1], [1, 2], [3, 4]]).unwrap();
         let mut lv = Levels::new(5);
         assert_eq!(lv.level_of(0), None);
-        assert!(lv.build(&g, 0, u32::MAX));
+        lv.build(&g, 0);
         assert_eq!(lv.level_of(2), Some(2));
-        assert!(lv.build(&g, 4, u32::MAX));
+        lv.build(&g, 4);
         assert_eq!((lv.level_of(4), lv.level_of(3)), (Some(0), Some(1)));
         assert_eq!((lv.level_of(0), lv.level_of(2)), (None, None));
         // Marks near u32::MAX: the next build starts over from cleared marks.
         lv.top = u32::MAX - 3;
-        assert!(lv.build(&g, 2, u32::MAX));
+        lv.build(&g, 2);
         assert_eq!((lv.level_of(2), lv.level_of(0), lv.level_of(4)), (Some(0), Some(2), None));
-        assert!(lv.build(&g, 1, u32::MAX));
+        lv.build(&g, 1);
         assert_eq!((lv.level_of(1), lv.level_of(0), lv.level_of(3)), (Some(0), Some(1), None));
     }
 }

@@ -61,7 +61,7 @@ pub fn paper_order(graph: &Graph, key: &[u32], boundary: Option<&[bool]>) -> Vec
         // (2) i): the end of larger degree starts (exchange when dgr(s) < dgr(t)).
         let start = if graph.degree(s) < graph.degree(t) { t } else { s };
         if start != s || ls.level_of(start) != Some(0) {
-            ls.build(graph, start, u32::MAX);
+            ls.build(graph, start);
         }
         number_levels(graph, key, &ls, &mut numbered, &mut out, &mut b);
     }
@@ -79,7 +79,7 @@ fn find_ends(
     check: &mut Vec<u32>,
 ) -> (u32, u32) {
     let mut s = s0;
-    ls.build(graph, s, u32::MAX); // ii)
+    ls.build(graph, s); // ii)
     let size = ls.work();
     let budget = WORK_FLOOR.max(WORK_FACTOR.saturating_mul(size.max(comp_size as u64)));
     let mut spent = 0u64;
@@ -93,7 +93,7 @@ fn find_ends(
             if spent >= budget {
                 break 'iii;
             }
-            lt.build(graph, t, u32::MAX); // iv)
+            lt.build(graph, t); // iv)
             spent = spent.saturating_add(lt.work());
             if lt.depth() > ls.depth() {
                 // v) p(t) > p(s): s = t, N_k(s) = N_k(t), go to iii).
@@ -219,7 +219,7 @@ mod tests {
             pos[v as usize] = i;
         }
         let mut lv = Levels::new(n);
-        lv.build(&g, order[0], u32::MAX);
+        lv.build(&g, order[0]);
         let dist = |v: u32| lv.level_of(v).unwrap();
         let parent = |v: u32| {
             g.neighbors(v).iter().filter(|&&u| dist(u) + 1 == dist(v)).map(|&u| pos[u as usize]).min()

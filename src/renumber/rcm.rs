@@ -32,7 +32,7 @@ pub fn cuthill_mckee_with(graph: &Graph, key: &[u32], ends: ComponentEnds, rever
         let mut levels = Levels::new(n);
         for (_, pair) in ends.components.iter().zip(&ends.ends) {
             if let Some((_start, end)) = *pair {
-                levels.build_ordered(graph, end, u32::MAX, key);
+                levels.build_ordered(graph, end, key);
                 order.extend_from_slice(levels.reached_nodes());
             }
         }

@@ -48,7 +48,7 @@ pub fn sloan_order_with(graph: &Graph, key: &[u32], ends: &ComponentEnds) -> Vec
         let levels = match &ends.end_levels {
             Some(levels) => levels,
             None => {
-                root.build(graph, e, u32::MAX);
+                root.build(graph, e);
                 &root
             }
         };
