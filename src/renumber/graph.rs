@@ -218,8 +218,11 @@ impl Graph {
     /// summed as the rows are filled, with no loads from the neighbour elements (which, on a
     /// large mesh, were the pass's cache misses); the row check catches the repeats.
     /// `None` when either check fails (a side that calls itself a boundary has a twin, one with
-    /// a neighbour has none): the caller falls back to the incidence. Ids must be below
-    /// `n_nodes` and `neighbors` hold 3 entries per element.
+    /// a neighbour has none): the caller falls back to the incidence. Were an asymmetric graph
+    /// ever to pass, the renumbering would still be safe (no method relies on symmetry to stay
+    /// in bounds, and `renumber` checks that each order is a permutation); only its profile
+    /// and the metrics before would suffer. Ids must be below `n_nodes` and `neighbors` hold 3
+    /// entries per element.
     fn from_sides<const K: usize>(
         elements: &[u32],
         neighbors: &[u32],
