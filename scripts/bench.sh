@@ -6,7 +6,7 @@
 #                                    "quadratic", "renumber", …; "size" for the wasm file sizes,
 #                                    "page" for the demo in Chromium)
 #
-# Builds bench/native (p2mesh, delaunator-rs, spade from crates.io) and bench/wasm (p2mesh and
+# Builds bench/native (p2mesh, delaunator-rs, spade and, for RCM, sprs from crates.io) and bench/wasm (p2mesh and
 # spade compiled to wasm32, bound with wasm-bindgen), installs delaunator from npm in bench/node,
 # runs every case in a fresh process, measures the package's wasm size with and without the
 # renderer (scripts/size.sh) and one slider step of the demo in headless Chromium (bench/page/,

@@ -108,6 +108,7 @@ const [q, qw] = post('quadratic'), [v, vw] = post('validate');
 const qi = get('native', 'quadratic-in-place/p2mesh', 1e6);
 const [r1, r1w] = post('renumber-rcm'), [r2, r2w] = post('renumber-sloan');
 const o1 = get('native', 'order-rcm/p2mesh', 1e6), o2 = get('native', 'order-sloan/p2mesh', 1e6);
+const o1s = get('native', 'order-rcm/sprs', 1e6);
 const nodes = (r) => (r ? `${r.count} nodes` : '—');
 const warmCold = (r) => (r ? `${ms(r.median_s)} (${ms(r.cold_s)})` : '—');
 const diff = (a, b) => (a && b ? ms(a.median_s - b.median_s) : '—');
@@ -121,6 +122,9 @@ L.push(`| 6-node conversion in place (\`make_quadratic\`, input check included; 
 L.push(`| · the conversion alone (each call less the input check timed just before it) | | ${alone(qi)} | | ≤ 50 ms |`);
 L.push(`| renumber, RCM (\`renumber(…, Method::Rcm)\`: graph, order, metrics before and after, element order and front, permuted mesh) | ${nodes(r1)} | ${ms(r1?.median_s)} | ${warmCold(r1w)} | ≤ 0.3 s |`);
 L.push(`| · RCM node order alone (\`node_order\` on a built graph) | ${nodes(o1)} | ${ms(o1?.median_s)} | | |`);
+// The peer's row: its time, p2mesh's order alone as a ratio of it, and both orders' envelopes.
+const envelopes = o1 && o1s && o1.envelope != null ? `; envelope ${o1.envelope} (p2mesh) / ${o1s.envelope} (sprs)` : '';
+L.push(`| · the peer: sprs 0.11 \`reverse_cuthill_mckee\` on the same graph (a CSR pattern built untimed)${envelopes} | ${nodes(o1s)} | ${ms(o1s?.median_s)}${o1 && o1s ? ` (p2mesh ${(o1.median_s / o1s.median_s).toFixed(2)}×)` : ''} | | |`);
 L.push(`| renumber, Sloan (as above) | ${nodes(r2)} | ${ms(r2?.median_s)} | ${warmCold(r2w)} | ≤ 1 s |`);
 L.push(`| · Sloan node order alone | ${nodes(o2)} | ${ms(o2?.median_s)} | | |`);
 L.push('');

@@ -174,6 +174,8 @@ fn run_case(name: &str, size: usize, reps: usize) -> String {
     // The conversion cases also time `Mesh::validate` on the same input just before each call
     // (seconds apart, so a slow spell hits both): the conversion alone is the difference.
     let mut check_times: Vec<f64> = Vec::new();
+    // The envelope of the order a renumbering case found (its quality beside its time).
+    let mut envelope: Option<u64> = None;
     let mut checked = |m: &p2mesh::Mesh| {
         let t = cpu_time();
         m.validate().unwrap();
@@ -261,7 +263,28 @@ fn run_case(name: &str, size: usize, reps: usize) -> String {
             let g = p2mesh::renumber::Graph::from_elements(&m.elements, 3, m.node_count()).unwrap();
             let method =
                 if name.starts_with("order-rcm") { p2mesh::Method::Rcm } else { p2mesh::Method::Sloan };
+            let order = p2mesh::renumber::node_order(&g, method, None);
+            envelope = Some(p2mesh::renumber::metrics(&g, &order).envelope);
             time(g, reps, |g| p2mesh::renumber::node_order(g, method, None).len())
+        }
+        "order-rcm/sprs" => {
+            // The peer: sprs's reverse Cuthill–McKee (pseudo-peripheral start) on the same graph,
+            // as a compressed sparse row pattern built untimed (rows sorted, no diagonal).
+            let m = p2mesh::mesh(&square(h_for(2 * size)), &bench_options()).unwrap();
+            let g = p2mesh::renumber::Graph::from_elements(&m.elements, 3, m.node_count()).unwrap();
+            let n = g.node_count();
+            let mut indptr = vec![0u32];
+            let mut indices = Vec::new();
+            for v in 0..n as u32 {
+                indices.extend_from_slice(g.neighbors(v));
+                indptr.push(indices.len() as u32);
+            }
+            let data = vec![1u8; indices.len()];
+            let pattern = sprs::CsMatI::<u8, u32, u32>::new((n, n), indptr, indices, data);
+            let rcm = |a: &sprs::CsMatI<u8, u32, u32>| sprs::linalg::reverse_cuthill_mckee(a.view());
+            let order: Vec<u32> = rcm(&pattern).perm.vec(); // new-to-old, as p2mesh's
+            envelope = Some(p2mesh::renumber::metrics(&g, &order).envelope);
+            time(pattern, reps, |a| rcm(a).perm.dim())
         }
         "renumber-rcm/p2mesh" | "renumber-sloan/p2mesh" | "renumber-best/p2mesh" => {
             // `size` counts nodes here: about 2 elements per node. `best` (the pipeline's default)
@@ -284,6 +307,9 @@ fn run_case(name: &str, size: usize, reps: usize) -> String {
         "median_s": median(times.clone()), "min_s": times.iter().cloned().fold(f64::INFINITY, f64::min),
         "reps": reps, "peak_bytes": mem,
     });
+    if let Some(e) = envelope {
+        record["envelope"] = e.into();
+    }
     if !check_times.is_empty() {
         record["alone_median_s"] = alone_median(&record["times"], &check_times.clone().into()).into();
         record["check_times"] = check_times.into();
@@ -428,6 +454,7 @@ fn main() {
             cases.push(("renumber-rcm/p2mesh", 1_000_000, 3));
             cases.push(("renumber-sloan/p2mesh", 1_000_000, 3));
             cases.push(("order-rcm/p2mesh", 1_000_000, 3));
+            cases.push(("order-rcm/sprs", 1_000_000, 3));
             cases.push(("order-sloan/p2mesh", 1_000_000, 3));
             // Cases of one size run round-robin in ROUNDS children each, so that a change in the
             // machine's load hits every tool alike; the median is over all runs of all rounds.
