@@ -1117,6 +1117,45 @@ pub(crate) mod tests {
         assert_eq!(g.edge_count(), 2);
     }
 
+    /// What `from_sides` relies on should an asymmetric graph ever pass its fingerprint check:
+    /// every method still runs on one, without a panic, and lists only nodes in range. Its
+    /// order may then repeat or miss nodes (a search from a later component reaches back into
+    /// an earlier one); `renumber` turns such an order down as not a permutation, an error.
+    #[test]
+    fn the_methods_survive_an_asymmetric_graph() {
+        use crate::renumber::{inverse_permutation, node_order, Method};
+        let (elements, _, n) = grid_mesh(9, 7, false);
+        let g = Graph::from_elements(&elements, 3, n).unwrap();
+        let flags: Vec<bool> = (0..n).map(|v| v % 4 == 0).collect();
+        let methods = [Method::Paper, Method::Rcm, Method::Sloan, Method::Best];
+        let mut not_permutations = 0;
+        for (drop_at, step) in [(0usize, 7usize), (3, 5), (1, 2)] {
+            // Every `step`-th entry from `drop_at` on removed from its row, its reverse kept.
+            let (mut offsets, mut adjacency) = (vec![0u32], Vec::new());
+            for v in 0..n as u32 {
+                let start = g.offsets[v as usize] as usize;
+                for (i, &u) in g.neighbors(v).iter().enumerate() {
+                    if (start + i) % step != drop_at {
+                        adjacency.push(u);
+                    }
+                }
+                offsets.push(adjacency.len() as u32);
+            }
+            let lopsided = Graph { offsets, adjacency };
+            for m in methods {
+                for boundary in [None, Some(&flags[..])] {
+                    let order = node_order(&lopsided, m, boundary);
+                    assert!(order.iter().all(|&v| (v as usize) < n), "{m}");
+                    not_permutations += inverse_permutation(&order, n).is_none() as u32;
+                    // The symmetric graph's orders are permutations, as always.
+                    assert!(inverse_permutation(&node_order(&g, m, boundary), n).is_some(), "{m}");
+                }
+            }
+        }
+        // Some orders do go wrong (so the permutation check is what stands in the way).
+        assert!(not_permutations > 0);
+    }
+
     #[test]
     fn levels_of_a_path() {
         let g = Graph::from_edges(5, &[[0, 1], [1, 2], [2, 3], [3, 4]]).unwrap();
