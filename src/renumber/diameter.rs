@@ -56,7 +56,8 @@ impl Search {
     /// [`Search::pseudo_diameter`] once `root` holds the level structure of the component's
     /// node of smallest degree, `start`.
     fn pseudo_diameter_from(&mut self, graph: &Graph, key: &[u32], mut start: u32) -> (u32, u32) {
-        for _ in 0..=MAX_RESTARTS {
+        let mut restarts = 0;
+        loop {
             // The last level of a built structure is never empty (it holds the root at least).
             let c = min_degree_node(graph, key, self.root.last()).unwrap_or(start);
             if self.ordered {
@@ -64,20 +65,14 @@ impl Search {
             } else {
                 self.end.build(graph, c);
             }
-            if self.end.depth() <= self.root.depth() {
+            // At the restart cap the candidate is the end even though it is deeper.
+            if self.end.depth() <= self.root.depth() || restarts == MAX_RESTARTS {
                 return (start, c);
             }
             std::mem::swap(&mut self.root, &mut self.end);
             start = c;
+            restarts += 1;
         }
-        // Restart cap reached: the deepest root found, and its smallest-degree last node.
-        let e = min_degree_node(graph, key, self.root.last()).unwrap_or(start);
-        if self.ordered {
-            self.end.build_ordered(graph, e, key);
-        } else {
-            self.end.build(graph, e);
-        }
-        (start, e)
     }
 }
 
