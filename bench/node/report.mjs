@@ -101,8 +101,8 @@ L.push('## Post-processing at 10^6');
 L.push('');
 L.push('The input: the unit square\'s quality mesh of the rows above (one sweep, no renumbering: the generator\'s order), made once and untimed; about 2 elements per node for the renumbering rows. wasm: the same calls in wasm under Node (`BenchMesh` in bench/wasm), warm after the same untimed warm-up as above, the cold first call in brackets. Natively every call gets its output arrays as fresh pages from the kernel (glibc hands memory this large back when it is freed), which costs about 1.4 µs per 4 KiB page here; wasm memory, once grown, is reused (bench/PROFILE.md, tenth round). The column "native, huge pages" runs the same cases, alternating with the default ones, with `GLIBC_TUNABLES=glibc.malloc.hugetlb=1`: glibc then asks the kernel for transparent huge pages (`madvise`, which this kernel honours: `/sys/kernel/mm/transparent_hugepage/enabled`) on the large blocks it maps, so a fresh 2 MiB block costs one fault instead of 512, and random accesses over these arrays miss the TLB far less (bench/PROFILE.md, thirteenth round). It is an environment setting a native user can make, not a change to the code: the same binary, the same meshes.');
 L.push('');
-L.push('| step | input | native | native, huge pages | wasm warm (cold) | target |');
-L.push('|---|---|---|---|---|---|');
+L.push('| step | input | native | native, huge pages | wasm warm (cold) | fastest call: native / huge pages / wasm | target |');
+L.push('|---|---|---|---|---|---|---|');
 const post = (c) => [get('native', `${c}/p2mesh`, 1e6), get('wasm', `${c}/p2mesh-wasm`, 1e6)];
 // The same native case run with glibc's transparent huge pages (`+hugepages`).
 const huge = (c) => get('native', `${c}/p2mesh+hugepages`, 1e6);
@@ -114,22 +114,28 @@ const o1 = get('native', 'order-rcm/p2mesh', 1e6), o2 = get('native', 'order-slo
 const o1s = get('native', 'order-rcm/sprs', 1e6);
 const nodes = (r) => (r ? `${r.count} nodes` : '—');
 const warmCold = (r) => (r ? `${ms(r.median_s)} (${ms(r.cold_s)})` : '—');
-const diff = (a, b) => (a && b ? ms(a.median_s - b.median_s) : '—');
-L.push(`| 6-node conversion (\`to_quadratic\`, input check included) | ${q ? `${q.count} elements` : '—'} | ${ms(q?.median_s)} | ${ms(qh?.median_s)} | ${warmCold(qw)} | ≤ 50 ms |`);
-L.push(`| · of which the input check (\`Mesh::validate\`; the pipeline skips it) | ${v ? `${v.count} elements` : '—'} | ${ms(v?.median_s)} | ${ms(vh?.median_s)} | ${warmCold(vw)} | |`);
-// Natively each conversion call comes with the input check timed just before it on the same
+// The fastest warm call of each column: a slow spell of this shared machine only ever adds time,
+// so the fastest call shows the code with the least of it (for reading; the medians count).
+const fastest = (...rs) => rs.map((r) => ms(r?.min_s)).join(' / ');
+// A conversion's fastest call less its fastest input check (the fastest difference of a pair
+// would favour the pairs whose check was slowed).
+const aloneMin = (r) => (r && r.check_times ? r.min_s - Math.min(...r.check_times) : undefined);
+const fastestAlone = (...rs) => rs.map((r) => ms(aloneMin(r))).join(' / ');
+L.push(`| 6-node conversion (\`to_quadratic\`, input check included) | ${q ? `${q.count} elements` : '—'} | ${ms(q?.median_s)} | ${ms(qh?.median_s)} | ${warmCold(qw)} | ${fastest(q, qh, qw)} | ≤ 50 ms |`);
+L.push(`| · of which the input check (\`Mesh::validate\`; the pipeline skips it) | ${v ? `${v.count} elements` : '—'} | ${ms(v?.median_s)} | ${ms(vh?.median_s)} | ${warmCold(vw)} | ${fastest(v, vh, vw)} | |`);
+// Each conversion call (native and wasm) comes with the input check timed just before it on the same
 // mesh: the conversion alone is the median of the differences of those pairs (seconds apart).
 const alone = (r) => (r && r.alone_median_s != null ? ms(r.alone_median_s) : '—');
-L.push(`| · the conversion alone (native: each call less the input check timed just before it; wasm: the difference of the two rows) | | ${alone(q)} | ${alone(qh)} | ${diff(qw, vw)} | ≤ 50 ms |`);
-L.push(`| 6-node conversion in place (\`make_quadratic\`, input check included; each call on a copy with the room the generator's output reserves, made untimed: what \`mesh()\` does for 6-node meshes, there without the check) | ${qi ? `${qi.count} elements` : '—'} | ${ms(qi?.median_s)} | ${ms(qih?.median_s)} | | |`);
-L.push(`| · the conversion alone (each call less the input check timed just before it) | | ${alone(qi)} | ${alone(qih)} | | ≤ 50 ms |`);
-L.push(`| renumber, RCM (\`renumber(…, Method::Rcm)\`: graph, order, metrics before and after, element order and front, permuted mesh) | ${nodes(r1)} | ${ms(r1?.median_s)} | ${ms(r1h?.median_s)} | ${warmCold(r1w)} | ≤ 0.3 s |`);
-L.push(`| · RCM node order alone (\`node_order\` on a built graph) | ${nodes(o1)} | ${ms(o1?.median_s)} | | | |`);
+L.push(`| · the conversion alone (each call less the input check timed just before it) | | ${alone(q)} | ${alone(qh)} | ${alone(qw)} | ${fastestAlone(q, qh, qw)} | ≤ 50 ms |`);
+L.push(`| 6-node conversion in place (\`make_quadratic\`, input check included; each call on a copy with the room the generator's output reserves, made untimed: what \`mesh()\` does for 6-node meshes, there without the check) | ${qi ? `${qi.count} elements` : '—'} | ${ms(qi?.median_s)} | ${ms(qih?.median_s)} | | ${fastest(qi, qih)} | |`);
+L.push(`| · the conversion alone (each call less the input check timed just before it) | | ${alone(qi)} | ${alone(qih)} | | ${fastestAlone(qi, qih)} | ≤ 50 ms |`);
+L.push(`| renumber, RCM (\`renumber(…, Method::Rcm)\`: graph, order, metrics before and after, element order and front, permuted mesh) | ${nodes(r1)} | ${ms(r1?.median_s)} | ${ms(r1h?.median_s)} | ${warmCold(r1w)} | ${fastest(r1, r1h, r1w)} | ≤ 0.3 s |`);
+L.push(`| · RCM node order alone (\`node_order\` on a built graph) | ${nodes(o1)} | ${ms(o1?.median_s)} | | | ${fastest(o1)} | |`);
 // The peer's row: its time, p2mesh's order alone as a ratio of it, and both orders' envelopes.
 const envelopes = o1 && o1s && o1.envelope != null ? `; envelope ${o1.envelope} (p2mesh) / ${o1s.envelope} (sprs)` : '';
-L.push(`| · the peer: sprs 0.11 \`reverse_cuthill_mckee\` on the same graph (a CSR pattern built untimed)${envelopes} | ${nodes(o1s)} | ${ms(o1s?.median_s)}${o1 && o1s ? ` (p2mesh ${(o1.median_s / o1s.median_s).toFixed(2)}×)` : ''} | | | |`);
-L.push(`| renumber, Sloan (as above) | ${nodes(r2)} | ${ms(r2?.median_s)} | ${ms(r2h?.median_s)} | ${warmCold(r2w)} | ≤ 1 s |`);
-L.push(`| · Sloan node order alone | ${nodes(o2)} | ${ms(o2?.median_s)} | | | |`);
+L.push(`| · the peer: sprs 0.11 \`reverse_cuthill_mckee\` on the same graph (a CSR pattern built untimed)${envelopes} | ${nodes(o1s)} | ${ms(o1s?.median_s)}${o1 && o1s ? ` (p2mesh ${(o1.median_s / o1s.median_s).toFixed(2)}×)` : ''} | | | ${fastest(o1s)} | |`);
+L.push(`| renumber, Sloan (as above) | ${nodes(r2)} | ${ms(r2?.median_s)} | ${ms(r2h?.median_s)} | ${warmCold(r2w)} | ${fastest(r2, r2h, r2w)} | ≤ 1 s |`);
+L.push(`| · Sloan node order alone | ${nodes(o2)} | ${ms(o2?.median_s)} | | | ${fastest(o2)} | |`);
 L.push('');
 
 const sz = rows.filter((r) => r.platform === 'size');

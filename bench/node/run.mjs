@@ -48,15 +48,30 @@ async function runCase(name, n, reps) {
   // least WARMUP(n) calls and at least WARMUP_CPU_S of process CPU time since the cold call began
   // (on a loaded machine the background compile can outlast a fixed number of short calls).
   for (let i = 0; i < WARMUP(n) || cpu() - t < WARMUP_CPU_S; i++) f(input);
-  const times = [];
+  // The conversion also times its input check on the same mesh just before each call, as the
+  // native harness does: the conversion alone is the median of the differences of those pairs
+  // (milliseconds apart, so a slow spell hits both; the difference of two rows run minutes apart
+  // came out anywhere from 4 to 41 ms).
+  const paired = name === 'quadratic/p2mesh-wasm';
+  const times = [], checks = [];
   for (let i = 0; i < reps; i++) {
+    if (paired) {
+      t = cpu();
+      input.validate();
+      checks.push(cpu() - t);
+    }
     t = cpu();
     f(input);
     times.push(cpu() - t);
   }
   const peak = process.resourceUsage().maxRSS * 1024 - rss0;
-  return { platform: 'wasm', case: name, size: n, count, cold_s: cold, times, median_s: median(times), min_s: Math.min(...times), reps, peak_bytes: peak };
+  const record = { platform: 'wasm', case: name, size: n, count, cold_s: cold, times, median_s: median(times), min_s: Math.min(...times), reps, peak_bytes: peak };
+  if (paired) Object.assign(record, { check_times: checks, alone_median_s: aloneMedian(times, checks) });
+  return record;
 }
+
+/** The median of each call's time less the input check timed just before it. */
+const aloneMedian = (times, checks) => median(times.map((t, i) => t - checks[i]));
 
 /** The post-processing cases on a `BenchMesh`: what each returns is the count of its record. */
 const POST = {
@@ -109,6 +124,7 @@ if (mode === 'case') {
           if (!a) acc.set(k, { ...v, colds: [v.cold_s] });
           else {
             a.times.push(...v.times);
+            if (a.check_times) a.check_times.push(...v.check_times);
             a.colds.push(v.cold_s);
             a.peak_bytes = Math.max(a.peak_bytes, v.peak_bytes);
           }
@@ -119,6 +135,7 @@ if (mode === 'case') {
     }
     for (const a of acc.values()) {
       Object.assign(a, { median_s: median(a.times), min_s: Math.min(...a.times), cold_s: median(a.colds), reps: a.times.length });
+      if (a.check_times) a.alone_median_s = aloneMedian(a.times, a.check_times);
       console.error(JSON.stringify(a));
       out.push(a);
     }
