@@ -34,7 +34,8 @@ suffix=${only:+-part}
 echo "== native cases" >&2
 "$CARGO_TARGET_DIR/release/p2mesh-bench" all "$out/native$suffix.json" "$only"
 echo "== wasm cases (Node $(node --version))" >&2
-node bench/node/run.mjs all "$out/wasm$suffix.json" "$only"
+# (The native harness too, for the rounds that run the quality mesh natively and in wasm in turn.)
+P2MESH_BENCH_NATIVE="$CARGO_TARGET_DIR/release/p2mesh-bench" node bench/node/run.mjs all "$out/wasm$suffix.json" "$only"
 case "size" in "$only"*)
   echo "== wasm file size" >&2
   bash scripts/size.sh "$out/size$suffix.json" ;;

@@ -65,6 +65,15 @@ for (const plat of ['native', 'wasm']) {
 }
 L.push('');
 
+// wasm ÷ native in pairs (run.mjs: the two cases in turn, seconds apart, PAIR_ROUNDS rounds).
+const pair = rows.find((r) => r.case === 'mesh-pair/p2mesh');
+if (pair && pair.rounds.length) {
+  const ratios = pair.rounds.map(([nat, was]) => was / nat);
+  const sorted = [...ratios].sort((x, y) => x - y);
+  L.push(`wasm ÷ native at 10^6, in pairs: the native case and the wasm case in turn, a fresh process each, ${ratios.length} rounds (the two rows above ran minutes apart): ` +
+    `median ${sorted[sorted.length >> 1].toFixed(2)} (rounds ${sorted[0].toFixed(2)}–${sorted.at(-1).toFixed(2)}). Target: ≤ 1.3.`);
+  L.push('');
+}
 L.push('## Growth: time per triangle from 10^4 to 10^6');
 L.push('');
 L.push('Each case at 10^4, 10^5 and 10^6 back to back (fresh processes, warm calls as above), in seven rounds: the sizes are the medians of the rounds, ' +

@@ -163,6 +163,27 @@ if (mode === 'case') {
     console.error(JSON.stringify(record));
     out.push(record);
   }
+  // wasm ÷ native for the quality mesh at 10^6: the native case (P2MESH_BENCH_NATIVE, the
+  // native harness, as scripts/bench.sh sets it) and the wasm case in turn, a fresh process each,
+  // so that each round's ratio compares runs seconds apart: the table's two rows are minutes
+  // apart, and a slow spell between them moved their ratio from 1.04 to 1.40 in one morning.
+  const PAIR_ROUNDS = 7;
+  const native = process.env.P2MESH_BENCH_NATIVE;
+  if ('mesh-pair/p2mesh'.startsWith(only) && native) {
+    const rounds = [];
+    for (let round = 0; round < PAIR_ROUNDS; round++) {
+      try {
+        const nat = JSON.parse(execFileSync(native, ['case', 'mesh/p2mesh', '1000000', '1'], { encoding: 'utf8' }).trim().split('\n').at(-1));
+        const was = runChild('mesh/p2mesh-wasm', 1e6, 1);
+        rounds.push([nat.median_s, was.median_s]);
+      } catch (e) {
+        console.error(`case mesh-pair/p2mesh failed: ${e.message}`);
+      }
+    }
+    const record = { platform: 'wasm', case: 'mesh-pair/p2mesh', size: 1e6, rounds };
+    console.error(JSON.stringify(record));
+    out.push(record);
+  }
   writeFileSync(a ?? 'wasm.json', JSON.stringify(out, null, 1) + '\n');
 } else {
   console.error('usage: node run.mjs all OUT.json [PREFIX] | case NAME SIZE REPS');
