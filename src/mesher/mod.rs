@@ -107,9 +107,10 @@ impl<'a> Generator<'a> {
         // Density insertion tile by tile leaves the arrays in runs of one tile each (within a
         // tile in the order of its generations, see `density`). Refinement, one smoothing sweep
         // and the output lose less to that order than this renumbering costs; a caller's later
-        // passes over the mesh pay for it (bench/PROFILE.md, tenth round). The recorder names triangles by slot, so a traced
-        // run is never renumbered (traces are capped far below the size from which renumbering
-        // pays; see `reorder`).
+        // passes over the mesh pay for it (bench/PROFILE.md, tenth and fourteenth rounds; the
+        // change, measured, is bench/patches/reorder-after-tiles.patch). The recorder names
+        // triangles by slot, so a traced run is never renumbered (traces are capped far below
+        // the size from which renumbering pays; see `reorder`).
         if !tile_wise && g.trace.is_none() {
             g.reorder(built)?;
             g.check_stage("spatial renumbering")?;
